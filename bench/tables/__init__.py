@@ -1,0 +1,1 @@
+"""One renderer per README table block; see ``bench/readme_tables.py``."""
