@@ -12,6 +12,7 @@ from services.api.problems import install_problem_handlers
 from services.api.routes import health, ingest, nodes, ontology, query
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
+from services.graph.queries import get_queries
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
 
@@ -31,10 +32,13 @@ properties) is listed under the *ontology* tag below and served at `/v1/ontology
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
+    queries = get_queries()
+    # Every statement the code declared must load: a missing file stops the start here.
+    queries.check()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        client = GraphClient(settings)
+        client = GraphClient(settings, queries)
         app.state.graph = client
         try:
             await client.ensure_schema()
@@ -58,6 +62,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         ],
     )
     app.state.settings = settings
+    app.state.ontology = queries.ontology
     install_problem_handlers(app, retry_after_s=settings.retry_after_s)
     app.include_router(health.router)
     app.include_router(ingest.router)

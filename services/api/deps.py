@@ -1,4 +1,15 @@
-"""Dependencies shared by the routers: the graph client and the API-key scopes.
+"""Dependencies shared by the routers: the graph client, the settings, the ontology and
+the API-key scopes.
+
+**Every route declares a scope**, on its router or on the route itself::
+
+    router = APIRouter(prefix="/v1/things", tags=["things"], dependencies=[ReadScope])
+    @router.post("", dependencies=[WriteScope])   # a write inside a read router
+
+``WriteScope`` includes read. Routes without a scope are open; only ``/healthz``,
+``/readyz`` and the docs may be (``tests/api/test_route_scopes.py`` walks the route table
+and fails on any other). :func:`declared_scope` reads the declaration back; the
+authentication middleware uses it to answer 401/403 before the request body is read.
 
 They are ``async`` on purpose: FastAPI runs sync dependencies in a thread pool, which
 costs a thread hand-off per dependency on every request (measured in bench_api_latency)."""
@@ -6,15 +17,18 @@ costs a thread hand-off per dependency on every request (measured in bench_api_l
 from __future__ import annotations
 
 import secrets
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import Depends, HTTPException, Request, Security
+from fastapi.routing import APIRoute
 from fastapi.security import APIKeyHeader
 
 from services.core.settings import Scope, Settings
 from services.graph.client import GraphClient
+from services.ontology import Ontology
 
-_api_key_header = APIKeyHeader(name="X-API-Key", auto_error=False, description="A key from IKG_API_KEYS.")
+API_KEY_HEADER = "X-API-Key"
+_api_key_header = APIKeyHeader(name=API_KEY_HEADER, auto_error=False, description="A key from IKG_API_KEYS.")
 
 
 async def get_client(request: Request) -> GraphClient:
@@ -27,29 +41,57 @@ async def get_settings_dep(request: Request) -> Settings:
     return settings
 
 
+async def get_ontology_dep(request: Request) -> Ontology:
+    ontology: Ontology = request.app.state.ontology
+    return ontology
+
+
 ClientDep = Annotated[GraphClient, Depends(get_client)]
 SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
+OntologyDep = Annotated[Ontology, Depends(get_ontology_dep)]
 
 
-def _scope_of(key: str | None, settings: Settings) -> Scope:
+class AuthProblem(HTTPException):
+    """401 (no or unknown key) or 403 (read key on a write route)."""
+
+
+def authorize(key: str | None, needed: Scope, settings: Settings) -> Scope:
+    """The scope of ``key`` if it may do ``needed``; :class:`AuthProblem` otherwise."""
     if not key:
-        raise HTTPException(401, "missing X-API-Key header", headers={"WWW-Authenticate": "ApiKey"})
-    for known, scope in settings.api_key_scopes.items():
+        raise AuthProblem(401, f"missing {API_KEY_HEADER} header", headers={"WWW-Authenticate": "ApiKey"})
+    scope: Scope | None = None
+    for known, known_scope in settings.api_key_scopes.items():
         if secrets.compare_digest(known.encode(), key.encode()):
-            return scope
-    raise HTTPException(401, "unknown API key", headers={"WWW-Authenticate": "ApiKey"})
+            scope = known_scope
+    if scope is None:
+        raise AuthProblem(401, "unknown API key", headers={"WWW-Authenticate": "ApiKey"})
+    if needed == "write" and scope != "write":
+        raise AuthProblem(403, "this API key has read scope; the operation needs write")
+    return scope
 
 
 async def require_read(settings: SettingsDep, key: Annotated[str | None, Security(_api_key_header)]) -> Scope:
-    return _scope_of(key, settings)
+    return authorize(key, "read", settings)
 
 
 async def require_write(settings: SettingsDep, key: Annotated[str | None, Security(_api_key_header)]) -> Scope:
-    scope = _scope_of(key, settings)
-    if scope != "write":
-        raise HTTPException(403, "this API key has read scope; the operation needs write")
-    return scope
+    return authorize(key, "write", settings)
 
 
 ReadScope = Depends(require_read)
 WriteScope = Depends(require_write)
+_SCOPE_OF: dict[Any, Scope] = {require_read: "read", require_write: "write"}
+
+
+def declared_scope(route: APIRoute) -> Scope | None:
+    """The strongest scope among the route's dependencies (router ones included), or None."""
+    found: set[Scope] = set()
+    stack = [route.dependant]
+    while stack:
+        dependant = stack.pop()
+        if dependant.call in _SCOPE_OF:
+            found.add(_SCOPE_OF[dependant.call])
+        stack.extend(dependant.dependencies)
+    if "write" in found:
+        return "write"
+    return "read" if found else None

@@ -1,4 +1,9 @@
-"""Errors as problem+json (RFC 9457). A client never sees a stack trace."""
+"""Errors as problem+json (RFC 9457). A client never sees a stack trace.
+
+Every 422 has one shape: ``type``, ``title``, ``status``, ``detail`` and ``violations``,
+a list of ``{path, message, type}``. Only an unreachable Neo4j (or one that stays busy
+after retries) gives 503, and only a query past its timeout gives 504.
+"""
 
 from __future__ import annotations
 
@@ -8,13 +13,14 @@ from typing import Any
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from neo4j.exceptions import ConstraintError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
-from services.graph.client import GraphUnavailable
-from services.ingest.writer import BatchTooLarge, IngestRejected
+from services.graph.client import GraphBusy, GraphTimeout, GraphUnavailable
+from services.ingest.csv_reader import TooManyRows
+from services.ingest.writer import BatchTooLarge
 from services.nodes.service import BadCursor, NodeNotFound
-from services.ontology.validation import Violation
-from services.query.compiler import RuleQueryInvalid
+from services.ontology.violations import Violation, ViolationError, bad_cursor
 
 log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
@@ -37,78 +43,71 @@ def problem(
     return JSONResponse(body, status_code=status, headers=headers, media_type=PROBLEM_JSON)
 
 
-def _violations(items: list[Violation]) -> list[dict[str, str]]:
-    return [v.as_dict() for v in items]
+def violation_problem(exc: ViolationError) -> JSONResponse:
+    return problem(422, exc.title, exc.detail, violations=[v.as_dict() for v in exc.violations])
 
 
-def _request_violations(exc: RequestValidationError) -> list[dict[str, str]]:
+def request_violations(exc: RequestValidationError) -> list[Violation]:
+    """FastAPI's request errors, located as ``body.nodes[0].id``, ``query.limit``, ..."""
     out = []
     for error in exc.errors():
-        loc = [str(p) for p in error["loc"]]
-        if loc and loc[0] in ("body", "query", "path", "header"):
-            where = loc[0]
-            loc = loc[1:]
-        else:
-            where = "body"
-        path = where
-        for part in loc:
-            path += f"[{part}]" if part.isdigit() else f".{part}"
-        out.append({"path": path, "message": str(error["msg"]), "type": str(error["type"])})
+        loc = tuple(p if isinstance(p, int) else str(p) for p in error["loc"])
+        if not loc or loc[0] not in ("body", "query", "path", "header", "cookie"):
+            loc = ("body", *loc)
+        out.append(Violation(loc, str(error["msg"]), str(error["type"])))
     return out
 
 
 def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
+    retry = {"Retry-After": str(retry_after_s)}
+
     @app.exception_handler(RequestValidationError)
     async def _invalid_request(_: Request, exc: RequestValidationError) -> JSONResponse:
-        violations = _request_violations(exc)
-        return problem(422, "Invalid request", f"{len(violations)} violation(s)", violations=violations)
+        return violation_problem(ViolationError(request_violations(exc)))
 
-    @app.exception_handler(IngestRejected)
-    async def _ingest_rejected(_: Request, exc: IngestRejected) -> JSONResponse:
-        return problem(
-            422,
-            "Batch violates the ontology",
-            f"{len(exc.violations)} violation(s); nothing was written",
-            violations=_violations(exc.violations),
-        )
+    @app.exception_handler(ViolationError)
+    async def _violations(_: Request, exc: ViolationError) -> JSONResponse:
+        return violation_problem(exc)
 
-    @app.exception_handler(RuleQueryInvalid)
-    async def _rule_invalid(_: Request, exc: RuleQueryInvalid) -> JSONResponse:
-        return problem(
-            422, "Invalid rule query", f"{len(exc.violations)} violation(s)", violations=_violations(exc.violations)
-        )
+    @app.exception_handler(BadCursor)
+    async def _bad_cursor(_: Request, exc: BadCursor) -> JSONResponse:
+        return violation_problem(ViolationError([bad_cursor(("query", "cursor"), str(exc))]))
 
     @app.exception_handler(BatchTooLarge)
     async def _too_large(_: Request, exc: BatchTooLarge) -> JSONResponse:
+        return problem(413, "Batch too large", str(exc))
+
+    @app.exception_handler(TooManyRows)
+    async def _too_many_rows(_: Request, exc: TooManyRows) -> JSONResponse:
         return problem(413, "Batch too large", str(exc))
 
     @app.exception_handler(NodeNotFound)
     async def _not_found(_: Request, exc: NodeNotFound) -> JSONResponse:
         return problem(404, "Node not found", str(exc))
 
-    @app.exception_handler(BadCursor)
-    async def _bad_cursor(_: Request, exc: BadCursor) -> JSONResponse:
-        return problem(
-            422,
-            "Invalid request",
-            str(exc),
-            violations=[{"path": "query.cursor", "message": str(exc), "type": "bad_cursor"}],
-        )
-
     @app.exception_handler(GraphUnavailable)
     async def _unavailable(_: Request, exc: GraphUnavailable) -> JSONResponse:
-        log.warning("graph unavailable: %s", exc)
         return problem(
-            503,
-            "Knowledge graph unavailable",
-            "Neo4j cannot be reached right now; retry later.",
-            headers={"Retry-After": str(retry_after_s)},
+            503, "Knowledge graph unavailable", "Neo4j cannot be reached right now; retry later.", headers=retry
         )
+
+    @app.exception_handler(GraphBusy)
+    async def _busy(_: Request, exc: GraphBusy) -> JSONResponse:
+        return problem(503, "Knowledge graph busy", str(exc), headers=retry)
+
+    @app.exception_handler(GraphTimeout)
+    async def _timeout(_: Request, exc: GraphTimeout) -> JSONResponse:
+        return problem(504, "Query timed out", f"{exc}; narrow the query (labels, types, fewer hops)")
+
+    @app.exception_handler(ConstraintError)
+    async def _conflict(_: Request, exc: ConstraintError) -> JSONResponse:
+        # Only after the writer's own retries: another request kept creating the same ids.
+        return problem(409, "Conflicting concurrent write", "Another request wrote the same ids; retry the request.")
 
     @app.exception_handler(StarletteHTTPException)
     async def _http(_: Request, exc: StarletteHTTPException) -> JSONResponse:
         headers = dict(exc.headers) if exc.headers else None
-        return problem(exc.status_code, _TITLES.get(exc.status_code, "Error"), str(exc.detail), headers=headers)
+        return problem(exc.status_code, TITLES.get(exc.status_code, "Error"), str(exc.detail), headers=headers)
 
     @app.exception_handler(Exception)
     async def _unexpected(_: Request, exc: Exception) -> JSONResponse:
@@ -116,10 +115,13 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
         return problem(500, "Internal error", "The error was logged; no details are exposed.")
 
 
-_TITLES = {
+TITLES = {
+    400: "Bad request",
     401: "Unauthorized",
     403: "Forbidden",
     404: "Not found",
     405: "Method not allowed",
+    409: "Conflict",
     413: "Payload too large",
+    415: "Unsupported media type",
 }

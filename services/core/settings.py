@@ -9,11 +9,13 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Literal
 
-from pydantic import Field, field_validator, model_validator
+from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-UNSAFE_PASSWORDS = frozenset({"", "changethis", "password", "neo4j"})
+UNSAFE_PASSWORDS = frozenset({"", "changethis", "password", "neo4j", "changethis-please"})
+"""Sample passwords (the defaults, Neo4j's own, and the one in docker-compose.yml) that
+``IKG_ENV=prod`` refuses."""
 
 Scope = Literal["read", "write"]
 
@@ -21,25 +23,38 @@ Scope = Literal["read", "write"]
 class Settings(BaseSettings):
     """Runtime configuration. Every field can be set as ``IKG_<FIELD>`` in the environment."""
 
-    model_config = SettingsConfigDict(env_prefix="IKG_", extra="ignore")
+    # hide_input_in_errors: a validation error must not echo a key or password.
+    model_config = SettingsConfigDict(env_prefix="IKG_", extra="ignore", hide_input_in_errors=True)
 
     env: Literal["dev", "test", "prod"] = "dev"
     """``dev`` and ``test`` allow generated keys and the sample password; ``prod`` does not."""
 
     neo4j_uri: str = "bolt://127.0.0.1:7687"
+    """Bolt address of Neo4j the service connects to."""
     neo4j_user: str = "neo4j"
-    neo4j_password: str = "changethis"
+    """Neo4j user name."""
+    neo4j_password: SecretStr = SecretStr("changethis")
+    """Neo4j password. The local launcher uses it when set; otherwise it generates one once
+    and keeps it in ``<var_dir>/neo4j/password`` (mode 0600)."""
     neo4j_database: str = "neo4j"
+    """Database name inside Neo4j."""
     neo4j_bolt_host: str = "127.0.0.1"
-    """Where the local (embedded) Neo4j launcher binds Bolt."""
+    """Where the local (embedded) Neo4j launcher binds Bolt (loopback unless allowed below)."""
     neo4j_bolt_port: int = 7687
+    """Port of the local launcher's Bolt listener."""
+    neo4j_allow_remote: bool = False
+    """Let the local launcher bind a non-loopback ``IKG_NEO4J_BOLT_HOST``."""
     neo4j_start_timeout_s: float = 120.0
+    """How long ``ikg neo4j start`` waits for Bolt to answer."""
 
     redis_url: str = "redis://127.0.0.1:6379/0"
+    """Broker and result backend of the training workers."""
 
     api_host: str = "127.0.0.1"
+    """Bind address of ``ikg serve``."""
     api_port: int = 8000
-    api_keys: str = ""
+    """Port of ``ikg serve``."""
+    api_keys: SecretStr = SecretStr("")
     """Comma-separated ``key:scope`` items, scope ``read`` or ``write`` (write includes read)."""
 
     var_dir: Path = REPO_ROOT / "var"
@@ -49,28 +64,45 @@ class Settings(BaseSettings):
     """Nodes plus edges accepted by one ingest request; more gives 413."""
     ingest_batch_size: int = Field(default=5_000, ge=1)
     """Rows per ``UNWIND`` statement inside the one ingest transaction."""
-    query_max_limit: int = Field(default=1_000, ge=1)
     retry_after_s: int = 5
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
+    # --- foundation: limits, timeouts, retries --------------------------------------------
+    neo4j_read_timeout_s: float = Field(default=5.0, gt=0)
+    """Transaction timeout of every read; past it Neo4j stops the query and the API answers 504."""
+    neo4j_write_timeout_s: float = Field(default=60.0, gt=0)
+    """Transaction timeout of every write (one ingest request is one transaction)."""
+    neo4j_server_tx_timeout_s: float = Field(default=120.0, gt=0)
+    """``db.transaction.timeout`` of the local launcher: a server-side backstop for any client."""
+    neo4j_retry_time_s: float = Field(default=3.0, ge=0)
+    """Longest time the driver retries a transient error (deadlock, memory pool) with back-off."""
+    schema_check_interval_s: float = Field(default=10.0, ge=0)
+    """How often the service checks that the Neo4j store is still the one it set up the schema on."""
+    max_body_bytes: int = Field(default=64 * 1024 * 1024, ge=1024)
+    """Largest request body (JSON or multipart); larger gets 413 before it is read whole."""
+    max_string_chars: int = Field(default=65_536, ge=1, le=131_072)
+    """Longest string property value or CSV cell."""
+    rule_query_concurrency: int = Field(default=2, ge=1)
+    """Rule queries running at once; more wait, so they cannot starve node look-ups."""
+
     @field_validator("api_keys")
     @classmethod
-    def _check_keys(cls, value: str) -> str:
-        parse_api_keys(value)
+    def _check_keys(cls, value: SecretStr) -> SecretStr:
+        parse_api_keys(value.get_secret_value())
         return value
 
     @model_validator(mode="after")
     def _refuse_unsafe_defaults(self) -> Settings:
         if self.env == "prod":
-            if not self.api_keys.strip():
+            if not self.api_keys.get_secret_value().strip():
                 raise ValueError("IKG_API_KEYS must be set outside dev mode (IKG_ENV=prod)")
-            if self.neo4j_password in UNSAFE_PASSWORDS:
+            if self.neo4j_password.get_secret_value() in UNSAFE_PASSWORDS:
                 raise ValueError("IKG_NEO4J_PASSWORD is an unsafe default; set a real one")
         return self
 
     @property
     def api_key_scopes(self) -> dict[str, Scope]:
-        return parse_api_keys(self.api_keys)
+        return parse_api_keys(self.api_keys.get_secret_value())
 
     @property
     def neo4j_dir(self) -> Path:
@@ -80,13 +112,16 @@ class Settings(BaseSettings):
 def parse_api_keys(value: str) -> dict[str, Scope]:
     """Parse ``key:scope,key:scope`` into a mapping; raise ValueError naming the bad item."""
     keys: dict[str, Scope] = {}
-    for raw in value.split(","):
+    for position, raw in enumerate(value.split(","), 1):
         item = raw.strip()
         if not item:
             continue
         key, sep, scope = item.rpartition(":")
         if not sep or not key or scope not in ("read", "write"):
-            raise ValueError(f"bad API key item {item!r}: expected 'key:read' or 'key:write'")
+            # The item holds a secret: name its position and scope, never the key itself.
+            raise ValueError(
+                f"bad API key item #{position} (scope {scope if sep else None!r}): expected 'key:read' or 'key:write'"
+            )
         keys[key] = "write" if scope == "write" else "read"
     return keys
 

@@ -1,44 +1,85 @@
 """Driver lifecycle and the few primitives every repository uses.
 
 The service always talks to Neo4j through the official async ``neo4j`` driver
-(with its Rust extension installed). A dependency outage surfaces as
-:class:`GraphUnavailable`, which the API turns into 503 + Retry-After; the driver
-reconnects by itself once Neo4j is back.
+(with its Rust extension installed). Errors leave this module as one of four kinds,
+which the API maps to problems:
+
+- :class:`GraphUnavailable` (503 + Retry-After): Neo4j cannot be reached or refuses our
+  credentials; the driver reconnects by itself once it is back, and the schema is
+  checked again then.
+- :class:`GraphTimeout` (504): the transaction ran past its timeout
+  (``IKG_NEO4J_READ_TIMEOUT_S`` / ``IKG_NEO4J_WRITE_TIMEOUT_S``) and Neo4j stopped it.
+- :class:`GraphBusy` (503 + Retry-After): a transient error (deadlock, memory pool full)
+  that was still failing after the driver's bounded retries with back-off.
+- ``neo4j.exceptions.ConstraintError`` (409): a concurrent write won a uniqueness race
+  that the caller's own retries could not resolve.
+
+Anything else (a Cypher error, a driver misuse) is a bug and stays a 500.
 """
 
 from __future__ import annotations
 
 import asyncio
 import logging
+import time
 from collections.abc import Awaitable, Callable
 from typing import Any, TypeVar
 
 import neo4j
 from neo4j import AsyncDriver, AsyncGraphDatabase, AsyncManagedTransaction
-from neo4j.exceptions import ConnectionPoolError, DatabaseUnavailable, ServiceUnavailable, SessionExpired
+from neo4j.exceptions import (
+    AuthError,
+    ClientError,
+    ConnectionAcquisitionTimeoutError,
+    ConnectionPoolError,
+    DatabaseUnavailable,
+    ServiceUnavailable,
+    SessionExpired,
+    TransientError,
+)
 
 from services.core.settings import Settings
-from services.graph.queries import QueryLibrary, get_queries
+from services.graph.queries import QueryLibrary, get_queries, named
 from services.graph.schema_setup import schema_statements
 
 log = logging.getLogger(__name__)
 T = TypeVar("T")
 
-# Errors that mean "the database is not reachable right now", not "the query is wrong";
-# anything else (a driver misuse, a Cypher error) stays a 500 so bugs are not hidden as 503s.
+# "The database is not reachable (or not usable with our credentials) right now", not
+# "the query is wrong". OSError is deliberately absent: a missing file is a bug, not an outage.
 _UNAVAILABLE = (
     ServiceUnavailable,
     SessionExpired,
     ConnectionPoolError,
+    ConnectionAcquisitionTimeoutError,
     DatabaseUnavailable,
+    AuthError,
     ConnectionError,
-    OSError,
-    asyncio.TimeoutError,
 )
+PING = named("system/ping")
+STORE_ID = named("system/store_id")
+_TIMEOUT_CODES = ("Neo.ClientError.Transaction.TransactionTimedOut",)
 
 
 class GraphUnavailable(RuntimeError):
     """Neo4j cannot be reached; retry later."""
+
+
+class GraphTimeout(RuntimeError):
+    """The transaction ran past its timeout; Neo4j terminated it."""
+
+    def __init__(self, timeout_s: float) -> None:
+        super().__init__(f"the query ran past its {timeout_s:g} s timeout and was stopped")
+        self.timeout_s = timeout_s
+
+
+class GraphBusy(RuntimeError):
+    """A transient error persisted through the bounded retries."""
+
+
+def is_timeout(exc: BaseException) -> bool:
+    code = getattr(exc, "code", None) or ""
+    return isinstance(exc, ClientError | TransientError) and code.startswith(_TIMEOUT_CODES)
 
 
 class GraphClient:
@@ -47,45 +88,87 @@ class GraphClient:
         self.queries = queries or get_queries()
         self.driver: AsyncDriver = AsyncGraphDatabase.driver(
             settings.neo4j_uri,
-            auth=(settings.neo4j_user, settings.neo4j_password),
+            auth=(settings.neo4j_user, settings.neo4j_password.get_secret_value()),
             # Short timeouts: a request should fail fast with 503 rather than hang.
             connection_timeout=3.0,
             connection_acquisition_timeout=5.0,
-            max_transaction_retry_time=3.0,
+            # Transient errors (deadlocks, a full memory pool) are retried by the driver's
+            # managed transactions with exponential back-off, for at most this long.
+            max_transaction_retry_time=settings.neo4j_retry_time_s,
             max_connection_pool_size=50,
         )
         self._schema_ready = False
+        self._schema_checked_at = 0.0
+        self._store_id: str | None = None
         self._schema_lock = asyncio.Lock()
 
     async def close(self) -> None:
         await self.driver.close()
 
-    async def _guard(self, work: Callable[[], Awaitable[T]]) -> T:
+    async def _guard(self, work: Callable[[], Awaitable[T]], timeout_s: float) -> T:
         try:
             return await work()
         except _UNAVAILABLE as exc:
+            # After an outage the store may be a different one: check the schema again.
+            self._schema_ready = False
+            log.warning("Neo4j unavailable: %s", type(exc).__name__)
             raise GraphUnavailable(f"Neo4j at {self.settings.neo4j_uri} is unavailable") from exc
+        except (ClientError, TransientError) as exc:
+            if is_timeout(exc):
+                raise GraphTimeout(timeout_s) from exc
+            if isinstance(exc, TransientError):
+                log.warning("transient Neo4j error after retries: %s", exc.code)
+                raise GraphBusy(f"Neo4j is busy ({exc.code}); retry later") from exc
+            raise
+
+    # ------------------------------------------------------------------ schema
 
     async def ensure_schema(self) -> None:
-        """Apply constraints and indexes once per process (idempotent DDL)."""
-        if self._schema_ready:
+        """Apply constraints and indexes (idempotent DDL) once per store.
+
+        Re-applied after an outage, and when the store was replaced underneath us (its id
+        changed), which is checked at most every ``IKG_SCHEMA_CHECK_INTERVAL_S``."""
+        if self._schema_ready and time.monotonic() - self._schema_checked_at < self.settings.schema_check_interval_s:
             return
         async with self._schema_lock:
-            if self._schema_ready:
+            if (
+                self._schema_ready
+                and time.monotonic() - self._schema_checked_at < self.settings.schema_check_interval_s
+            ):
                 return
+            timeout = self.settings.neo4j_write_timeout_s
 
             async def apply() -> None:
                 async with self.driver.session(database=self.settings.neo4j_database) as session:
+                    result = await session.run(neo4j.Query(self.queries.get(STORE_ID), timeout=timeout))
+                    record = await result.single(strict=True)
+                    store_id = str(record["id"])
+                    if self._schema_ready and store_id == self._store_id:
+                        return
                     for statement in schema_statements(self.queries):
-                        await (await session.run(statement)).consume()
+                        await (await session.run(neo4j.Query(statement, timeout=timeout))).consume()
+                    if self._store_id is not None and store_id != self._store_id:
+                        log.info("Neo4j store changed (%s -> %s); schema re-applied", self._store_id, store_id)
+                    self._store_id = store_id
 
-            await self._guard(apply)
+            await self._guard(apply, timeout)
             self._schema_ready = True
+            self._schema_checked_at = time.monotonic()
             log.info("IKG schema (constraints and indexes) is in place")
 
-    async def read(self, name: str, /, *, text: str | None = None, **params: Any) -> list[dict[str, Any]]:
-        """Run a named read query (or pre-rendered ``text`` of that name) and return its rows."""
-        statement = text if text is not None else self.queries.get(name)
+    # ------------------------------------------------------------------ reads
+
+    async def read_named(self, name: str, /, **params: Any) -> list[dict[str, Any]]:
+        """Run the named statement ``cypher/<name>.cypher`` (no placeholders) and return its rows."""
+        return await self._read(self.queries.get(name), params)
+
+    async def read_cypher(self, statement: str, /, **params: Any) -> list[dict[str, Any]]:
+        """Run a statement assembled from allow-listed parts (``QueryLibrary.render`` or the
+        rule compiler) and return its rows. Values still go in as ``params``."""
+        return await self._read(statement, params)
+
+    async def _read(self, statement: str, params: dict[str, Any]) -> list[dict[str, Any]]:
+        timeout = self.settings.neo4j_read_timeout_s
 
         async def rows(result: neo4j.AsyncResult) -> list[dict[str, Any]]:
             return [record.data() async for record in result]
@@ -96,7 +179,7 @@ class GraphClient:
             # execute_read, but execute_query pipelines BEGIN with RUN+PULL: one round trip
             # fewer per read. No bookmark manager: like a fresh session, no causal chaining.
             return await self.driver.execute_query(
-                statement,
+                neo4j.Query(statement, timeout=timeout),
                 params,
                 database_=self.settings.neo4j_database,
                 routing_=neo4j.RoutingControl.READ,
@@ -104,33 +187,42 @@ class GraphClient:
                 result_transformer_=rows,
             )
 
-        return await self._guard(run)
+        return await self._guard(run, timeout)
+
+    # ------------------------------------------------------------------ writes
 
     async def write(self, work: Callable[[AsyncManagedTransaction], Awaitable[T]]) -> T:
-        """Run ``work`` in one write transaction: all or nothing."""
+        """Run ``work`` in one write transaction: all or nothing, within the write timeout."""
+        timeout = self.settings.neo4j_write_timeout_s
+        bounded = neo4j.unit_of_work(timeout=timeout)(work)
 
         async def run() -> T:
             await self.ensure_schema()
             async with self.driver.session(database=self.settings.neo4j_database) as session:
-                return await session.execute_write(work)
+                return await session.execute_write(bounded)
 
-        return await self._guard(run)
+        return await self._guard(run, timeout)
 
     async def run_auto_commit(self, name: str, **params: Any) -> None:
-        """Statements that manage their own transactions (``CALL {} IN TRANSACTIONS``)."""
+        """Maintenance statements that manage their own transactions (``CALL {} IN TRANSACTIONS``).
+        Not reachable from a request; each inner transaction is bounded by the server's
+        ``db.transaction.timeout``."""
 
         async def run() -> None:
             await self.ensure_schema()
             async with self.driver.session(database=self.settings.neo4j_database) as session:
                 await (await session.run(self.queries.get(name), params)).consume()
 
-        await self._guard(run)
+        await self._guard(run, self.settings.neo4j_write_timeout_s)
 
     async def ping(self) -> bool:
-        rows = await self._guard(lambda: self._ping_rows())
-        return bool(rows and rows[0].get("ok") == 1)
+        """``RETURN 1`` on a fresh session: no schema work (``/readyz`` runs no DDL)."""
+        timeout = self.settings.neo4j_read_timeout_s
 
-    async def _ping_rows(self) -> list[dict[str, Any]]:
-        async with self.driver.session(database=self.settings.neo4j_database) as session:
-            result = await session.run(self.queries.get("system/ping"))
-            return [record.data() async for record in result]
+        async def run() -> list[dict[str, Any]]:
+            async with self.driver.session(database=self.settings.neo4j_database) as session:
+                result = await session.run(neo4j.Query(self.queries.get(PING), timeout=timeout))
+                return [record.data() async for record in result]
+
+        rows = await self._guard(run, timeout)
+        return bool(rows and rows[0].get("ok") == 1)

@@ -1,4 +1,9 @@
-"""Loads every Cypher statement by name from ``cypher/``.
+"""Loads every Cypher statement by name from ``cypher/``, all at start-up.
+
+Code that runs a statement declares its name at import time with :func:`named`
+(``GET_NODE = named("nodes/get_node")``); :meth:`QueryLibrary.check` then makes a missing
+or unreadable file stop the service's start with a message naming it, instead of
+failing a request later.
 
 Values are always ``$parameters``. A few statements need a label, a relationship
 type or a hop bound, which Cypher cannot take as parameters; those are written as
@@ -21,25 +26,64 @@ _PLACEHOLDER = re.compile(r"\{\{(\w+)\}\}")
 _NAME = re.compile(r"^[a-z0-9_]+(/[a-z0-9_]+)*$")
 DIRECTIONS: dict[str, tuple[str, str]] = {"out": ("-", "->"), "in": ("<-", "-"), "both": ("-", "-")}
 MAX_DEPTH = 3
+KNOWN_PLACEHOLDERS = frozenset({"label", "name", "rel_type", "rel_types", "depth", "left", "right"})
+_DECLARED: set[str] = set()
+
+
+class QueryFileError(RuntimeError):
+    """A declared statement is missing, unreadable or malformed: the service cannot start."""
+
+
+def named(name: str) -> str:
+    """Declare that code runs ``cypher/<name>.cypher``; returns ``name``."""
+    if not _NAME.match(name):
+        raise ValueError(f"bad query name {name!r}")
+    _DECLARED.add(name)
+    return name
+
+
+def declared() -> frozenset[str]:
+    return frozenset(_DECLARED)
 
 
 class QueryLibrary:
     def __init__(self, root: Path = CYPHER_DIR, ontology: Ontology | None = None) -> None:
         self.root = root
         self.ontology = ontology or get_ontology()
-        self._cache: dict[str, str] = {}
+        self._texts: dict[str, str] = {}
+        self._problems: dict[str, str] = {}
+        for path in sorted(root.rglob("*.cypher")):
+            name = str(path.relative_to(root).with_suffix(""))
+            try:
+                text = path.read_text(encoding="utf-8")
+            except (OSError, UnicodeDecodeError) as exc:
+                self._problems[name] = f"cannot read {path}: {exc}"
+                continue
+            unknown = set(_PLACEHOLDER.findall(text)) - KNOWN_PLACEHOLDERS
+            if not text.strip():
+                self._problems[name] = f"{path} is empty"
+            elif unknown:
+                self._problems[name] = f"{path} has unknown placeholders {sorted(unknown)}"
+            else:
+                self._texts[name] = text
 
     def names(self) -> list[str]:
-        return sorted(str(p.relative_to(self.root).with_suffix("")) for p in self.root.rglob("*.cypher"))
+        return sorted(self._texts)
+
+    def check(self, required: frozenset[str] | set[str] | None = None) -> None:
+        """Raise :class:`QueryFileError` naming every required statement that is not usable."""
+        wanted = declared() if required is None else frozenset(required)
+        problems = [self._problems[n] for n in sorted(self._problems)]
+        problems += [f"{self.root / n}.cypher does not exist" for n in sorted(wanted - self._texts.keys())]
+        if problems:
+            raise QueryFileError("Cypher statements the service needs are not usable:\n  " + "\n  ".join(problems))
 
     def text(self, name: str) -> str:
         """The raw statement (placeholders unfilled)."""
-        if name not in self._cache:
-            if not _NAME.match(name):
-                raise KeyError(f"bad query name {name!r}")
-            path = self.root / f"{name}.cypher"
-            self._cache[name] = path.read_text(encoding="utf-8")
-        return self._cache[name]
+        try:
+            return self._texts[name]
+        except KeyError:
+            raise KeyError(f"no Cypher statement {name!r} under {self.root}") from None
 
     def placeholders(self, name: str) -> set[str]:
         return set(_PLACEHOLDER.findall(self.text(name)))

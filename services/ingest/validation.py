@@ -13,12 +13,8 @@ from typing import Any
 
 from services.ingest.models import IngestBatch
 from services.ontology import Ontology
-from services.ontology.validation import (
-    Violation,
-    label_model,
-    relationship_model,
-    validate_properties,
-)
+from services.ontology.validation import label_model, relationship_model, validate_properties
+from services.ontology.violations import Violation, VType, unknown_label, unknown_type
 
 
 @dataclass
@@ -37,25 +33,19 @@ def validate_batch(batch: IngestBatch, ontology: Ontology) -> tuple[PreparedBatc
     violations: list[Violation] = []
     first_seen: dict[str, int] = {}
     for i, node in enumerate(batch.nodes):
-        path = f"nodes[{i}]"
+        loc = ("nodes", i)
         if node.id in first_seen:
             violations.append(
                 Violation(
-                    f"{path}.id", f"duplicate id {node.id!r} (first at nodes[{first_seen[node.id]}])", "duplicate"
+                    (*loc, "id"), f"duplicate id {node.id!r} (first at nodes[{first_seen[node.id]}])", VType.DUPLICATE
                 )
             )
             continue
         first_seen[node.id] = i
         if node.label not in ontology.labels:
-            violations.append(
-                Violation(
-                    f"{path}.label",
-                    f"unknown label {node.label!r}; allowed: {sorted(ontology.labels)}",
-                    "unknown_label",
-                )
-            )
+            violations.append(unknown_label((*loc, "label"), node.label, ontology.labels))
             continue
-        props, errors = validate_properties(label_model(node.label, ontology), node.properties, f"{path}.properties")
+        props, errors = validate_properties(label_model(node.label, ontology), node.properties, (*loc, "properties"))
         violations.extend(errors)
         prepared.batch_labels[node.id] = node.label
         if not errors:
@@ -63,23 +53,19 @@ def validate_batch(batch: IngestBatch, ontology: Ontology) -> tuple[PreparedBatc
 
     seen_edges: dict[tuple[str, str, str], int] = {}
     for i, edge in enumerate(batch.edges):
-        path = f"edges[{i}]"
+        loc = ("edges", i)
         key = (edge.source, edge.type, edge.target)
         if key in seen_edges:
-            violations.append(Violation(path, f"duplicate edge {key} (first at edges[{seen_edges[key]}])", "duplicate"))
+            violations.append(
+                Violation(loc, f"duplicate edge {key} (first at edges[{seen_edges[key]}])", VType.DUPLICATE)
+            )
             continue
         seen_edges[key] = i
         if edge.type not in ontology.relationships:
-            violations.append(
-                Violation(
-                    f"{path}.type",
-                    f"unknown relationship type {edge.type!r}; allowed: {sorted(ontology.relationships)}",
-                    "unknown_type",
-                )
-            )
+            violations.append(unknown_type((*loc, "type"), edge.type, ontology.relationships))
             continue
         props, errors = validate_properties(
-            relationship_model(edge.type, ontology), edge.properties, f"{path}.properties"
+            relationship_model(edge.type, ontology), edge.properties, (*loc, "properties")
         )
         violations.extend(errors)
         spec = ontology.relationship(edge.type)
@@ -91,7 +77,7 @@ def validate_batch(batch: IngestBatch, ontology: Ontology) -> tuple[PreparedBatc
             if label is None and node_id not in first_seen:
                 prepared.external_ids.add(node_id)
             elif label is not None and label not in allowed:
-                violations.append(_endpoint_violation(f"{path}.{end}", edge.type, end, node_id, label, allowed))
+                violations.append(_endpoint_violation((*loc, end), edge.type, end, node_id, label, allowed))
         if not errors:
             prepared.edge_rows.setdefault(edge.type, []).append(
                 {"source": edge.source, "target": edge.target, "props": props}
@@ -112,9 +98,9 @@ def validate_references(
         if current is not None and node.label in ontology.labels and current != node.label:
             violations.append(
                 Violation(
-                    f"nodes[{i}].label",
+                    ("nodes", i, "label"),
                     f"node {node.id!r} already exists with label {current!r}; a label cannot change",
-                    "label_conflict",
+                    VType.LABEL_CONFLICT,
                 )
             )
     seen: set[tuple[str, str, str]] = set()
@@ -134,21 +120,21 @@ def validate_references(
             if label is None:
                 violations.append(
                     Violation(
-                        f"edges[{i}].{end}",
+                        ("edges", i, end),
                         f"dangling reference: no node {node_id!r} in the batch or the graph",
-                        "dangling_reference",
+                        VType.DANGLING_REFERENCE,
                     )
                 )
             elif label not in allowed:
-                violations.append(_endpoint_violation(f"edges[{i}].{end}", edge.type, end, node_id, label, allowed))
+                violations.append(_endpoint_violation(("edges", i, end), edge.type, end, node_id, label, allowed))
     return violations
 
 
 def _endpoint_violation(
-    path: str, rel_type: str, end: str, node_id: str, label: str, allowed: frozenset[str]
+    loc: tuple[str | int, ...], rel_type: str, end: str, node_id: str, label: str, allowed: frozenset[str]
 ) -> Violation:
     return Violation(
-        path,
+        loc,
         f"{rel_type} does not allow a {label} {end} ({node_id!r}); allowed {end} labels: {sorted(allowed)}",
-        "endpoint_not_allowed",
+        VType.ENDPOINT_NOT_ALLOWED,
     )

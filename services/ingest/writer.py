@@ -7,7 +7,6 @@ Re-posting a batch is a no-op that reports every item as unchanged.
 
 from __future__ import annotations
 
-import re
 from collections.abc import Collection, Iterator
 from typing import Any, TypeVar
 
@@ -15,22 +14,25 @@ from neo4j import AsyncManagedTransaction
 from neo4j.exceptions import ConstraintError
 
 from services.graph.client import GraphClient
+from services.graph.queries import named
 from services.ingest.models import IngestBatch, IngestResult, WriteCounts
 from services.ingest.validation import PreparedBatch, validate_batch, validate_references
 from services.ontology import Ontology
-from services.ontology.validation import Violation
+from services.ontology.violations import BATCH_REJECTED, Violation, ViolationError
 
 T = TypeVar("T")
+_STATEMENTS = [
+    named(n)
+    for n in (
+        "ingest/existing_nodes",
+        "ingest/create_nodes",
+        "ingest/merge_nodes",
+        "ingest/create_edges",
+        "ingest/merge_edges",
+    )
+]
 # A concurrent request may create an id between our existence check and our CREATE.
 _CONCURRENT_CREATE_ATTEMPTS = 3
-
-
-class IngestRejected(ValueError):
-    """The batch breaks the ontology; nothing was written."""
-
-    def __init__(self, violations: list[Violation]) -> None:
-        super().__init__(f"{len(violations)} violation(s)")
-        self.violations = violations
 
 
 class BatchTooLarge(ValueError):
@@ -53,7 +55,7 @@ async def ingest(
     max_items: int | None = None,
     batch_size: int | None = None,
 ) -> IngestResult:
-    """Validate ``batch`` and write it atomically; raise :class:`IngestRejected` listing every violation."""
+    """Validate ``batch`` and write it atomically; raise :class:`ViolationError` listing every violation."""
     ontology = ontology or client.queries.ontology
     limit = max_items if max_items is not None else client.settings.ingest_max_items
     if batch.size > limit:
@@ -68,7 +70,7 @@ async def ingest(
         existing = await _existing_labels(tx, client, referenced)
         problems = violations + validate_references(batch, ontology, prepared, existing)
         if problems:
-            raise IngestRejected(sorted(problems, key=_position))
+            raise rejected(problems)
         return await write_prepared(tx, client, prepared, size, existing.keys())
 
     for attempt in range(1, _CONCURRENT_CREATE_ATTEMPTS + 1):
@@ -80,15 +82,17 @@ async def ingest(
     raise AssertionError("unreachable")
 
 
-_POSITION = re.compile(r"^(nodes|edges)\[(\d+)\]")
+def rejected(violations: list[Violation]) -> ViolationError:
+    """The 422 of an ingest: violations in batch order (nodes, then edges, each by index)."""
 
+    def position(violation: Violation) -> tuple[int, int]:
+        loc = violation.loc
+        if len(loc) < 2 or loc[0] not in ("nodes", "edges") or not isinstance(loc[1], int):
+            return (2, 0)
+        return (0 if loc[0] == "nodes" else 1, loc[1])
 
-def _position(violation: Violation) -> tuple[int, int]:
-    """Report violations in batch order: nodes, then edges, each by index (stable sort)."""
-    match = _POSITION.match(violation.path)
-    if not match:
-        return (2, 0)
-    return (0 if match.group(1) == "nodes" else 1, int(match.group(2)))
+    ordered = sorted(violations, key=position)
+    return ViolationError(ordered, title=BATCH_REJECTED, detail=f"{len(ordered)} violation(s); nothing was written")
 
 
 async def _existing_labels(tx: AsyncManagedTransaction, client: GraphClient, ids: list[str]) -> dict[str, str]:

@@ -334,7 +334,7 @@ def _bolt_answers(settings: Settings, timeout_s: float = _PROBE_TIMEOUT_S) -> bo
     try:
         with GraphDatabase.driver(
             bolt_uri(settings),
-            auth=(settings.neo4j_user, settings.neo4j_password),
+            auth=(settings.neo4j_user, settings.neo4j_password.get_secret_value()),
             connection_timeout=timeout_s,
             connection_acquisition_timeout=timeout_s,
             max_transaction_retry_time=0,

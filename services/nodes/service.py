@@ -9,10 +9,18 @@ import re
 from typing import Literal
 
 from services.graph.client import GraphClient
+from services.graph.queries import named
 from services.nodes.models import EdgeOut, Neighbor, Neighborhood, NodeHit, NodeOut, NodePage
 
 Direction = Literal["out", "in", "both"]
 _TERM = re.compile(r"\w+", re.UNICODE)
+GET_NODE = named("nodes/get_node")
+SEARCH_NODES = named("nodes/search_nodes")
+LIST_NODES = named("nodes/list_nodes")
+NEIGHBORS = named("nodes/neighbors")
+NEIGHBOR_EDGES = named("nodes/neighbor_edges")
+MAX_SKIP = 10_000
+"""Deepest relevance page a cursor may ask for (full-text hits are ranked, not keyed)."""
 
 
 class NodeNotFound(LookupError):
@@ -22,11 +30,11 @@ class NodeNotFound(LookupError):
 
 
 class BadCursor(ValueError):
-    pass
+    """A cursor this service did not issue, or one issued for another query."""
 
 
 async def get(client: GraphClient, *, node_id: str) -> NodeOut:
-    rows = await client.read("nodes/get_node", id=node_id)
+    rows = await client.read_named(GET_NODE, id=node_id)
     if not rows:
         raise NodeNotFound(node_id)
     return NodeOut(**rows[0])
@@ -45,13 +53,24 @@ def encode_cursor(payload: dict[str, str | int]) -> str:
     return base64.urlsafe_b64encode(json.dumps(payload, sort_keys=True).encode()).decode()
 
 
+_CURSOR_FIELDS: dict[str, type] = {"after": str, "skip": int, "q": str}
+
+
 def decode_cursor(cursor: str) -> dict[str, str | int]:
+    """The payload of a cursor from :func:`encode_cursor`; :class:`BadCursor` for anything
+    else, including a well-formed payload with the wrong types or a negative offset."""
     try:
         payload = json.loads(base64.urlsafe_b64decode(cursor.encode()))
     except (binascii.Error, ValueError, UnicodeDecodeError) as exc:
         raise BadCursor("cursor is not one this service issued") from exc
-    if not isinstance(payload, dict) or not payload.keys() <= {"after", "skip", "q"}:
+    if not isinstance(payload, dict) or not payload.keys() <= _CURSOR_FIELDS.keys():
         raise BadCursor("cursor is not one this service issued")
+    for key, value in payload.items():
+        if type(value) is not _CURSOR_FIELDS[key]:
+            raise BadCursor("cursor is not one this service issued")
+    skip = payload.get("skip", 0)
+    if not 0 <= skip <= MAX_SKIP:
+        raise BadCursor(f"cursor offset outside 0..{MAX_SKIP}")
     return payload
 
 
@@ -68,13 +87,13 @@ async def search(client: GraphClient, *, label: str | None, q: str | None, limit
         if state and state.get("q") != lucene:
             raise BadCursor("cursor belongs to another query")
         skip = int(state.get("skip", 0))
-        rows = await client.read("nodes/search_nodes", lucene=lucene, label=label, skip=skip, limit=limit + 1)
+        rows = await client.read_named(SEARCH_NODES, lucene=lucene, label=label, skip=skip, limit=limit + 1)
         more = len(rows) > limit
         next_cursor = encode_cursor({"q": lucene, "skip": skip + limit}) if more else None
     else:
         if "skip" in state:
             raise BadCursor("cursor belongs to another query")
-        rows = await client.read("nodes/list_nodes", label=label, after=state.get("after"), limit=limit + 1)
+        rows = await client.read_named(LIST_NODES, label=label, after=state.get("after"), limit=limit + 1)
         more = len(rows) > limit
         next_cursor = encode_cursor({"after": rows[limit - 1]["id"]}) if more else None
     return NodePage(items=[NodeHit(**row) for row in rows[:limit]], next_cursor=next_cursor)
@@ -90,11 +109,11 @@ async def neighbors(
     limit: int,
 ) -> Neighborhood:
     node = await get(client, node_id=node_id)
-    statement = client.queries.render("nodes/neighbors", rel_types=types, depth=depth, direction=direction)
-    rows = await client.read("nodes/neighbors", text=statement, id=node_id, limit=limit)
+    statement = client.queries.render(NEIGHBORS, rel_types=types, depth=depth, direction=direction)
+    rows = await client.read_cypher(statement, id=node_id, limit=limit)
     ids = [node_id] + [row["id"] for row in rows]
     edge_types = types or sorted(client.queries.ontology.relationships)
-    edge_rows = await client.read("nodes/neighbor_edges", ids=ids, types=edge_types)
+    edge_rows = await client.read_named(NEIGHBOR_EDGES, ids=ids, types=edge_types)
     return Neighborhood(
         node=node,
         neighbors=[Neighbor(**row) for row in rows],

@@ -6,17 +6,23 @@ whole batch in one round trip (the API answers 422 and writes nothing).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, create_model
 
 from services.ontology.model import Ontology, PropertySpec, get_ontology
+from services.ontology.violations import Loc, Violation, ViolationError, null_value, unknown_property
 
-StrictFloat = Annotated[float, Strict()]  # accepts 5 and 5.0, rejects "5" and true
+__all__ = ["Violation", "ViolationError", "label_model", "python_type", "relationship_model", "validate_properties"]
+
+INT64_MIN = -(2**63)
+INT64_MAX = 2**63 - 1
+# Neo4j stores 64-bit integers and finite doubles only: anything else is refused here,
+# before a driver or database error could turn it into a 5xx.
+StrictFloat = Annotated[float, Strict(), Field(allow_inf_nan=False)]  # accepts 5 and 5.0, rejects "5", true, NaN
 StrictStr = Annotated[str, Strict()]
-StrictInt = Annotated[int, Strict()]
+StrictInt = Annotated[int, Strict(), Field(ge=INT64_MIN, le=INT64_MAX)]
 StrictBool = Annotated[bool, Strict()]
 
 _BASE_TYPES: dict[str, Any] = {
@@ -27,18 +33,6 @@ _BASE_TYPES: dict[str, Any] = {
     "string_list": list[StrictStr],
     "float_list": list[StrictFloat],
 }
-
-
-@dataclass(frozen=True)
-class Violation:
-    """One problem in a request, located by a JSON path such as ``nodes[3].properties.mass_kg``."""
-
-    path: str
-    message: str
-    type: str = "value_error"
-
-    def as_dict(self) -> dict[str, str]:
-        return {"path": self.path, "message": self.message, "type": self.type}
 
 
 def python_type(spec: PropertySpec) -> Any:
@@ -81,26 +75,28 @@ def relationship_model(rel_type: str, ontology: Ontology | None = None) -> type[
 
 
 def validate_properties(
-    model: type[BaseModel], properties: dict[str, Any], path: str
+    model: type[BaseModel], properties: dict[str, Any], loc: Loc
 ) -> tuple[dict[str, Any], list[Violation]]:
     """Validate and normalise (ints given for floats become floats). Nulls are refused:
     Neo4j cannot store them, and silently dropping a value would hide a client bug."""
-    violations = [
-        Violation(f"{path}.{key}", "null is not a storable value; omit the property", "null_value")
-        for key, value in properties.items()
-        if value is None
-    ]
+    violations = [null_value((*loc, key)) for key, value in properties.items() if value is None]
     try:
         parsed = model.model_validate(properties)
     except ValidationError as exc:
-        for error in exc.errors(include_url=False):
-            loc = ".".join(str(part) if not isinstance(part, int) else f"[{part}]" for part in error["loc"])
-            loc = loc.replace(".[", "[")
-            message = error["msg"]
-            if error["type"] == "extra_forbidden":
-                message = f"unknown property {error['loc'][0]!r} for {model.__name__.removesuffix('Properties')}"
-            violations.append(Violation(f"{path}.{loc}", message, error["type"]))
+        owner = model.__name__.removesuffix("Properties")
+        for v in pydantic_violations(exc, loc):
+            if v.type == "extra_forbidden":
+                v = unknown_property(v.loc, str(v.loc[-1]), owner, model.model_fields)
+            violations.append(v)
         return {}, violations
     if violations:
         return {}, violations
     return parsed.model_dump(exclude_none=True), []
+
+
+def pydantic_violations(exc: ValidationError, loc: Loc = ()) -> list[Violation]:
+    """Pydantic's errors as violations under ``loc`` (its types and messages pass through)."""
+    return [
+        Violation((*loc, *error["loc"]), str(error["msg"]), str(error["type"]))
+        for error in exc.errors(include_url=False)
+    ]

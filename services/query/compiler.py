@@ -15,19 +15,23 @@ from pydantic import TypeAdapter, ValidationError
 
 from services.ontology import Ontology, PropertySpec
 from services.ontology.model import BASE_LABEL
-from services.ontology.validation import Violation, python_type
+from services.ontology.validation import pydantic_violations, python_type
+from services.ontology.violations import (
+    RULE_QUERY_INVALID,
+    Loc,
+    Violation,
+    ViolationError,
+    VType,
+    unknown_label,
+    unknown_property,
+    unknown_type,
+)
 from services.query.models import Condition, NodePattern, RuleQuery
 
 _COMPARE = {"=": "=", "!=": "<>", "<": "<", "<=": "<=", ">": ">", ">=": ">="}
 _ORDERED_TYPES = {"string", "integer", "float"}
 _LIST_TYPES = {"string_list", "float_list"}
 _ARROWS = {"out": ("-", "->"), "in": ("<-", "-"), "both": ("-", "-")}
-
-
-class RuleQueryInvalid(ValueError):
-    def __init__(self, violations: list[Violation]) -> None:
-        super().__init__(f"{len(violations)} violation(s)")
-        self.violations = violations
 
 
 @dataclass
@@ -48,7 +52,7 @@ class _Builder:
         self.params[name] = value
         return f"${name}"
 
-    def node(self, pattern: NodePattern, var: str, path: str) -> str:
+    def node(self, pattern: NodePattern, var: str, loc: Loc) -> str:
         label = pattern.label
         specs: dict[str, PropertySpec]
         if label is None:
@@ -57,40 +61,30 @@ class _Builder:
             specs = {k: v for k, v in any_label.properties.items() if _is_common(self.ontology, k)}
             text = f"({var}:{BASE_LABEL})"
         elif label not in self.ontology.labels:
-            self.violations.append(
-                Violation(
-                    f"{path}.label",
-                    f"unknown label {label!r}; allowed: {sorted(self.ontology.labels)}",
-                    "unknown_label",
-                )
-            )
+            self.violations.append(unknown_label((*loc, "label"), label, self.ontology.labels))
             return f"({var})"
         else:
             specs = self.ontology.label(label).properties
             text = f"({var}:{BASE_LABEL}:`{label}`)"
         if pattern.id is not None:
             self.where.append(f"{var}.id = {self.param(pattern.id)}")
-        self.conditions(pattern.where, specs, var, f"{path}.where")
+        self.conditions(pattern.where, specs, var, (*loc, "where"), label or BASE_LABEL)
         return text
 
-    def conditions(self, conditions: list[Condition], specs: dict[str, PropertySpec], var: str, path: str) -> None:
+    def conditions(
+        self, conditions: list[Condition], specs: dict[str, PropertySpec], var: str, loc: Loc, owner: str
+    ) -> None:
         for i, cond in enumerate(conditions):
             spec = specs.get(cond.property)
-            here = f"{path}[{i}]"
+            here = (*loc, i)
             if spec is None:
-                self.violations.append(
-                    Violation(
-                        f"{here}.property",
-                        f"unknown property {cond.property!r}; allowed: {sorted(specs)}",
-                        "unknown_property",
-                    )
-                )
+                self.violations.append(unknown_property((*here, "property"), cond.property, owner, specs))
                 continue
             clause = self.condition(cond, spec, var, here)
             if clause:
                 self.where.append(clause)
 
-    def condition(self, cond: Condition, spec: PropertySpec, var: str, path: str) -> str | None:
+    def condition(self, cond: Condition, spec: PropertySpec, var: str, path: Loc) -> str | None:
         ref = f"{var}.`{spec.name}`"
         is_list = spec.type in _LIST_TYPES
         element = python_type(spec) if not is_list else python_type(spec).__args__[0]
@@ -121,20 +115,19 @@ class _Builder:
         value = self.check(str, cond.value, path)
         return None if value is _BAD else f"{ref} STARTS WITH {self.param(value)}"
 
-    def check(self, annotation: Any, value: Any, path: str) -> Any:
+    def check(self, annotation: Any, value: Any, path: Loc) -> Any:
         try:
             return TypeAdapter(annotation).validate_python(value, strict=True)
         except ValidationError as exc:
-            message = "; ".join(e["msg"] for e in exc.errors(include_url=False))
-            self.violations.append(Violation(f"{path}.value", message, "value_type"))
+            self.violations.extend(pydantic_violations(exc, (*path, "value")))
             return _BAD
 
-    def bad_op(self, cond: Condition, spec: PropertySpec, path: str) -> str | None:
+    def bad_op(self, cond: Condition, spec: PropertySpec, path: Loc) -> str | None:
         self.violations.append(
             Violation(
-                f"{path}.op",
+                (*path, "op"),
                 f"operator {cond.op!r} does not apply to {spec.type} property {spec.name!r}",
-                "bad_operator",
+                VType.BAD_OPERATOR,
             )
         )
         return None
@@ -148,32 +141,26 @@ def _is_common(ontology: Ontology, prop: str) -> bool:
 
 
 def compile_rule_query(query: RuleQuery, ontology: Ontology) -> CompiledQuery:
-    """Raise :class:`RuleQueryInvalid` with every violation, or return Cypher + parameters."""
+    """Raise :class:`ViolationError` with every violation, or return Cypher + parameters."""
     b = _Builder(ontology)
-    parts = [b.node(query.start, "n0", "start")]
+    parts = [b.node(query.start, "n0", ("start",))]
     labels = [query.start.label]
     for i, hop in enumerate(query.hops, start=1):
-        path = f"hops[{i - 1}]"
-        bad = [t for t in hop.types if t not in ontology.relationships]
-        for t in bad:
-            b.violations.append(
-                Violation(
-                    f"{path}.types",
-                    f"unknown relationship type {t!r}; allowed: {sorted(ontology.relationships)}",
-                    "unknown_type",
-                )
-            )
+        path: Loc = ("hops", i - 1)
+        for j, t in enumerate(hop.types):
+            if t not in ontology.relationships:
+                b.violations.append(unknown_type((*path, "types", j), t, ontology.relationships))
         types = [t for t in hop.types if t in ontology.relationships]
         left, right = _ARROWS[hop.direction]
         type_text = (":" + "|".join(f"`{t}`" for t in types)) if types else ""
         edge_specs = _edge_specs(ontology, types)
-        b.conditions(hop.where, edge_specs, f"r{i}", f"{path}.where")
-        node_text = b.node(hop.node, f"n{i}", f"{path}.node")
+        b.conditions(hop.where, edge_specs, f"r{i}", (*path, "where"), "|".join(types) or "any relationship")
+        node_text = b.node(hop.node, f"n{i}", (*path, "node"))
         _check_endpoints(b, ontology, types, hop.direction, labels[-1], hop.node.label, path)
         labels.append(hop.node.label)
         parts.append(f"{left}[r{i}{type_text}]{right}{node_text}")
     if b.violations:
-        raise RuleQueryInvalid(b.violations)
+        raise ViolationError(b.violations, title=RULE_QUERY_INVALID)
     variables = ", ".join(f"n{i}" for i in range(len(query.hops) + 1))
     lines = ["MATCH " + "".join(parts)]
     if b.where:
@@ -200,7 +187,7 @@ def _check_endpoints(
     direction: str,
     left_label: str | None,
     right_label: str | None,
-    path: str,
+    path: Loc,
 ) -> None:
     """A structural condition no ontology edge can satisfy is a mistake worth reporting."""
     if not types or left_label is None or right_label is None:
@@ -217,8 +204,8 @@ def _check_endpoints(
     if not any(possible(t) for t in types):
         b.violations.append(
             Violation(
-                f"{path}.types",
+                (*path, "types"),
                 f"no edge of {types} connects {left_label} to {right_label} in direction {direction!r}",
-                "impossible_path",
+                VType.IMPOSSIBLE_PATH,
             )
         )

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 from services.graph.client import GraphClient
 from services.nodes.models import NodeOut
+from services.ontology import Ontology
 from services.query.compiler import compile_rule_query
 from services.query.models import Match, RuleQuery, RuleQueryResult
 
 
-async def run_rule_query(client: GraphClient, query: RuleQuery) -> RuleQueryResult:
-    compiled = compile_rule_query(query, client.queries.ontology)
-    rows = await client.read("query/rule", text=compiled.cypher, **compiled.parameters)
+async def run_rule_query(client: GraphClient, query: RuleQuery, ontology: Ontology | None = None) -> RuleQueryResult:
+    compiled = compile_rule_query(query, ontology or client.queries.ontology)
+    rows = await client.read_cypher(compiled.cypher, **compiled.parameters)
     matches = [Match(nodes=[NodeOut(**node) for node in row["nodes"]]) for row in rows]
     return RuleQueryResult(
         matches=matches,

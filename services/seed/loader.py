@@ -12,7 +12,8 @@ from pydantic import ValidationError
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.ingest.models import IngestBatch, IngestResult
-from services.ingest.writer import IngestRejected, ingest
+from services.ingest.writer import ingest
+from services.ontology.violations import ViolationError
 
 
 class SeedError(RuntimeError):
@@ -40,7 +41,7 @@ async def seed_files(
             batch = read_batch(path)
             try:
                 results.append((path, await ingest(client, batch, max_items=max(batch.size, 1))))
-            except IngestRejected as exc:
+            except ViolationError as exc:
                 lines = "\n".join(f"  {v.path}: {v.message}" for v in exc.violations[:50])
                 raise SeedError(f"{path} violates the ontology; nothing written:\n{lines}") from exc
         return results

@@ -78,7 +78,7 @@ def test_every_violation_is_listed_and_nothing_written(api: TestClient, clean_gr
     assert paths == {
         "nodes[0].label": "unknown_label",
         "nodes[1].properties.dof": "int_type",
-        "nodes[1].properties.colour": "extra_forbidden",
+        "nodes[1].properties.colour": "unknown_property",
         "nodes[2].properties.level": "literal_error",
         "nodes[3].properties.name": "missing",
         "edges[0].type": "unknown_type",

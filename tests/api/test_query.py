@@ -98,10 +98,10 @@ def test_invalid_rules_list_every_violation(api: TestClient) -> None:
     assert [(v["path"], v["type"]) for v in response.json()["violations"]] == [
         ("start.where[0].property", "unknown_property"),
         ("start.where[1].op", "bad_operator"),
-        ("start.where[2].value", "value_type"),
+        ("start.where[2].value", "int_type"),
         ("start.where[3].op", "bad_operator"),
         ("hops[0].types", "impossible_path"),
-        ("hops[1].types", "unknown_type"),
+        ("hops[1].types[0]", "unknown_type"),
         ("hops[1].node.label", "unknown_label"),
     ]
     assert api.post("/v1/query", json={"start": {}, "hops": [{}] * 5}).status_code == 422

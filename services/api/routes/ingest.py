@@ -5,11 +5,13 @@ from __future__ import annotations
 from typing import Annotated
 
 from fastapi import APIRouter, File, UploadFile
+from starlette.concurrency import run_in_threadpool
 
-from services.api.deps import ClientDep, WriteScope
+from services.api.deps import ClientDep, OntologyDep, SettingsDep, WriteScope
 from services.ingest import writer
-from services.ingest.csv_reader import CsvRejected, parse_csv, to_csv_paths
+from services.ingest.csv_reader import parse_csv, to_csv_locations
 from services.ingest.models import IngestBatch, IngestResult
+from services.ontology.violations import ViolationError
 
 router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope])
 
@@ -47,25 +49,31 @@ _ERRORS = {
 
 
 @router.post("", response_model=IngestResult, responses=_ERRORS, summary="Ingest a batch of nodes and edges")  # type: ignore[arg-type]
-async def ingest_json(batch: IngestBatch, client: ClientDep) -> IngestResult:
+async def ingest_json(batch: IngestBatch, client: ClientDep, ontology: OntologyDep) -> IngestResult:
     """Validate against the ontology and write in one transaction (batched `UNWIND … MERGE`).
     Idempotent: re-posting the same batch reports everything as unchanged."""
-    return await writer.ingest(client, batch)
+    return await writer.ingest(client, batch, ontology=ontology)
 
 
 @router.post("/csv", response_model=IngestResult, responses=_ERRORS, summary="Ingest nodes and edges from CSV files")  # type: ignore[arg-type]
 async def ingest_csv(
     client: ClientDep,
+    ontology: OntologyDep,
+    settings: SettingsDep,
     nodes: Annotated[UploadFile | None, File(description="nodes.csv: id,label,<property>...")] = None,
     edges: Annotated[UploadFile | None, File(description="edges.csv: source,target,type,<property>...")] = None,
 ) -> IngestResult:
-    """Same semantics as `POST /v1/ingest`. Lists are `;`-separated; violations name row and column."""
-    nodes_text = (await nodes.read()).decode("utf-8-sig") if nodes else None
-    edges_text = (await edges.read()).decode("utf-8-sig") if edges else None
+    """Same semantics as `POST /v1/ingest`. Files are UTF-8; lists are `;`-separated;
+    violations name row and column. Rows are read as a stream up to `IKG_INGEST_MAX_ITEMS`."""
+    batch = await run_in_threadpool(
+        parse_csv,
+        nodes.file if nodes else None,
+        edges.file if edges else None,
+        ontology,
+        max_rows=settings.ingest_max_items,
+        max_chars=settings.max_string_chars,
+    )
     try:
-        batch = parse_csv(nodes_text, edges_text, client.queries.ontology)
-        return await writer.ingest(client, batch)
-    except CsvRejected as exc:
-        raise writer.IngestRejected(exc.violations) from exc
-    except writer.IngestRejected as exc:
-        raise writer.IngestRejected(to_csv_paths(exc.violations)) from exc
+        return await writer.ingest(client, batch, ontology=ontology)
+    except ViolationError as exc:
+        raise to_csv_locations(exc) from exc

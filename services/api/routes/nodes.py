@@ -4,13 +4,15 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, HTTPException, Path, Query
+from fastapi import APIRouter, Path, Query
 
-from services.api.deps import ClientDep, ReadScope
+from services.api.deps import ClientDep, OntologyDep, ReadScope
 from services.graph.queries import MAX_DEPTH
 from services.ingest.models import NODE_ID_PATTERN
 from services.nodes import service
 from services.nodes.models import Neighborhood, NodeOut, NodePage
+from services.ontology import Ontology
+from services.ontology.violations import ViolationError, unknown_label, unknown_type
 
 router = APIRouter(prefix="/v1/nodes", tags=["nodes"], dependencies=[ReadScope])
 NodeId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["resource:ur5"])]
@@ -25,12 +27,13 @@ _ERRORS: dict[int | str, dict[str, str]] = {
 @router.get("", response_model=NodePage, responses=_ERRORS, summary="Search nodes (fuzzy, by name and description)")
 async def list_nodes(
     client: ClientDep,
+    ontology: OntologyDep,
     label: Annotated[str | None, Query(description="Only this ontology label.", examples=["Component"])] = None,
     q: Annotated[str | None, Query(max_length=200, description="Fuzzy full-text query.", examples=["wrist"])] = None,
     limit: Annotated[int, Query(ge=1, le=200)] = 20,
     cursor: Annotated[str | None, Query(max_length=500, description="`next_cursor` of the previous page.")] = None,
 ) -> NodePage:
-    _check_label(client, label)
+    _check_label(ontology, label)
     return await service.search(client, label=label, q=q, limit=limit, cursor=cursor)
 
 
@@ -45,6 +48,7 @@ async def get_node(node_id: NodeId, client: ClientDep) -> NodeOut:
 async def get_neighbors(
     node_id: NodeId,
     client: ClientDep,
+    ontology: OntologyDep,
     types: Annotated[
         str | None,
         Query(
@@ -56,12 +60,12 @@ async def get_neighbors(
     limit: Annotated[int, Query(ge=1, le=1000)] = 200,
 ) -> Neighborhood:
     wanted = [t.strip() for t in types.split(",") if t.strip()] if types else []
-    unknown = [t for t in wanted if t not in client.queries.ontology.relationships]
+    unknown = [t for t in wanted if t not in ontology.relationships]
     if unknown:
-        raise HTTPException(422, f"unknown relationship type(s) {unknown}")
+        raise ViolationError(unknown_type(("query", "types"), t, ontology.relationships) for t in unknown)
     return await service.neighbors(client, node_id=node_id, types=wanted, direction=direction, depth=depth, limit=limit)
 
 
-def _check_label(client: ClientDep, label: str | None) -> None:
-    if label is not None and label not in client.queries.ontology.labels:
-        raise HTTPException(422, f"unknown label {label!r}; allowed: {sorted(client.queries.ontology.labels)}")
+def _check_label(ontology: Ontology, label: str | None) -> None:
+    if label is not None and label not in ontology.labels:
+        raise ViolationError([unknown_label(("query", "label"), label, ontology.labels)])

@@ -6,15 +6,13 @@ from typing import Any
 
 from fastapi import APIRouter
 
-from services.api.deps import ClientDep, ReadScope
+from services.api.deps import OntologyDep, ReadScope
 
 router = APIRouter(prefix="/v1/ontology", tags=["ontology"], dependencies=[ReadScope])
 
 
 @router.get("", summary="Labels, relationship types, endpoint labels and typed properties")
-async def get_ontology(client: ClientDep) -> dict[str, Any]:
-    ontology = client.queries.ontology
-
+async def get_ontology(ontology: OntologyDep) -> dict[str, Any]:
     def props(specs: dict[str, Any]) -> dict[str, Any]:
         return {
             name: {"type": s.type, "required": s.required, "enum": list(s.enum) if s.enum else None}
