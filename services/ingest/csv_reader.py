@@ -89,7 +89,10 @@ def _rows(
     """(1-based data row, cells) for each row; ``budget[0]`` counts down the row limit."""
     reader = csv.DictReader(_text_lines(raw, file, violations))
     try:
+        before = len(violations)
         header = reader.fieldnames or []
+        if len(violations) > before:
+            return  # not UTF-8 within the header: nothing else to say about this file
         missing = [c for c in key_columns if c not in header]
         if missing:
             violations.append(
