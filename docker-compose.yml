@@ -3,7 +3,7 @@
 #   IKG_NEO4J_PASSWORD=... IKG_API_KEYS=mykey:write docker compose up --build
 #
 # Neo4j needs a password of at least 8 characters; the default below is for dev
-# only (IKG_ENV=prod refuses it together with an empty IKG_API_KEYS).
+# only (IKG_ENV=prod refuses it, and an empty IKG_API_KEYS).
 # The redis and worker (Celery, queues `training` and `default`) services arrive
 # with the worker issue.
 name: ikg-marl
@@ -15,6 +15,8 @@ services:
       NEO4J_AUTH: "neo4j/${IKG_NEO4J_PASSWORD:-changethis-please}"
       # No plugins: the service only uses built-in Cypher and vector indexes.
       NEO4J_server_memory_heap_max__size: "${IKG_NEO4J_HEAP:-1G}"
+      # A server-side bound on every transaction (the service also sets its own, shorter ones).
+      NEO4J_db_transaction_timeout: "120s"
     volumes:
       - neo4j_data:/data
       - neo4j_logs:/logs

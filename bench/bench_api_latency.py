@@ -142,7 +142,7 @@ def api_server(settings: Settings, port: int, log_path: Path) -> Iterator[str]:
         "IKG_API_KEYS": f"{API_KEY}:read",
         "IKG_NEO4J_URI": settings.neo4j_uri,
         "IKG_NEO4J_USER": settings.neo4j_user,
-        "IKG_NEO4J_PASSWORD": settings.neo4j_password.get_secret_value(),
+        "IKG_NEO4J_PASSWORD": settings.neo4j_auth()[1],
         "IKG_NEO4J_DATABASE": settings.neo4j_database,
     }
     cmd = [
@@ -205,7 +205,7 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
             db = settings.neo4j_database
             driver = neo4j.AsyncGraphDatabase.driver(
                 settings.neo4j_uri,
-                auth=(settings.neo4j_user, settings.neo4j_password.get_secret_value()),
+                auth=settings.neo4j_auth(),
                 max_connection_pool_size=50,
             )
             with api_server(settings, free_port(), REPO_ROOT / "var" / "bench" / "api-uvicorn.log") as base:

@@ -224,7 +224,7 @@ def main() -> int:
     from services.core.settings import get_settings
 
     settings = get_settings()
-    uri, user, password = settings.neo4j_uri, settings.neo4j_user, settings.neo4j_password.get_secret_value()
+    uri, (user, password) = settings.neo4j_uri, settings.neo4j_auth()
     database = settings.neo4j_database
 
     if args.worker is not None:

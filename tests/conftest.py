@@ -51,9 +51,7 @@ def neo4j_settings() -> Iterator[Settings]:
 
 @pytest.fixture(scope="session")
 def sync_driver(neo4j_settings: Settings) -> Iterator[neo4j.Driver]:
-    driver = neo4j.GraphDatabase.driver(
-        neo4j_settings.neo4j_uri, auth=(neo4j_settings.neo4j_user, neo4j_settings.neo4j_password.get_secret_value())
-    )
+    driver = neo4j.GraphDatabase.driver(neo4j_settings.neo4j_uri, auth=neo4j_settings.neo4j_auth())
     yield driver
     driver.close()
 

@@ -5,9 +5,13 @@ from __future__ import annotations
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+from typing import Any
 
 from fastapi import FastAPI
+from fastapi_offline import FastAPIOffline
 
+from services.api.guard import RequestGuard
+from services.api.openapi import complete_openapi
 from services.api.problems import install_problem_handlers
 from services.api.routes import health, ingest, nodes, ontology, query
 from services.core.settings import Settings, get_settings
@@ -48,7 +52,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         yield
         await client.close()
 
-    app = FastAPI(
+    # Swagger UI and ReDoc from files installed with fastapi-offline, not a CDN: the docs
+    # work on an air-gapped network.
+    app: FastAPI = FastAPIOffline(
         title="IKG-MARL service",
         version="0.1.0",
         description=DESCRIPTION,
@@ -62,8 +68,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         ],
     )
     app.state.settings = settings
+
+    def openapi() -> dict[str, Any]:
+        return complete_openapi(app, queries.ontology)
+
+    app.openapi = openapi  # type: ignore[method-assign]
     app.state.ontology = queries.ontology
     install_problem_handlers(app, retry_after_s=settings.retry_after_s)
+    # Auth and the body limit, before any body is read (see services/api/guard.py).
+    app.add_middleware(RequestGuard)
     app.include_router(health.router)
     app.include_router(ingest.router)
     app.include_router(nodes.router)

@@ -8,19 +8,22 @@ the API-key scopes.
 
 ``WriteScope`` includes read. Routes without a scope are open; only ``/healthz``,
 ``/readyz`` and the docs may be (``tests/api/test_route_scopes.py`` walks the route table
-and fails on any other). :func:`declared_scope` reads the declaration back; the
-authentication middleware uses it to answer 401/403 before the request body is read.
+and fails on any other). :func:`route_table` reads the declarations back; the
+authentication middleware (services/api/guard.py) uses it to answer 401/403 before the
+request body is read, and the OpenAPI document to list 401/403 per route.
 
 They are ``async`` on purpose: FastAPI runs sync dependencies in a thread pool, which
 costs a thread hand-off per dependency on every request (measured in bench_api_latency)."""
 
 from __future__ import annotations
 
+import re
 import secrets
+from dataclasses import dataclass
 from typing import Annotated, Any
 
-from fastapi import Depends, HTTPException, Request, Security
-from fastapi.routing import APIRoute
+from fastapi import Depends, FastAPI, HTTPException, Request, Security
+from fastapi.routing import APIRoute, iter_route_contexts
 from fastapi.security import APIKeyHeader
 
 from services.core.settings import Scope, Settings
@@ -83,10 +86,12 @@ WriteScope = Depends(require_write)
 _SCOPE_OF: dict[Any, Scope] = {require_read: "read", require_write: "write"}
 
 
-def declared_scope(route: APIRoute) -> Scope | None:
-    """The strongest scope among the route's dependencies (router ones included), or None."""
+def declared_scope(route: Any) -> Scope | None:
+    """The strongest scope among a route's dependencies (router ones included), or None.
+    ``route`` is an ``APIRoute`` or one of FastAPI's route contexts (both have ``dependant``)."""
     found: set[Scope] = set()
-    stack = [route.dependant]
+    root = getattr(route, "dependant", None)
+    stack = [root] if root is not None else []
     while stack:
         dependant = stack.pop()
         if dependant.call in _SCOPE_OF:
@@ -95,3 +100,39 @@ def declared_scope(route: APIRoute) -> Scope | None:
     if "write" in found:
         return "write"
     return "read" if found else None
+
+
+@dataclass(frozen=True)
+class RouteEntry:
+    """One row of the app's route table: what the auth middleware and the scope test read."""
+
+    path: str
+    methods: frozenset[str]
+    regex: re.Pattern[str]
+    scope: Scope | None
+    is_api: bool
+    """An ``APIRoute`` (an endpoint of ours) rather than a mount or the OpenAPI document."""
+
+    def matches(self, method: str, path: str) -> bool:
+        wanted = "GET" if method == "HEAD" else method
+        return (not self.methods or wanted in self.methods) and self.regex.match(path) is not None
+
+
+def route_table(app: FastAPI) -> list[RouteEntry]:
+    """Every route of ``app`` (included routers flattened) with its declared scope."""
+    table = []
+    for ctx in iter_route_contexts(app.routes):
+        original = ctx.original_route
+        regex = getattr(ctx, "path_regex", None)
+        if regex is None:
+            continue
+        table.append(
+            RouteEntry(
+                path=str(ctx.path),
+                methods=frozenset(ctx.methods or ()),
+                regex=regex,
+                scope=declared_scope(ctx) if isinstance(original, APIRoute) else None,
+                is_api=isinstance(original, APIRoute),
+            )
+        )
+    return table

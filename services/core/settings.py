@@ -33,9 +33,9 @@ class Settings(BaseSettings):
     """Bolt address of Neo4j the service connects to."""
     neo4j_user: str = "neo4j"
     """Neo4j user name."""
-    neo4j_password: SecretStr = SecretStr("changethis")
-    """Neo4j password. The local launcher uses it when set; otherwise it generates one once
-    and keeps it in ``<var_dir>/neo4j/password`` (mode 0600)."""
+    neo4j_password: SecretStr | None = None
+    """Neo4j password. If unset, the local launcher generates one once and keeps it in
+    ``<var_dir>/neo4j/password`` (mode 0600), and the service reads it from there."""
     neo4j_database: str = "neo4j"
     """Database name inside Neo4j."""
     neo4j_bolt_host: str = "127.0.0.1"
@@ -80,8 +80,6 @@ class Settings(BaseSettings):
     """How often the service checks that the Neo4j store is still the one it set up the schema on."""
     max_body_bytes: int = Field(default=64 * 1024 * 1024, ge=1024)
     """Largest request body (JSON or multipart); larger gets 413 before it is read whole."""
-    max_string_chars: int = Field(default=65_536, ge=1, le=131_072)
-    """Longest string property value or CSV cell."""
     rule_query_concurrency: int = Field(default=2, ge=1)
     """Rule queries running at once; more wait, so they cannot starve node look-ups."""
 
@@ -96,6 +94,8 @@ class Settings(BaseSettings):
         if self.env == "prod":
             if not self.api_keys.get_secret_value().strip():
                 raise ValueError("IKG_API_KEYS must be set outside dev mode (IKG_ENV=prod)")
+            if self.neo4j_password is None:
+                raise ValueError("IKG_NEO4J_PASSWORD must be set outside dev mode (IKG_ENV=prod)")
             if self.neo4j_password.get_secret_value() in UNSAFE_PASSWORDS:
                 raise ValueError("IKG_NEO4J_PASSWORD is an unsafe default; set a real one")
         return self
@@ -107,6 +107,20 @@ class Settings(BaseSettings):
     @property
     def neo4j_dir(self) -> Path:
         return self.var_dir / "neo4j"
+
+    @property
+    def neo4j_password_file(self) -> Path:
+        return self.neo4j_dir / "password"
+
+    def neo4j_auth(self) -> tuple[str, str]:
+        """(user, password): ``IKG_NEO4J_PASSWORD`` if set, else the local launcher's
+        generated password file, else empty (which Neo4j will refuse, answered as 503)."""
+        if self.neo4j_password is not None:
+            return self.neo4j_user, self.neo4j_password.get_secret_value()
+        try:
+            return self.neo4j_user, self.neo4j_password_file.read_text(encoding="utf-8").strip()
+        except FileNotFoundError:
+            return self.neo4j_user, ""
 
 
 def parse_api_keys(value: str) -> dict[str, Scope]:

@@ -27,6 +27,7 @@ from typing import Any, TypeVar
 
 import neo4j
 from neo4j import AsyncDriver, AsyncGraphDatabase, AsyncManagedTransaction
+from neo4j.auth_management import AsyncAuthManagers
 from neo4j.exceptions import (
     AuthError,
     ClientError,
@@ -88,7 +89,9 @@ class GraphClient:
         self.queries = queries or get_queries()
         self.driver: AsyncDriver = AsyncGraphDatabase.driver(
             settings.neo4j_uri,
-            auth=(settings.neo4j_user, settings.neo4j_password.get_secret_value()),
+            # Read the password when connecting, and again after Neo4j refused it: the local
+            # launcher may generate it after this client was made.
+            auth=AsyncAuthManagers.basic(self._auth),
             # Short timeouts: a request should fail fast with 503 rather than hang.
             connection_timeout=3.0,
             connection_acquisition_timeout=5.0,
@@ -101,6 +104,10 @@ class GraphClient:
         self._schema_checked_at = 0.0
         self._store_id: str | None = None
         self._schema_lock = asyncio.Lock()
+        self._heavy_slots: asyncio.Semaphore | None = None
+
+    async def _auth(self) -> neo4j.Auth:
+        return neo4j.basic_auth(*self.settings.neo4j_auth())
 
     async def close(self) -> None:
         await self.driver.close()
@@ -167,8 +174,28 @@ class GraphClient:
         rule compiler) and return its rows. Values still go in as ``params``."""
         return await self._read(statement, params)
 
-    async def _read(self, statement: str, params: dict[str, Any]) -> list[dict[str, Any]]:
+    async def read_heavy(self, statement: str, /, **params: Any) -> list[dict[str, Any]]:
+        """Like :meth:`read_cypher`, for open-ended reads (rule queries): at most
+        ``IKG_RULE_QUERY_CONCURRENCY`` run at once, so a burst of them cannot take every
+        connection and core from node look-ups. Waiting for a slot counts against the
+        read timeout; past it the request gets :class:`GraphTimeout` like a slow query."""
         timeout = self.settings.neo4j_read_timeout_s
+        if self._heavy_slots is None:
+            self._heavy_slots = asyncio.Semaphore(self.settings.rule_query_concurrency)
+        slots = self._heavy_slots
+        started = time.monotonic()
+        try:
+            await asyncio.wait_for(slots.acquire(), timeout)
+        except TimeoutError:
+            raise GraphTimeout(timeout) from None
+        try:
+            remaining = max(timeout - (time.monotonic() - started), 0.05)
+            return await self._read(statement, params, timeout=remaining)
+        finally:
+            slots.release()
+
+    async def _read(self, statement: str, params: dict[str, Any], timeout: float | None = None) -> list[dict[str, Any]]:
+        timeout = timeout or self.settings.neo4j_read_timeout_s
 
         async def rows(result: neo4j.AsyncResult) -> list[dict[str, Any]]:
             return [record.data() async for record in result]

@@ -19,16 +19,18 @@ from typing import IO, Any
 
 from pydantic import ValidationError
 
+from services.core.limits import MAX_STRING_CHARS
 from services.ingest.models import EdgeIn, IngestBatch, NodeIn
 from services.ontology import Ontology, PropertySpec
 from services.ontology.validation import pydantic_violations
-from services.ontology.violations import BATCH_REJECTED, Loc, Violation, ViolationError, VType
+from services.ontology.violations import BATCH_REJECTED, Loc, Violation, ViolationError, VType, too_long
 
 NODE_COLUMNS = ("id", "label")
 EDGE_COLUMNS = ("source", "target", "type")
 FILES = {"nodes": "nodes.csv", "edges": "edges.csv"}
-# Python's csv module refuses fields above this many characters; cells are bounded below it.
-CSV_FIELD_LIMIT = csv.field_size_limit()
+# Python's csv module refuses fields above this many characters (a csv.Error, reported as a
+# violation); cells are bounded below it.
+assert MAX_STRING_CHARS < csv.field_size_limit()
 
 
 class TooManyRows(ValueError):
@@ -117,15 +119,14 @@ def _typed_properties(
     skip: tuple[str, ...],
     specs: dict[str, PropertySpec] | None,
     loc: Loc,
-    max_chars: int,
     violations: list[Violation],
 ) -> dict[str, Any]:
     props: dict[str, Any] = {}
     for column, raw in row.items():
         if column in skip or raw == "":
             continue
-        if len(raw) > max_chars:
-            violations.append(Violation((*loc, column), f"cell is longer than {max_chars} characters", VType.TOO_LONG))
+        if len(raw) > MAX_STRING_CHARS:
+            violations.append(too_long((*loc, column), "the cell", MAX_STRING_CHARS))
             continue
         spec = specs.get(column) if specs is not None else None
         if spec is None:
@@ -146,7 +147,6 @@ def parse_csv(
     ontology: Ontology,
     *,
     max_rows: int,
-    max_chars: int,
 ) -> IngestBatch:
     """Build an :class:`IngestBatch`; raise :class:`ViolationError` on cells that do not parse
     and :class:`TooManyRows` as soon as the files hold more than ``max_rows`` data rows."""
@@ -154,13 +154,12 @@ def parse_csv(
     nodes: list[NodeIn] = []
     edges: list[EdgeIn] = []
     budget = [max_rows, max_rows]
-    max_chars = min(max_chars, CSV_FIELD_LIMIT)
     if nodes_csv is not None:
         for number, row in _rows(nodes_csv, FILES["nodes"], NODE_COLUMNS, budget, violations):
             loc: Loc = (FILES["nodes"], number)
             label_spec = ontology.labels.get(row["label"])
             specs = label_spec.properties if label_spec else None
-            props = _typed_properties(row, NODE_COLUMNS, specs, loc, max_chars, violations)
+            props = _typed_properties(row, NODE_COLUMNS, specs, loc, violations)
             try:
                 nodes.append(NodeIn(id=row["id"], label=row["label"], properties=props))
             except ValidationError as exc:
@@ -170,7 +169,7 @@ def parse_csv(
             loc = (FILES["edges"], number)
             rel_spec = ontology.relationships.get(row["type"])
             specs = rel_spec.properties if rel_spec else None
-            props = _typed_properties(row, EDGE_COLUMNS, specs, loc, max_chars, violations)
+            props = _typed_properties(row, EDGE_COLUMNS, specs, loc, violations)
             try:
                 edges.append(EdgeIn(source=row["source"], target=row["target"], type=row["type"], properties=props))
             except ValidationError as exc:

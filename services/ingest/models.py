@@ -6,6 +6,8 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from services.core.limits import MAX_NAME_CHARS, MAX_PROPERTIES
+
 NODE_ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.:/\-]{0,199}$"
 
 
@@ -13,8 +15,8 @@ class NodeIn(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     id: str = Field(pattern=NODE_ID_PATTERN, description="Unique across the whole graph.")
-    label: str = Field(description="A label of the ontology, e.g. `Resource`.")
-    properties: dict[str, Any] = Field(default_factory=dict)
+    label: str = Field(max_length=MAX_NAME_CHARS, description="A label of the ontology, e.g. `Resource`.")
+    properties: dict[str, Any] = Field(default_factory=dict, max_length=MAX_PROPERTIES)
 
 
 class EdgeIn(BaseModel):
@@ -22,8 +24,10 @@ class EdgeIn(BaseModel):
 
     source: str = Field(pattern=NODE_ID_PATTERN)
     target: str = Field(pattern=NODE_ID_PATTERN)
-    type: str = Field(description="A relationship type of the ontology, e.g. `HAS_COMPONENT`.")
-    properties: dict[str, Any] = Field(default_factory=dict)
+    type: str = Field(
+        max_length=MAX_NAME_CHARS, description="A relationship type of the ontology, e.g. `HAS_COMPONENT`."
+    )
+    properties: dict[str, Any] = Field(default_factory=dict, max_length=MAX_PROPERTIES)
 
 
 class IngestBatch(BaseModel):

@@ -15,8 +15,11 @@ from __future__ import annotations
 import contextlib
 import fcntl
 import functools
+import ipaddress
+import math
 import os
 import re
+import secrets
 import shutil
 import signal
 import socket
@@ -334,7 +337,7 @@ def _bolt_answers(settings: Settings, timeout_s: float = _PROBE_TIMEOUT_S) -> bo
     try:
         with GraphDatabase.driver(
             bolt_uri(settings),
-            auth=(settings.neo4j_user, settings.neo4j_password.get_secret_value()),
+            auth=settings.neo4j_auth(),
             connection_timeout=timeout_s,
             connection_acquisition_timeout=timeout_s,
             max_transaction_retry_time=0,
@@ -397,6 +400,29 @@ def _wait_until_answering(settings: Settings, pid: int, proc: subprocess.Popen[b
         time.sleep(0.5)
 
 
+def ensure_password(settings: Settings) -> str:
+    """``IKG_NEO4J_PASSWORD`` if set; otherwise the password generated on the first start and
+    kept in ``<var_dir>/neo4j/password``, readable by this user only (mode 0600)."""
+    if settings.neo4j_password is not None:
+        return settings.neo4j_password.get_secret_value()
+    path = settings.neo4j_password_file
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with contextlib.suppress(FileExistsError):
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+        with os.fdopen(fd, "w", encoding="utf-8") as out:
+            out.write(secrets.token_urlsafe(24) + "\n")
+    return path.read_text(encoding="utf-8").strip()
+
+
+def _is_loopback(host: str) -> bool:
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
 def _command(java: str, settings: Settings) -> list[str]:
     data = data_dir(settings)
     return [
@@ -415,6 +441,8 @@ def _command(java: str, settings: Settings) -> list[str]:
         str(settings.neo4j_bolt_port),
         "--page-cache",
         PAGE_CACHE,
+        "--tx-timeout-s",
+        str(math.ceil(settings.neo4j_server_tx_timeout_s)),
     ]
 
 
@@ -435,6 +463,11 @@ def start(settings: Settings, *, wait: bool = True) -> int:
             return pid
         pid_file(settings).unlink(missing_ok=True)
         host, port = settings.neo4j_bolt_host, settings.neo4j_bolt_port
+        if not _is_loopback(host) and not settings.neo4j_allow_remote:
+            raise Neo4jLauncherError(
+                f"IKG_NEO4J_BOLT_HOST={host} is not a loopback address; set IKG_NEO4J_ALLOW_REMOTE=true "
+                "to let other machines reach this Neo4j"
+            )
         if _port_open(host, port):
             raise Neo4jLauncherError(
                 f"{host}:{port} is already in use by a process this launcher did not start "
@@ -448,6 +481,8 @@ def start(settings: Settings, *, wait: bool = True) -> int:
         if log.exists():
             log.replace(log.with_name(log.name + ".1"))
         cmd = _command(java, settings)
+        # The password goes to the JVM through its environment, never its command line.
+        env = {**os.environ, "IKG_NEO4J_USER": settings.neo4j_user, "IKG_NEO4J_PASSWORD": ensure_password(settings)}
         with log.open("ab") as out:
             out.write(f"launcher.py {datetime.now(UTC).isoformat()} exec: {' '.join(cmd)}\n".encode())
             out.flush()
@@ -458,6 +493,7 @@ def start(settings: Settings, *, wait: bool = True) -> int:
                     stdout=out,
                     stderr=subprocess.STDOUT,
                     cwd=neo4j_dir,
+                    env=env,
                     start_new_session=True,  # detached: survives the CLI, no SIGINT from a tty
                     close_fds=True,
                 )

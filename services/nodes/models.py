@@ -74,4 +74,5 @@ class Neighborhood(BaseModel):
 
     node: NodeOut
     neighbors: list[Neighbor]
-    edges: list[EdgeOut]
+    edges: list[EdgeOut] = Field(description="Edges among the node and its neighbours, at most `edge_limit`.")
+    edges_truncated: bool = Field(default=False, description="More edges than `edge_limit` connect them.")

@@ -107,15 +107,17 @@ async def neighbors(
     direction: Direction,
     depth: int,
     limit: int,
+    edge_limit: int,
 ) -> Neighborhood:
     node = await get(client, node_id=node_id)
     statement = client.queries.render(NEIGHBORS, rel_types=types, depth=depth, direction=direction)
     rows = await client.read_cypher(statement, id=node_id, limit=limit)
     ids = [node_id] + [row["id"] for row in rows]
     edge_types = types or sorted(client.queries.ontology.relationships)
-    edge_rows = await client.read_named(NEIGHBOR_EDGES, ids=ids, types=edge_types)
+    edge_rows = await client.read_named(NEIGHBOR_EDGES, ids=ids, types=edge_types, limit=edge_limit + 1)
     return Neighborhood(
         node=node,
         neighbors=[Neighbor(**row) for row in rows],
-        edges=[EdgeOut(**row) for row in edge_rows],
+        edges=[EdgeOut(**row) for row in edge_rows[:edge_limit]],
+        edges_truncated=len(edge_rows) > edge_limit,
     )

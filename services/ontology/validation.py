@@ -11,6 +11,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, create_model
 
+from services.core.limits import MAX_LIST_ITEMS, MAX_STRING_CHARS
 from services.ontology.model import Ontology, PropertySpec, get_ontology
 from services.ontology.violations import Loc, Violation, ViolationError, null_value, unknown_property
 
@@ -21,7 +22,7 @@ INT64_MAX = 2**63 - 1
 # Neo4j stores 64-bit integers and finite doubles only: anything else is refused here,
 # before a driver or database error could turn it into a 5xx.
 StrictFloat = Annotated[float, Strict(), Field(allow_inf_nan=False)]  # accepts 5 and 5.0, rejects "5", true, NaN
-StrictStr = Annotated[str, Strict()]
+StrictStr = Annotated[str, Strict(), Field(max_length=MAX_STRING_CHARS)]
 StrictInt = Annotated[int, Strict(), Field(ge=INT64_MIN, le=INT64_MAX)]
 StrictBool = Annotated[bool, Strict()]
 
@@ -30,8 +31,8 @@ _BASE_TYPES: dict[str, Any] = {
     "integer": StrictInt,
     "float": StrictFloat,
     "boolean": StrictBool,
-    "string_list": list[StrictStr],
-    "float_list": list[StrictFloat],
+    "string_list": Annotated[list[StrictStr], Field(max_length=MAX_LIST_ITEMS)],
+    "float_list": Annotated[list[StrictFloat], Field(max_length=MAX_LIST_ITEMS)],
 }
 
 
@@ -52,7 +53,9 @@ def _build_model(model_name: str, specs: dict[str, PropertySpec]) -> type[BaseMo
         if spec.required:
             fields[name] = (annotation, Field(description=spec.description))
         else:
-            fields[name] = (annotation | None, Field(default=None, description=spec.description))
+            # Not nullable (Neo4j cannot store null): absent means "not set", so the JSON
+            # schema says exactly what is accepted.
+            fields[name] = (annotation, Field(default=None, description=spec.description))
     return create_model(model_name, __base__=_PropertiesBase, **fields)
 
 
@@ -81,7 +84,7 @@ def validate_properties(
     Neo4j cannot store them, and silently dropping a value would hide a client bug."""
     violations = [null_value((*loc, key)) for key, value in properties.items() if value is None]
     try:
-        parsed = model.model_validate(properties)
+        parsed = model.model_validate({k: v for k, v in properties.items() if v is not None})
     except ValidationError as exc:
         owner = model.__name__.removesuffix("Properties")
         for v in pydantic_violations(exc, loc):

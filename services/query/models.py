@@ -3,14 +3,19 @@ and feature conditions (typed property comparisons), as in section 3.1.2."""
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from services.core.limits import MAX_NAME_CHARS, MAX_QUERY_LIST_ITEMS, MAX_STRING_CHARS
+from services.ingest.models import NODE_ID_PATTERN
 from services.nodes.models import NodeOut
 
 Operator = Literal["=", "!=", "<", "<=", ">", ">=", "in", "contains", "starts_with"]
 MAX_HOPS = 4
+Name = Annotated[str, Field(max_length=MAX_NAME_CHARS)]
+Scalar = Annotated[str, Field(max_length=MAX_STRING_CHARS)] | int | float | bool
+Value = Scalar | Annotated[list[Scalar], Field(max_length=MAX_QUERY_LIST_ITEMS)]
 
 
 class Condition(BaseModel):
@@ -18,23 +23,23 @@ class Condition(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    property: str = Field(description="A property declared for the label (or relationship type).")
+    property: Name = Field(description="A property declared for the label (or relationship type).")
     op: Operator = "="
-    value: Any = Field(description="Type-checked against the property; a list for `in`.")
+    value: Value = Field(description="Type-checked against the property; a list for `in`.")
 
 
 class NodePattern(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    label: str | None = Field(default=None, description="An ontology label; any label if omitted.")
-    id: str | None = Field(default=None, description="Pin this position to one node id.")
+    label: Name | None = Field(default=None, description="An ontology label; any label if omitted.")
+    id: str | None = Field(default=None, pattern=NODE_ID_PATTERN, description="Pin this position to one node id.")
     where: list[Condition] = Field(default_factory=list, max_length=16)
 
 
 class Hop(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    types: list[str] = Field(default_factory=list, max_length=8, description="Relationship types; any if empty.")
+    types: list[Name] = Field(default_factory=list, max_length=8, description="Relationship types; any if empty.")
     direction: Literal["out", "in", "both"] = "out"
     where: list[Condition] = Field(default_factory=list, max_length=16, description="On edge properties.")
     node: NodePattern = Field(default_factory=NodePattern)

@@ -11,7 +11,7 @@ from services.query.models import Match, RuleQuery, RuleQueryResult
 
 async def run_rule_query(client: GraphClient, query: RuleQuery, ontology: Ontology | None = None) -> RuleQueryResult:
     compiled = compile_rule_query(query, ontology or client.queries.ontology)
-    rows = await client.read_cypher(compiled.cypher, **compiled.parameters)
+    rows = await client.read_heavy(compiled.cypher, **compiled.parameters)
     matches = [Match(nodes=[NodeOut(**node) for node in row["nodes"]]) for row in rows]
     return RuleQueryResult(
         matches=matches,

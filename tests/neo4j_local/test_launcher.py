@@ -35,9 +35,7 @@ def _settings(tmp_path: Path, port: int) -> Settings:
 
 
 def _count_probes(settings: Settings, token: str) -> int:
-    with GraphDatabase.driver(
-        launcher.bolt_uri(settings), auth=(settings.neo4j_user, settings.neo4j_password.get_secret_value())
-    ) as driver:
+    with GraphDatabase.driver(launcher.bolt_uri(settings), auth=settings.neo4j_auth()) as driver:
         records, _, _ = driver.execute_query(
             "MATCH (p:LauncherProbe {token: $token}) RETURN count(p) AS n",
             token=token,
@@ -58,9 +56,7 @@ def test_start_write_sigterm_restart_keeps_data(tmp_path: Path) -> None:
         assert st.bolt_uri == f"bolt://127.0.0.1:{settings.neo4j_bolt_port}"
         assert launcher.pid_file(settings).read_text().strip() == str(pid)
 
-        with GraphDatabase.driver(
-            st.bolt_uri, auth=(settings.neo4j_user, settings.neo4j_password.get_secret_value())
-        ) as driver:
+        with GraphDatabase.driver(st.bolt_uri, auth=settings.neo4j_auth()) as driver:
             summary = driver.execute_query(
                 "UNWIND range(1, 3) AS i CREATE (:LauncherProbe {token: $token, i: i})",
                 token=token,

@@ -71,7 +71,6 @@ async def ingest_csv(
         edges.file if edges else None,
         ontology,
         max_rows=settings.ingest_max_items,
-        max_chars=settings.max_string_chars,
     )
     try:
         return await writer.ingest(client, batch, ontology=ontology)

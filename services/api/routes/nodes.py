@@ -52,18 +52,23 @@ async def get_neighbors(
     types: Annotated[
         str | None,
         Query(
-            description="Comma-separated relationship types; all if omitted.", examples=["HAS_COMPONENT,HAS_PROPERTY"]
+            max_length=2000,
+            description="Comma-separated relationship types; all if omitted.",
+            examples=["HAS_COMPONENT,HAS_PROPERTY"],
         ),
     ] = None,
     direction: Annotated[service.Direction, Query()] = "both",
     depth: Annotated[int, Query(ge=1, le=MAX_DEPTH)] = 1,
-    limit: Annotated[int, Query(ge=1, le=1000)] = 200,
+    limit: Annotated[int, Query(ge=1, le=1000, description="Most neighbours returned.")] = 200,
+    edge_limit: Annotated[int, Query(ge=1, le=5000, description="Most edges among them returned.")] = 1000,
 ) -> Neighborhood:
     wanted = [t.strip() for t in types.split(",") if t.strip()] if types else []
     unknown = [t for t in wanted if t not in ontology.relationships]
     if unknown:
         raise ViolationError(unknown_type(("query", "types"), t, ontology.relationships) for t in unknown)
-    return await service.neighbors(client, node_id=node_id, types=wanted, direction=direction, depth=depth, limit=limit)
+    return await service.neighbors(
+        client, node_id=node_id, types=wanted, direction=direction, depth=depth, limit=limit, edge_limit=edge_limit
+    )
 
 
 def _check_label(ontology: Ontology, label: str | None) -> None:

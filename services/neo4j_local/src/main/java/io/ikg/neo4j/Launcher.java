@@ -5,6 +5,8 @@ import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.Map;
+import java.util.regex.Pattern;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicBoolean;
 import org.neo4j.configuration.GraphDatabaseInternalSettings;
@@ -82,11 +84,12 @@ public final class Launcher {
                 // Layout: DIR/databases, DIR/transactions, DIR/logs/debug.log, DIR/tmp.
                 .setConfig(GraphDatabaseSettings.data_directory, dataDir)
                 .setConfig(GraphDatabaseSettings.logs_directory, logsDir)
-                // Bolt only. Security: authentication is disabled, which is acceptable because
-                // every listener binds the loopback host given on the command line (127.0.0.1 by
-                // default), so only processes on this machine can connect. Do not pass a
-                // non-loopback --bolt-host without turning auth back on.
-                .setConfig(GraphDatabaseSettings.auth_enabled, false)
+                // Bolt only, with authentication: the user's password is set from the environment
+                // once the DBMS is up (see setPassword). The Python launcher binds a loopback
+                // host unless IKG_NEO4J_ALLOW_REMOTE is set.
+                .setConfig(GraphDatabaseSettings.auth_enabled, true)
+                // A server-side bound on every transaction, whatever the client asks for.
+                .setConfig(GraphDatabaseSettings.transaction_timeout, Duration.ofSeconds(args.txTimeoutSeconds()))
                 .setConfig(GraphDatabaseSettings.default_listen_address, new SocketAddress(args.boltHost()))
                 .setConfig(GraphDatabaseSettings.default_advertised_address, new SocketAddress(args.boltHost()))
                 .setConfig(BoltConnector.enabled, true)
@@ -121,11 +124,43 @@ public final class Launcher {
                 throw new IllegalStateException("database 'neo4j' not available after 5 minutes");
             }
         }
+        setPassword(dbms);
         stdout.println("READY bolt://" + args.boltHost() + ":" + args.boltPort());
         stdout.flush();
 
         // Park the main thread; the shutdown hook ends the process.
         new CountDownLatch(1).await();
+    }
+
+    private static final Pattern USER_NAME = Pattern.compile("[A-Za-z][A-Za-z0-9_]{0,63}");
+
+    /**
+     * Makes IKG_NEO4J_USER (default neo4j) log in with IKG_NEO4J_PASSWORD. The embedded API runs
+     * with full rights, so this works on a fresh store (where neo4j/neo4j would require a change)
+     * and on an existing one alike. The password never appears on the command line or in a log.
+     */
+    private static void setPassword(DatabaseManagementService dbms) {
+        String password = System.getenv("IKG_NEO4J_PASSWORD");
+        if (password == null || password.length() < 8) {
+            throw new IllegalStateException("IKG_NEO4J_PASSWORD must be set to at least 8 characters");
+        }
+        String user = System.getenv().getOrDefault("IKG_NEO4J_USER", "neo4j");
+        if (!USER_NAME.matcher(user).matches()) {
+            throw new IllegalStateException("IKG_NEO4J_USER must be a plain identifier");
+        }
+        GraphDatabaseService system = dbms.database(GraphDatabaseSettings.SYSTEM_DATABASE_NAME);
+        Map<String, Object> params = Map.of("password", password);
+        system.executeTransactionally(
+                "CREATE USER `" + user + "` IF NOT EXISTS SET PASSWORD $password CHANGE NOT REQUIRED", params);
+        try {
+            system.executeTransactionally(
+                    "ALTER USER `" + user + "` SET PASSWORD $password CHANGE NOT REQUIRED", params);
+        } catch (RuntimeException e) {
+            // Setting the password it already has is refused; anything else is a real failure.
+            if (!String.valueOf(e.getMessage()).contains("same")) {
+                throw e;
+            }
+        }
     }
 
     private static void registerShutdownHook(

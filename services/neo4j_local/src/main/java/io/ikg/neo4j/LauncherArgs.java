@@ -4,20 +4,24 @@ import java.nio.file.Path;
 import java.util.Locale;
 
 /** Command-line arguments of {@link Launcher}. */
-record LauncherArgs(Path dataDir, String boltHost, int boltPort, long pageCacheBytes) {
+record LauncherArgs(Path dataDir, String boltHost, int boltPort, long pageCacheBytes, long txTimeoutSeconds) {
 
-    static final String USAGE =
-            "usage: Launcher --data-dir DIR [--bolt-host 127.0.0.1] [--bolt-port 7687] [--page-cache 512m]";
+    static final String USAGE = "usage: Launcher --data-dir DIR [--bolt-host 127.0.0.1] [--bolt-port 7687]"
+            + " [--page-cache 512m] [--tx-timeout-s 120]\n"
+            + "The password of the user IKG_NEO4J_USER (default neo4j) is read from the environment"
+            + " variable IKG_NEO4J_PASSWORD, never from the command line.";
 
     static final String DEFAULT_HOST = "127.0.0.1";
     static final int DEFAULT_PORT = 7687;
     static final long DEFAULT_PAGE_CACHE = 512L * 1024 * 1024;
+    static final long DEFAULT_TX_TIMEOUT_S = 120;
 
     static LauncherArgs parse(String[] argv) {
         Path dataDir = null;
         String host = DEFAULT_HOST;
         int port = DEFAULT_PORT;
         long pageCache = DEFAULT_PAGE_CACHE;
+        long txTimeout = DEFAULT_TX_TIMEOUT_S;
         for (int i = 0; i < argv.length; i++) {
             String flag = argv[i];
             if (flag.equals("-h") || flag.equals("--help")) {
@@ -32,6 +36,7 @@ record LauncherArgs(Path dataDir, String boltHost, int boltPort, long pageCacheB
                 case "--bolt-host" -> host = value;
                 case "--bolt-port" -> port = parsePort(value);
                 case "--page-cache" -> pageCache = parseSize(value);
+                case "--tx-timeout-s" -> txTimeout = parseSeconds(value);
                 default -> throw new IllegalArgumentException("unknown argument " + flag);
             }
         }
@@ -41,7 +46,20 @@ record LauncherArgs(Path dataDir, String boltHost, int boltPort, long pageCacheB
         if (host.isBlank()) {
             throw new IllegalArgumentException("--bolt-host must not be empty");
         }
-        return new LauncherArgs(dataDir, host, port, pageCache);
+        return new LauncherArgs(dataDir, host, port, pageCache, txTimeout);
+    }
+
+    private static long parseSeconds(String value) {
+        long seconds;
+        try {
+            seconds = Long.parseLong(value);
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException("--tx-timeout-s is not a whole number of seconds: " + value, e);
+        }
+        if (seconds < 1) {
+            throw new IllegalArgumentException("--tx-timeout-s must be at least 1: " + value);
+        }
+        return seconds;
     }
 
     private static int parsePort(String value) {

@@ -1,0 +1,186 @@
+"""An OpenAPI document that says exactly what the service accepts and answers.
+
+The ontology is known at start-up, so the generated schema is completed with it:
+
+- labels and relationship types are enums wherever a client names one;
+- a node (edge) in a batch is a discriminated union by ``label`` (``type``): each member
+  carries that label's typed property model (``ResourceProperties``, ...);
+- every status code that can come back is documented with the problem+json schema:
+  400 (malformed body), 401/403 (scoped routes), 404 (path parameters), 409 (writes),
+  413 (bodies), 422 (parameters or bodies), 503 and 504 (routes that reach Neo4j).
+
+The runtime checks stay where they are (they report every violation at once, with
+paths); this only describes them.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import FastAPI
+from fastapi.openapi.utils import get_openapi
+from pydantic import BaseModel, Field
+
+from services.api.deps import route_table
+from services.ontology import Ontology
+from services.ontology.validation import label_model, relationship_model
+
+REF = "#/components/schemas/{model}"
+NO_NEO4J = {"/healthz"}
+
+
+class ViolationOut(BaseModel):
+    path: str = Field(examples=["nodes[0].properties.payload_kg"], description="Where, as a JSON path.")
+    message: str
+    type: str = Field(examples=["float_type", "unknown_label", "dangling_reference"])
+
+
+class Problem(BaseModel):
+    """An error (RFC 9457 problem+json)."""
+
+    type: str = "about:blank"
+    title: str
+    status: int
+    detail: str | None = None
+    violations: list[ViolationOut] | None = Field(default=None, description="Present on every 422.")
+
+
+_DESCRIPTIONS = {
+    "400": "Malformed request (an unreadable body or header)",
+    "401": "No or unknown `X-API-Key` (checked before the body is read)",
+    "403": "The key has read scope; the route needs write",
+    "404": "No such resource",
+    "409": "A concurrent request wrote the same ids; retry",
+    "413": "Body larger than `IKG_MAX_BODY_BYTES`, or more items/rows than `IKG_INGEST_MAX_ITEMS`",
+    "422": "Every violation, with its path (nothing was written)",
+    "503": "Neo4j is unavailable or busy; see Retry-After",
+    "504": "The query ran past its timeout and was stopped",
+}
+
+
+def _problem_response(code: str, existing: dict[str, Any] | None) -> dict[str, Any]:
+    response = dict(existing or {})
+    response.setdefault("description", _DESCRIPTIONS[code])
+    content = dict(response.get("content") or {})
+    content.pop("application/json", None)
+    media = dict(content.get("application/problem+json") or {})
+    media["schema"] = {"$ref": REF.format(model="Problem")}
+    content["application/problem+json"] = media
+    response["content"] = content
+    return response
+
+
+def _codes_for(path: str, method: str, operation: dict[str, Any], scope: str | None) -> list[str]:
+    codes = []
+    has_body = "requestBody" in operation
+    if has_body:
+        codes += ["400", "413"]
+    if scope is not None:
+        codes.append("401")
+    if scope == "write":
+        codes += ["403", "409"]
+    if "{" in path:
+        codes.append("404")
+    if has_body or operation.get("parameters"):
+        codes.append("422")
+    if path not in NO_NEO4J:
+        codes += ["503", "504"]
+    return sorted(set(codes))
+
+
+def _enum_label(schema: dict[str, Any], names: list[str]) -> None:
+    schema.pop("anyOf", None)
+    schema["type"] = "string"
+    schema["enum"] = names
+
+
+def _strip_defaults(schema: dict[str, Any]) -> dict[str, Any]:
+    for prop in schema.get("properties", {}).values():
+        if prop.get("default", 0) is None:
+            prop.pop("default")
+    return schema
+
+
+def _union(schemas: dict[str, Any], base: str, key: str, members: dict[str, type[BaseModel]], member_name: str) -> None:
+    """Replace ``schemas[base]`` with a oneOf of one object per ontology name, discriminated by ``key``."""
+    template = schemas[base]
+    mapping = {}
+    one_of = []
+    for name, model in members.items():
+        props_name = model.__name__
+        schemas[props_name] = _strip_defaults(model.model_json_schema(ref_template=REF))
+        member = member_name.format(name=model.__name__.removesuffix("Properties").removesuffix("Edge"))
+        body = {k: dict(v) for k, v in template["properties"].items()}
+        body[key] = {
+            "type": "string",
+            "const": name,
+            "enum": [name],
+            "description": template["properties"][key].get("description", ""),
+        }
+        body["properties"] = {"$ref": REF.format(model=props_name)}
+        required = sorted(set(template.get("required", [])) | {key, "properties"})
+        schemas[member] = {
+            "type": "object",
+            "title": member,
+            "additionalProperties": False,
+            "properties": body,
+            "required": required,
+        }
+        mapping[name] = REF.format(model=member)
+        one_of.append({"$ref": REF.format(model=member)})
+    schemas[base] = {
+        "title": base,
+        "description": template.get("description", f"One of the ontology's {key}s, with its typed properties."),
+        "oneOf": one_of,
+        "discriminator": {"propertyName": key, "mapping": mapping},
+    }
+
+
+def complete_openapi(app: FastAPI, ontology: Ontology) -> dict[str, Any]:
+    """Generate the schema once and complete it from the ontology (see the module docstring)."""
+    if app.openapi_schema:
+        return app.openapi_schema
+    spec = get_openapi(
+        title=app.title,
+        version=app.version,
+        description=app.description,
+        routes=app.routes,
+        tags=app.openapi_tags,
+    )
+    components = spec.setdefault("components", {})
+    schemas = components.setdefault("schemas", {})
+    schemas["ViolationOut"] = ViolationOut.model_json_schema(ref_template=REF)
+    schemas["Problem"] = Problem.model_json_schema(ref_template=REF)
+    labels = sorted(ontology.labels)
+    types = sorted(ontology.relationships)
+
+    if "NodeIn" in schemas:
+        _union(schemas, "NodeIn", "label", {n: label_model(n, ontology) for n in labels}, "{name}Node")
+    if "EdgeIn" in schemas:
+        _union(schemas, "EdgeIn", "type", {t: relationship_model(t, ontology) for t in types}, "{name}Edge")
+    for name in ("NodeOut", "NodeHit", "Neighbor"):
+        if name in schemas and "label" in schemas[name].get("properties", {}):
+            _enum_label(schemas[name]["properties"]["label"], labels)
+    if "EdgeOut" in schemas:
+        _enum_label(schemas["EdgeOut"]["properties"]["type"], types)
+    if "NodePattern" in schemas:
+        label = schemas["NodePattern"]["properties"]["label"]
+        label["anyOf"] = [{"type": "string", "enum": labels}, {"type": "null"}]
+    if "Hop" in schemas:
+        schemas["Hop"]["properties"]["types"]["items"] = {"type": "string", "enum": types}
+
+    scopes = {(entry.path, method.lower()): entry.scope for entry in route_table(app) for method in entry.methods}
+    for path, operations in spec.get("paths", {}).items():
+        for method, operation in operations.items():
+            for parameter in operation.get("parameters", []):
+                if path == "/v1/nodes" and parameter["name"] == "label":
+                    parameter["schema"] = {"type": "string", "enum": labels}
+            responses = operation.setdefault("responses", {})
+            if not (operation.get("parameters") or "requestBody" in operation):
+                responses.pop("422", None)
+            for code in _codes_for(path, method, operation, scopes.get((path, method))):
+                responses[code] = _problem_response(code, responses.get(code))
+    schemas.pop("HTTPValidationError", None)
+    schemas.pop("ValidationError", None)
+    app.openapi_schema = spec
+    return spec
