@@ -136,6 +136,30 @@ def _union(schemas: dict[str, Any], base: str, key: str, members: dict[str, type
     }
 
 
+def _add_links(spec: dict[str, Any]) -> None:
+    """OpenAPI links from an ingest to reading what it wrote, for clients and for
+    stateful testing: the first node of a successful batch can be fetched by id."""
+    paths = spec.get("paths", {})
+    try:
+        ingest = paths["/v1/ingest"]["post"]
+        get_node = paths["/v1/nodes/{node_id}"]["get"]["operationId"]
+        neighbors = paths["/v1/nodes/{node_id}/neighbors"]["get"]["operationId"]
+    except KeyError:
+        return
+    ingest["responses"]["200"]["links"] = {
+        "GetFirstNode": {
+            "operationId": get_node,
+            "parameters": {"node_id": "$request.body#/nodes/0/id"},
+            "description": "The first node of the batch, as stored.",
+        },
+        "NeighborsOfFirstNode": {
+            "operationId": neighbors,
+            "parameters": {"node_id": "$request.body#/nodes/0/id"},
+            "description": "Its neighbourhood.",
+        },
+    }
+
+
 def complete_openapi(app: FastAPI, ontology: Ontology) -> dict[str, Any]:
     """Generate the schema once and complete it from the ontology (see the module docstring)."""
     if app.openapi_schema:
@@ -180,6 +204,7 @@ def complete_openapi(app: FastAPI, ontology: Ontology) -> dict[str, Any]:
                 responses.pop("422", None)
             for code in _codes_for(path, method, operation, scopes.get((path, method))):
                 responses[code] = _problem_response(code, responses.get(code))
+    _add_links(spec)
     schemas.pop("HTTPValidationError", None)
     schemas.pop("ValidationError", None)
     app.openapi_schema = spec

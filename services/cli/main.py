@@ -8,25 +8,15 @@ app = typer.Typer(help="Industrial knowledge graph + MARL service.", no_args_is_
 
 
 def _register() -> None:
-    # Imported lazily so `ikg --help` stays fast and one broken optional part
-    # (e.g. no GL for rendering) does not break the rest of the CLI.
-    from services.cli import graph_commands, neo4j, serve
+    # Imported here so that `ikg --help` pays for them once; an ImportError is a broken
+    # install and must surface, not silently drop a command group.
+    from services.cli import graph_commands, marl, neo4j, serve, sim
 
     app.add_typer(neo4j.app, name="neo4j", help="Run the local (embedded) Neo4j 5.26.")
     serve.register(app)
     graph_commands.register(app)
-    try:
-        from services.cli import sim
-
-        app.add_typer(sim.app, name="sim", help="MuJoCo multi-UR5 scene tools.")
-    except ImportError:  # pragma: no cover - sim lands in its own issue
-        pass
-    try:
-        from services.cli import marl
-
-        app.add_typer(marl.app, name="marl", help="Train and evaluate shared-parameter SAC.")
-    except ImportError:  # pragma: no cover
-        pass
+    app.add_typer(sim.app, name="sim", help="MuJoCo multi-UR5 scene tools.")
+    app.add_typer(marl.app, name="marl", help="Train and evaluate shared-parameter SAC.")
 
 
 _register()

@@ -15,7 +15,15 @@ from services.core.limits import MAX_LIST_ITEMS, MAX_STRING_CHARS
 from services.ontology.model import Ontology, PropertySpec, get_ontology
 from services.ontology.violations import Loc, Violation, ViolationError, null_value, unknown_property
 
-__all__ = ["Violation", "ViolationError", "label_model", "python_type", "relationship_model", "validate_properties"]
+__all__ = [
+    "Violation",
+    "ViolationError",
+    "element_type",
+    "label_model",
+    "python_type",
+    "relationship_model",
+    "validate_properties",
+]
 
 INT64_MIN = -(2**63)
 INT64_MAX = 2**63 - 1
@@ -34,6 +42,14 @@ _BASE_TYPES: dict[str, Any] = {
     "string_list": Annotated[list[StrictStr], Field(max_length=MAX_LIST_ITEMS)],
     "float_list": Annotated[list[StrictFloat], Field(max_length=MAX_LIST_ITEMS)],
 }
+
+
+_ELEMENT_TYPES: dict[str, Any] = {"string_list": StrictStr, "float_list": StrictFloat}
+
+
+def element_type(spec: PropertySpec) -> Any:
+    """The type of one item of a list property (``contains`` compares against it)."""
+    return _ELEMENT_TYPES[spec.type]
 
 
 def python_type(spec: PropertySpec) -> Any:

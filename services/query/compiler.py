@@ -15,7 +15,7 @@ from pydantic import TypeAdapter, ValidationError
 
 from services.ontology import Ontology, PropertySpec
 from services.ontology.model import BASE_LABEL
-from services.ontology.validation import pydantic_violations, python_type
+from services.ontology.validation import element_type, pydantic_violations, python_type
 from services.ontology.violations import (
     RULE_QUERY_INVALID,
     Loc,
@@ -87,7 +87,7 @@ class _Builder:
     def condition(self, cond: Condition, spec: PropertySpec, var: str, path: Loc) -> str | None:
         ref = f"{var}.`{spec.name}`"
         is_list = spec.type in _LIST_TYPES
-        element = python_type(spec) if not is_list else python_type(spec).__args__[0]
+        element = element_type(spec) if is_list else python_type(spec)
         if cond.op in ("=", "!="):
             value = self.check(python_type(spec), cond.value, path)
             return None if value is _BAD else f"{ref} {_COMPARE[cond.op]} {self.param(value)}"

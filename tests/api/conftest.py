@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import socket
 import subprocess
@@ -44,19 +45,20 @@ def rss_kib(pid: int) -> int:
     raise AssertionError("no VmRSS")
 
 
-@pytest.fixture
-def live_server(neo4j_settings: Settings) -> Iterator[LiveServer]:
+@contextlib.contextmanager
+def serve(settings: Settings, **env: str) -> Iterator[LiveServer]:
+    """uvicorn serving the app over the test Neo4j; ``env`` adds IKG_* settings."""
     port = free_port()
-    env = {
+    full_env = {
         **os.environ,
         "IKG_ENV": "test",
         "IKG_API_KEYS": f"{WRITE_KEY}:write",
-        "IKG_NEO4J_URI": neo4j_settings.neo4j_uri,
-        "IKG_NEO4J_PASSWORD": neo4j_settings.neo4j_auth()[1],
-        "IKG_MAX_BODY_BYTES": str(2 * GIB),
+        "IKG_NEO4J_URI": settings.neo4j_uri,
+        "IKG_NEO4J_PASSWORD": settings.neo4j_auth()[1],
+        **env,
     }
     cmd = [sys.executable, "-m", "uvicorn", "services.api.app:create_app", "--factory", "--port", str(port)]
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(cmd, env=full_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         deadline = time.monotonic() + 60
         while True:
@@ -70,3 +72,9 @@ def live_server(neo4j_settings: Settings) -> Iterator[LiveServer]:
     finally:
         proc.terminate()
         proc.wait(timeout=30)
+
+
+@pytest.fixture
+def live_server(neo4j_settings: Settings) -> Iterator[LiveServer]:
+    with serve(neo4j_settings, IKG_MAX_BODY_BYTES=str(2 * GIB)) as server:
+        yield server
