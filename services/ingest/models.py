@@ -12,7 +12,7 @@ NODE_ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.:/\-]{0,199}$"
 
 
 class NodeIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
     id: str = Field(pattern=NODE_ID_PATTERN, description="Unique across the whole graph.")
     label: str = Field(max_length=MAX_NAME_CHARS, description="A label of the ontology, e.g. `Resource`.")
@@ -20,7 +20,7 @@ class NodeIn(BaseModel):
 
 
 class EdgeIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
     source: str = Field(pattern=NODE_ID_PATTERN)
     target: str = Field(pattern=NODE_ID_PATTERN)
@@ -33,6 +33,7 @@ class EdgeIn(BaseModel):
 class IngestBatch(BaseModel):
     model_config = ConfigDict(
         extra="forbid",
+        strict=True,
         json_schema_extra={
             "examples": [
                 {

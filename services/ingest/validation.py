@@ -82,7 +82,18 @@ def validate_batch(batch: IngestBatch, ontology: Ontology) -> tuple[PreparedBatc
             prepared.edge_rows.setdefault(edge.type, []).append(
                 {"source": edge.source, "target": edge.target, "props": props}
             )
+    _lock_order(prepared)
     return prepared, violations
+
+
+def _lock_order(prepared: PreparedBatch) -> None:
+    """Rows sorted by id: concurrent batches over the same ids then take Neo4j's locks in
+    the same order whatever order the client sent, so one waits for the other instead of
+    both deadlocking (two ingests of the same items in opposite orders)."""
+    for rows in prepared.node_rows.values():
+        rows.sort(key=lambda row: row["id"])
+    for rows in prepared.edge_rows.values():
+        rows.sort(key=lambda row: (row["source"], row["target"]))
 
 
 def validate_references(

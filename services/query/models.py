@@ -21,7 +21,7 @@ Value = Scalar | Annotated[list[Scalar], Field(max_length=MAX_QUERY_LIST_ITEMS)]
 class Condition(BaseModel):
     """A feature condition on a typed property of the ontology."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
     property: Name = Field(description="A property declared for the label (or relationship type).")
     op: Operator = "="
@@ -29,7 +29,7 @@ class Condition(BaseModel):
 
 
 class NodePattern(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
     label: Name | None = Field(default=None, description="An ontology label; any label if omitted.")
     id: str | None = Field(default=None, pattern=NODE_ID_PATTERN, description="Pin this position to one node id.")
@@ -37,7 +37,7 @@ class NodePattern(BaseModel):
 
 
 class Hop(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
     types: list[Name] = Field(default_factory=list, max_length=8, description="Relationship types; any if empty.")
     direction: Literal["out", "in", "both"] = "out"
@@ -48,6 +48,7 @@ class Hop(BaseModel):
 class RuleQuery(BaseModel):
     model_config = ConfigDict(
         extra="forbid",
+        strict=True,
         json_schema_extra={
             "examples": [
                 {

@@ -33,7 +33,7 @@ def test_parallel_ingests_in_opposite_orders_create_each_id_once(
 
     with ThreadPoolExecutor(2) as pool:
         results = list(pool.map(post, [ascending, descending]))
-    assert [r.status_code for r in results] == [200, 200], [r.text[:300] for r in results]
+    assert [r.status_code for r in results] == [200, 200], [r.text[:1000] for r in results]
     bodies = [r.json() for r in results]
     assert sum(b["nodes"]["created"] for b in bodies) == N
     for b in bodies:
