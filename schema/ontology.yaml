@@ -13,6 +13,8 @@ common_node_properties:
   description: {type: string, description: "Free text; full-text searchable."}
   aliases: {type: string_list, description: "Other names for entity resolution (section 3.1.1)."}
   source: {type: string, description: "Where the knowledge came from (document, sensor, operator, training run)."}
+  pagerank: {type: float, description: "Cached node importance, PageRank of Eq. 5 (Fusion); written by `ikg decompose refresh`."}
+  community: {type: integer, description: "Cached Louvain community (Eq. 6, Fusion); written by `ikg decompose refresh`."}
 
 common_edge_properties:
   weight: {type: float, description: "Structural cost used by STR_D (Dijkstra, Eq. 4); default 1.0."}

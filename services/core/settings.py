@@ -53,6 +53,24 @@ class Settings(BaseSettings):
     retry_after_s: int = 5
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
+    # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
+    decomposition_lambda: float = Field(default=0.5, ge=-1.0, le=1.0)
+    """lambda of Find_maxprob_task: the best cosine (Eq. 3) must reach it to be kept."""
+    decomposition_semantic_max_distance: float = Field(default=1.0, ge=0.0)
+    """Task_search_semantic: largest ||h + e - t|| (Eq. 2) accepted as a translation hit."""
+    decomposition_rho: float = Field(default=0.5, ge=-2.0, le=2.0)
+    """rho of Conflict: phi = STR_D - SEM_D (Eq. 4) above it means two configurations conflict."""
+    decomposition_damping: float = Field(default=0.85, gt=0.0, lt=1.0)
+    """d of PageRank (Eq. 5) in Fusion."""
+    decomposition_str_d_scale: float = Field(default=2.0, gt=0.0)
+    """STR_D is the Dijkstra distance d mapped to [0, 1) as d / (d + scale)."""
+    decomposition_reuse_min_similarity: float = Field(default=0.95, ge=-1.0, le=1.0)
+    """A stored Policy is reused when its configuration is at least this similar ..."""
+    decomposition_reuse_min_success: float = Field(default=0.8, ge=0.0, le=1.0)
+    """... and its recorded success rate is at least this."""
+    decomposition_cache_ttl_s: float = Field(default=60.0, ge=0.0)
+    """Age after which the in-memory term lexicon of the graph is rebuilt (in the background)."""
+
     @field_validator("api_keys")
     @classmethod
     def _check_keys(cls, value: str) -> str:

@@ -1,0 +1,3 @@
+// Analytics refresh: every IKG node id.
+MATCH (n:IkgNode)
+RETURN n.id AS id

@@ -1,0 +1,217 @@
+"""Divide_component (Algorithm 1, line 3): a task becomes a set of components.
+
+"Divides the complex manufacturing tasks into corresponding components set by its
+ontology, schema, and systematic structure" (section 3.1.2). Here:
+
+- each named resource is resolved to a Resource node (exact name, alias, or the best
+  partial match of its words) and contributes its Components (HAS_COMPONENT, CAN_USE);
+- each named object, and every Object entity the description names, is a component (an
+  object the graph does not know stays a text-only component: the semantic steps and
+  Find_maxprob_task handle it);
+- Tasks the description names are components too (their own sub-task, found by rule);
+- the top-level Tasks the request resembles form the *context* that the structural
+  condition of Task_search_rule uses. They are scored by the named nodes they point at.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from dataclasses import dataclass, field
+
+from services.decomposition.models import (
+    Component,
+    GraphRef,
+    KnownTask,
+    ResolvedResource,
+    TaskRequest,
+)
+from services.decomposition.terms import Lexicon, Mention
+from services.graph.client import GraphClient
+
+MAX_COMPONENTS_PER_RESOURCE = 64
+MENTION_LABELS = {"ObjectEntity", "Task", "TaskSpace", "EnvironmentFactor", "Constraint", "TaskFunction"}
+CONTEXT_SHARE = 0.75
+"""Context tasks score at least this share of the best one."""
+SIMULATABLE_KINDS = {"robot"}
+
+
+@dataclass
+class Division:
+    """What Divide_component hands to the search steps."""
+
+    resources: list[ResolvedResource]
+    resource_specs: dict[str, dict[str, object]]
+    components: list[Component]
+    context: list[KnownTask]
+    mentions: list[Mention]
+    unresolved_resources: list[str] = field(default_factory=list)
+
+    @property
+    def context_ids(self) -> list[str]:
+        return [k.node.id for k in self.context]
+
+    def agents(self) -> tuple[ResolvedResource | None, int]:
+        """The simulatable resource and how many of it the task names."""
+        robots = [r for r in self.resources if r.simulatable]
+        if not robots:
+            return None, 0
+        return robots[0], sum(r.count for r in robots if r.node and robots[0].node and r.node.id == robots[0].node.id)
+
+
+def _ref(entry_id: str, label: str, name: str) -> GraphRef:
+    return GraphRef(id=entry_id, label=label, name=name)
+
+
+def resolve_resource(lexicon: Lexicon, name: str) -> tuple[GraphRef | None, str]:
+    """A Resource by exact name, alias, or the best partial match of the name's words."""
+    exact = lexicon.lookup(name, {"Resource"})
+    if exact:
+        entry = sorted(exact, key=lambda m: (m.entry.phrase != tuple(m.words), m.entry.id))[0].entry
+        kind = "exact" if entry.name.strip().lower() == name.strip().lower() else "alias"
+        return _ref(entry.id, entry.label, entry.name), kind
+    partial = [m for m in lexicon.mentions(name, {"Resource"}) if m.score >= 0.5]
+    if partial:
+        entry = partial[0].entry
+        return _ref(entry.id, entry.label, entry.name), "fuzzy"
+    return None, "none"
+
+
+def simulatable(spec: dict[str, object]) -> bool:
+    """The simulator models 6-joint robot arms whose joint range and speed the graph gives."""
+    return (
+        spec.get("kind") in SIMULATABLE_KINDS
+        and spec.get("dof") == 6
+        and spec.get("joint_range_deg") is not None
+        and spec.get("max_speed_deg_s") is not None
+    )
+
+
+async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexicon) -> Division:
+    """Divide_component(MT): components, resources and the task context of a request."""
+    resolved: list[tuple[int, GraphRef | None, str]] = [
+        (i, *resolve_resource(lexicon, r.name)) for i, r in enumerate(task.resources)
+    ]
+    ids = sorted({ref.id for _, ref, _ in resolved if ref is not None})
+    specs = {str(row["id"]): row for row in await client.read("decomposition/resources", ids=ids)} if ids else {}
+    resources = [
+        ResolvedResource(
+            name=task.resources[i].name,
+            count=task.resources[i].count,
+            node=ref,
+            match=match,  # type: ignore[arg-type]
+            simulatable=ref is not None and simulatable(specs.get(ref.id, {})),
+        )
+        for i, ref, match in resolved
+    ]
+    components = await _resource_components(client, ids)
+    mentions = lexicon.mentions(f"{task.name}. {task.description}", MENTION_LABELS)
+    components += _object_components(task, lexicon, mentions)
+    components += [
+        Component(
+            key=m.entry.id,
+            kind="mention",
+            text=" ".join(m.words),
+            node=_ref(m.entry.id, m.entry.label, m.entry.name),
+            source="description",
+        )
+        for m in mentions
+        if m.entry.label == "Task" and m.score >= 1.0 and m.entry.level != "task"
+    ]
+    context = await task_context(client, resources, mentions)
+    return Division(
+        resources=resources,
+        resource_specs=specs,
+        components=_dedupe(components),
+        context=context,
+        mentions=mentions,
+        unresolved_resources=[r.name for r in resources if r.node is None],
+    )
+
+
+async def _resource_components(client: GraphClient, resource_ids: list[str]) -> list[Component]:
+    if not resource_ids:
+        return []
+    rows = await client.read(
+        "decomposition/resource_components",
+        ids=resource_ids,
+        limit=MAX_COMPONENTS_PER_RESOURCE * len(resource_ids),
+    )
+    return [
+        Component(
+            key=str(row["id"]),
+            kind="resource_component",
+            text=str(row["name"]),
+            node=GraphRef(id=str(row["id"]), label="Component", name=str(row["name"])),
+            source=str(row["resource"]),
+        )
+        for row in rows
+    ]
+
+
+def _object_components(task: TaskRequest, lexicon: Lexicon, mentions: list[Mention]) -> list[Component]:
+    out: list[Component] = []
+    for i, text in enumerate(task.objects):
+        exact = lexicon.lookup(text, {"ObjectEntity"})
+        partial = [m for m in lexicon.mentions(text, {"ObjectEntity"}) if m.score >= 0.5]
+        hits = exact or partial
+        node = _ref(hits[0].entry.id, hits[0].entry.label, hits[0].entry.name) if hits else None
+        out.append(Component(key=f"request.objects[{i}]", kind="object", text=text, node=node, source=f"request.objects[{i}]"))
+    for m in mentions:
+        if m.entry.label == "ObjectEntity" and m.score >= 1.0:
+            out.append(
+                Component(
+                    key=m.entry.id,
+                    kind="object",
+                    text=" ".join(m.words),
+                    node=_ref(m.entry.id, m.entry.label, m.entry.name),
+                    source="description",
+                )
+            )
+    return out
+
+
+def _dedupe(components: list[Component]) -> list[Component]:
+    """One component per graph node (the first source wins); text-only ones all stay."""
+    seen: set[str] = set()
+    out = []
+    for c in components:
+        key = c.node.id if c.node is not None else c.key
+        if key in seen:
+            continue
+        seen.add(key)
+        out.append(c)
+    return out
+
+
+async def task_context(
+    client: GraphClient, resources: list[ResolvedResource], mentions: list[Mention]
+) -> list[KnownTask]:
+    """Top-level Tasks pointing at what the request names, best first (ties kept)."""
+    anchors: dict[str, float] = {}
+    for r in resources:
+        if r.node is not None:
+            anchors[r.node.id] = 1.0
+    for m in mentions:
+        anchors[m.entry.id] = max(anchors.get(m.entry.id, 0.0), m.score)
+    if not anchors:
+        return []
+    rows = await client.read("decomposition/task_context", anchors=[{"id": k, "weight": v} for k, v in anchors.items()])
+    scores: dict[str, dict[str, float]] = defaultdict(dict)
+    names: dict[str, str] = {}
+    evidence: dict[str, set[str]] = defaultdict(set)
+    for row in rows:
+        tid, anchor = str(row["id"]), str(row["anchor"])
+        names[tid] = str(row["name"])
+        scores[tid][anchor] = float(row["weight"])
+        evidence[tid].add(f"{row['rel']} {anchor}")
+    ranked = sorted(((sum(s.values()), tid) for tid, s in scores.items()), key=lambda x: (-x[0], x[1]))
+    if not ranked:
+        return []
+    top = ranked[0][0]
+    return [
+        KnownTask(
+            node=GraphRef(id=tid, label="Task", name=names[tid]), score=round(score, 3), evidence=sorted(evidence[tid])
+        )
+        for score, tid in ranked
+        if score >= CONTEXT_SHARE * top
+    ]

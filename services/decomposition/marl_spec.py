@@ -1,0 +1,217 @@
+"""The ``marl_spec``: the contract between the graph (``/v1/configure``) and the trainer.
+
+It is the "input of MARL" of the paper's section 4, Step 2: the three-part reward
+(group, individual, penalty), the observation (own state and neighbours within the
+85 cm radius), the 6-DoF action space with the UR5's range and speed limits, the
+agents and their layout, the target distribution, the horizon and a training budget.
+
+Stable fields (integrators and the trainer rely on them): ``n_agents``,
+``observation.radius_m``, ``action.dof``, ``reward.group``, ``reward.individual``,
+``reward.penalty``. :func:`build_env_config` and :func:`build_train_config` turn a spec
+into the trainer's ``EnvConfig`` and ``TrainConfig``; ``ikg marl train --spec`` uses them.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from dataclasses import fields
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, ClassVar, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+if TYPE_CHECKING:
+    from services.marl.config import TrainConfig
+    from services.sim.config import EnvConfig
+
+SPEC_VERSION = 1
+MAX_AGENTS = 30
+ActionMode = Literal["joint", "task", "cylindrical"]
+Vec3 = tuple[float, float, float]
+
+# Graph vocabulary (Configuration.action_mode) -> simulator action modes.
+GRAPH_ACTION_MODES: dict[str, ActionMode] = {"joint_velocity": "joint", "task_space": "task"}
+
+
+class _Spec(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+
+class ObservationSpec(_Spec):
+    radius_m: float = Field(gt=0.0, le=5.0, description="Neighbours within this radius are observed (paper: 0.85).")
+    own_state: list[str] = Field(
+        default_factory=lambda: ["joint angles", "joint speeds", "flange position", "target offset"],
+        max_length=16,
+    )
+    neighbours: str = "positions of the other arms' link points within radius_m"
+
+
+class ActionSpec(_Spec):
+    DEFAULT_MODE: ClassVar[ActionMode] = "task"
+    """The trainer's default action mode (the one that learned fastest)."""
+
+    dof: int = Field(ge=1, le=12, description="Rotating joints driven by the policy (UR5: 6).")
+    mode: ActionMode = Field(description="joint: joint speeds; task/cylindrical: flange velocities via the Jacobian.")
+    joint_range_deg: float = Field(gt=0.0, le=720.0, description="Motion range of each joint, +/- degrees.")
+    max_speed_deg_s: float = Field(gt=0.0, le=1_000.0, description="Maximum joint speed, +/- degrees per second.")
+    payload_kg: float | None = Field(default=None, ge=0.0)
+    repeatability_mm: float | None = Field(default=None, ge=0.0)
+    reach_mm: float | None = Field(default=None, gt=0.0)
+    weight_kg: float | None = Field(default=None, gt=0.0)
+
+
+class RewardSpec(_Spec):
+    DEFAULT_GROUP: ClassVar[float] = 1.0
+    DEFAULT_INDIVIDUAL: ClassVar[float] = 1.0
+    DEFAULT_PENALTY: ClassVar[float] = 10.0
+    """Equal to the trainer's per-step collision penalty (EnvConfig.w_collision)."""
+
+    group: float = Field(ge=0.0, le=100.0, description="Weight of the reward paid when all agents reach their goals.")
+    individual: float = Field(ge=0.0, le=100.0, description="Weight of the reward an agent gets for its own goal.")
+    penalty: float = Field(ge=0.0, le=1_000.0, description="Penalty per step while the system has a collision.")
+    objective: str | None = Field(default=None, max_length=32, description="success, time, cost or energy.")
+
+
+class LayoutModel(_Spec):
+    kind: Literal["polygon", "explicit"] = "polygon"
+    spacing_m: float = Field(default=1.0, gt=0.1, le=5.0, description="polygon: distance between neighbour bases.")
+    base_positions: list[Vec3] | None = Field(default=None, max_length=MAX_AGENTS)
+    base_yaws: list[float] | None = Field(default=None, max_length=MAX_AGENTS)
+    name: str | None = Field(default=None, max_length=64, description="Layout name in the graph, e.g. square_1m.")
+
+
+class TargetModel(_Spec):
+    distribution: Literal["spread", "contested", "fixed"] = "contested"
+    positions: list[Vec3] | None = Field(default=None, max_length=MAX_AGENTS)
+    min_radius_m: float = Field(default=0.3, ge=0.0, le=2.0)
+    max_radius_m: float = Field(default=0.75, gt=0.0, le=2.0)
+    min_height_m: float = Field(default=0.1, ge=0.0, le=2.0)
+    min_separation_m: float = Field(default=0.3, ge=0.0, le=2.0)
+
+
+class BudgetModel(_Spec):
+    total_timesteps: int = Field(default=400_000, ge=100, le=100_000_000, description="Agent transitions.")
+    seed: int = Field(default=0, ge=0)
+
+
+class MarlSpec(_Spec):
+    """What ``ikg marl train --spec`` and the training worker accept."""
+
+    DEFAULT_HORIZON: ClassVar[int] = 75
+    """The trainer's horizon: 75 control steps at 25 Hz (EnvConfig.horizon)."""
+    DEFAULT_TOLERANCE_M: ClassVar[float] = 0.02
+
+    version: int = SPEC_VERSION
+    resource: str = Field(description="Graph id of the agents' Resource, e.g. resource:ur5.")
+    n_agents: int = Field(ge=1, le=MAX_AGENTS)
+    observation: ObservationSpec
+    action: ActionSpec
+    reward: RewardSpec
+    layout: LayoutModel = Field(default_factory=LayoutModel)
+    targets: TargetModel = Field(default_factory=TargetModel)
+    horizon: int = Field(default=DEFAULT_HORIZON, ge=1, le=10_000, description="Control steps per episode.")
+    tolerance_m: float = Field(default=DEFAULT_TOLERANCE_M, gt=0.0, le=0.5)
+    budget: BudgetModel = Field(default_factory=BudgetModel)
+    provenance: dict[str, str] = Field(
+        default_factory=dict, description="Field path -> graph node id, 'request' or 'default'."
+    )
+
+
+def config_hash(spec: MarlSpec) -> str:
+    """sha256 of the canonical spec without budget and provenance: equal hashes, equivalent tasks."""
+    data = spec.model_dump(mode="json", exclude={"budget", "provenance"})
+    text = json.dumps(data, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def spec_vector(spec: MarlSpec) -> list[float]:
+    """A numeric summary of a spec, for similarity between specs without graph embeddings."""
+    return [
+        float(spec.n_agents),
+        spec.observation.radius_m,
+        float(spec.action.dof),
+        spec.action.joint_range_deg / 360.0,
+        spec.action.max_speed_deg_s / 180.0,
+        spec.reward.group,
+        spec.reward.individual,
+        spec.reward.penalty / 10.0,
+        spec.layout.spacing_m,
+        spec.tolerance_m * 50.0,
+        spec.horizon / 100.0,
+        float(["joint", "task", "cylindrical"].index(spec.action.mode)),
+    ]
+
+
+def _layout(spec: MarlSpec) -> Any:
+    from services.sim.scene import LayoutSpec
+
+    if spec.layout.kind == "explicit" and spec.layout.base_positions:
+        positions = tuple(tuple(p) for p in spec.layout.base_positions)
+        yaws = spec.layout.base_yaws or [math.atan2(-p[1], -p[0]) if (p[0] or p[1]) else 0.0 for p in positions]
+        return LayoutSpec(base_positions=positions, base_yaws=tuple(yaws))  # type: ignore[arg-type]
+    return LayoutSpec.compact(spec.n_agents, spacing=spec.layout.spacing_m)
+
+
+def _reward_fields(spec: MarlSpec, base: Any) -> dict[str, float]:
+    """Group and individual weights scale the trainer's measured reward terms; the penalty
+    is the per-step collision penalty itself (the seed's 10 equals the trainer's default)."""
+    return {
+        "w_progress": base.w_progress * spec.reward.individual,
+        "w_reach": base.w_reach * spec.reward.individual,
+        "w_precision": base.w_precision * spec.reward.individual,
+        "w_group": base.w_group * spec.reward.group,
+        "w_success": base.w_success * spec.reward.group,
+        "w_collision": spec.reward.penalty,
+    }
+
+
+def build_env_config(spec: MarlSpec) -> EnvConfig:
+    """The simulator configuration of a spec (arms, layout, targets, rewards, limits)."""
+    from services.sim.config import EnvConfig
+
+    base = EnvConfig()
+    known = {f.name for f in fields(EnvConfig)}
+    values: dict[str, Any] = {
+        "n_arms": spec.n_agents,
+        "layout": _layout(spec),
+        "action_mode": spec.action.mode,
+        "horizon": spec.horizon,
+        "tolerance": spec.tolerance_m,
+        "obs_radius": spec.observation.radius_m,
+        "target_min_radius": spec.targets.min_radius_m,
+        "target_max_radius": spec.targets.max_radius_m,
+        "target_min_height": spec.targets.min_height_m,
+        "target_min_separation": spec.targets.min_separation_m,
+        **_reward_fields(spec, base),
+    }
+    if spec.targets.distribution in ("spread", "contested"):
+        values["target_distribution"] = spec.targets.distribution
+    extra: dict[str, Any] = {"marl_spec": spec.model_dump(mode="json"), "config_hash": config_hash(spec)}
+    if spec.targets.positions:
+        values["fixed_targets"] = tuple(tuple(p) for p in spec.targets.positions)
+    for name in [k for k in values if k not in known]:
+        extra[f"unsupported:{name}"] = values.pop(name)
+    return EnvConfig(**values, extra=extra)
+
+
+def build_train_config(spec: MarlSpec, *, out_dir: Path, **overrides: Any) -> TrainConfig:
+    """The trainer configuration of a spec: its env, budget and seed, other knobs default."""
+    from services.marl.config import TrainConfig
+
+    return TrainConfig(
+        env=build_env_config(spec),
+        total_timesteps=spec.budget.total_timesteps,
+        seed=spec.budget.seed,
+        out_dir=out_dir,
+        **overrides,
+    )
+
+
+def load_spec(path: Path) -> MarlSpec:
+    """A spec file: the ``marl_spec`` object itself, or a whole ``/v1/configure`` answer."""
+    data = json.loads(path.read_text(encoding="utf-8"))
+    if isinstance(data, dict) and "marl_spec" in data:
+        data = data["marl_spec"]
+    return MarlSpec.model_validate(data)

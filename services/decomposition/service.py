@@ -1,0 +1,226 @@
+"""Algorithm 1 end to end: ``decompose`` (lines 1-25) and ``configure`` (lines 26-41).
+
+Each named step is its own function in its own module; this module only runs them in
+the paper's order and collects the answer. Independent graph reads of one step run
+concurrently on the driver's connection pool.
+"""
+
+from __future__ import annotations
+
+import asyncio
+
+from services.core.settings import Settings
+from services.decomposition.analytics import EdgeList
+from services.decomposition.configuration import candidate_configurations, find_configuration, pathway
+from services.decomposition.conflict import ConflictContext, conflict
+from services.decomposition.divide import Division, divide_component
+from services.decomposition.fusion import fusion, rank
+from services.decomposition.marl_spec import config_hash
+from services.decomposition.models import (
+    CandidateConfig,
+    Component,
+    ConfigureResult,
+    ConflictReport,
+    DecomposeResult,
+    ResolvedThresholds,
+    SubTask,
+    TaskRequest,
+    Unresolved,
+)
+from services.decomposition.reuse import find_reusable_policy
+from services.decomposition.rule_search import RuleScope, task_search_rule
+from services.decomposition.semantic import SemanticIndex, find_maxprob_task, task_search_semantic
+from services.decomposition.spec_builder import build_spec
+from services.decomposition.terms import Lexicon, lexicon_cache
+from services.graph.client import GraphClient
+from services.ontology.validation import Violation
+
+NEIGHBOURHOOD_FANOUT = 50
+NEIGHBOURHOOD_MAX_EDGES = 5_000
+
+
+class NothingToSimulate(ValueError):
+    """configure cannot build a MARL input: no resource the graph knows and can simulate."""
+
+    def __init__(self, violations: list[Violation], decomposition: DecomposeResult) -> None:
+        super().__init__(f"{len(violations)} violation(s)")
+        self.violations = violations
+        self.decomposition = decomposition
+
+
+async def _search(
+    client: GraphClient,
+    index: SemanticIndex,
+    component: Component,
+    scope: RuleScope,
+    lexicon: Lexicon,
+    th: ResolvedThresholds,
+) -> tuple[list[SubTask], Unresolved | None]:
+    """Lines 5-24 for one component: rule, else semantic, else max-probability."""
+    found = await task_search_rule(client, component, scope, lexicon)
+    if found:
+        return found, None
+    candidates = None if scope.allowed is None else sorted(scope.allowed)
+    semantic = await task_search_semantic(index, component, candidates, th.semantic_max_distance)
+    if semantic is not None:
+        return [semantic], None
+    best, why = await find_maxprob_task(index, component, candidates, th.lambda_maxprob)
+    return ([best] if best else []), why
+
+
+async def decompose_division(
+    client: GraphClient, task: TaskRequest, settings: Settings, index: SemanticIndex
+) -> tuple[DecomposeResult, Division]:
+    th = ResolvedThresholds.resolve(settings, task.thresholds)
+    lexicon = await lexicon_cache(client).get(client, settings.decomposition_cache_ttl_s)
+    division = await divide_component(client, task, lexicon)
+    allowed = None
+    if division.context:
+        rows = await client.read("decomposition/context_subtasks", ids=division.context_ids)
+        allowed = frozenset(str(r["id"]) for r in rows)
+    scope = RuleScope(allowed)
+    searches = [_search(client, index, c, scope, lexicon, th) for c in division.components]
+    results, semantic_available = await asyncio.gather(asyncio.gather(*searches), index.available())
+    subtasks: list[SubTask] = []
+    unresolved: list[Unresolved] = []
+    for found, why in results:
+        subtasks += found
+        if why is not None:
+            unresolved.append(why)
+    result = DecomposeResult(
+        task=task.name,
+        thresholds=th,
+        resources=division.resources,
+        context=division.context,
+        components=division.components,
+        subtasks=subtasks,
+        unresolved=unresolved,
+        unresolved_resources=division.unresolved_resources,
+        semantic_available=semantic_available,
+    )
+    return result, division
+
+
+async def decompose(
+    client: GraphClient, task: TaskRequest, settings: Settings, index: SemanticIndex
+) -> DecomposeResult:
+    """POST /v1/decompose: components, sub-tasks (with method, score, path), unresolved."""
+    result, _ = await decompose_division(client, task, settings, index)
+    return result
+
+
+def _missing(result: DecomposeResult) -> list[Violation]:
+    out = []
+    for i, r in enumerate(result.resources):
+        if r.node is None:
+            out.append(
+                Violation(f"body.resources[{i}].name", f"no Resource named {r.name!r} in the IKG", "unknown_resource")
+            )
+        elif not r.simulatable:
+            out.append(
+                Violation(
+                    f"body.resources[{i}].name",
+                    f"{r.node.id} is not a robot arm with 6 joints and known joint range and speed",
+                    "not_simulatable",
+                )
+            )
+    if not result.resources:
+        out.append(Violation("body.resources", "the task names no resource to act as agents", "missing"))
+    return out
+
+
+async def _neighbourhood(client: GraphClient, ids: list[str]) -> EdgeList:
+    rows = await client.read(
+        "decomposition/neighbourhood", ids=ids, fanout=NEIGHBOURHOOD_FANOUT, max_edges=NEIGHBOURHOOD_MAX_EDGES
+    )
+    return EdgeList.from_rows(rows, ids)
+
+
+async def configure(
+    client: GraphClient, task: TaskRequest, settings: Settings, index: SemanticIndex
+) -> ConfigureResult:
+    """POST /v1/configure: Algorithm 1 lines 26-41, the marl_spec and the reuse decision."""
+    result, division = await decompose_division(client, task, settings, index)
+    th = result.thresholds
+    resource, n_agents = division.agents()
+    if resource is None or resource.node is None:
+        raise NothingToSimulate(_missing(result), result)
+    task_ids = list(dict.fromkeys(s.task.id for s in result.subtasks))
+    path_ids = division.context_ids + task_ids
+    rows, path = await asyncio.gather(
+        candidate_configurations(client, task_ids, division.context_ids), pathway(client, path_ids)
+    )
+    found = [
+        c
+        for tid in task_ids
+        if (c := find_configuration(tid, rows.get(tid, []), resource_id=resource.node.id, n_agents=n_agents))
+    ]
+    cfgs, conflicts = await _integrate(client, found, th, settings, index)
+    spec, defaults = build_spec(
+        task=task,
+        resource_id=resource.node.id,
+        resource=division.resource_specs[resource.node.id],
+        n_agents=n_agents,
+        cfgs=cfgs,
+        path=path,
+    )
+    base = max(cfgs, key=lambda c: (c.fit, c.node.id)) if cfgs else None
+    reuse = await find_reusable_policy(
+        client,
+        spec,
+        index=index,
+        config_id=base.node.id if base else None,
+        min_similarity=th.reuse_min_similarity,
+        min_success=th.reuse_min_success,
+    )
+    return ConfigureResult(
+        decomposition=result,
+        configurations=cfgs,
+        conflicts=conflicts,
+        marl_spec=spec,
+        defaults=defaults,
+        fallback=not cfgs,
+        reuse=reuse,
+        training_needed=reuse.policy is None,
+        config_hash=config_hash(spec),
+    )
+
+
+async def _integrate(
+    client: GraphClient,
+    found: list[CandidateConfig],
+    th: ResolvedThresholds,
+    settings: Settings,
+    index: SemanticIndex,
+) -> tuple[list[CandidateConfig], list[ConflictReport]]:
+    """Lines 26-40: add each configuration, or fuse it with those it conflicts with."""
+    merged: dict[str, CandidateConfig] = {}
+    for c in found:  # one candidate per Configuration node, serving all its sub-tasks
+        if c.node.id in merged:
+            old = merged[c.node.id]
+            merged[c.node.id] = old.model_copy(update={"subtasks": old.subtasks + c.subtasks})
+        else:
+            merged[c.node.id] = c
+    candidates = sorted(merged.values(), key=lambda c: (-c.fit, c.node.id))
+    if len(candidates) < 2:
+        return candidates, []
+    ids = [c.node.id for c in candidates]
+    graph, recorded_rows = await asyncio.gather(
+        _neighbourhood(client, ids), client.read("decomposition/recorded_conflicts", ids=ids)
+    )
+    recorded = {frozenset((str(r["a"]), str(r["b"]))) for r in recorded_rows}
+    ctx = ConflictContext(graph, recorded, index, th.rho, th.str_d_scale)
+    ranking = rank(candidates, graph, damping=th.damping, default_damping=settings.decomposition_damping)
+    cfgs: list[CandidateConfig] = []
+    reports: list[ConflictReport] = []
+    for cfg in candidates:
+        conflicted = await conflict(cfg, cfgs, ctx)
+        if not conflicted:
+            cfgs.append(cfg)
+            continue
+        fused, notes = fusion(cfg, conflicted, ranking, th.rho)
+        reports += notes
+        if fused is not None:
+            gone = {c.other.node.id for c in conflicted}
+            cfgs = [c for c in cfgs if c.node.id not in gone] + [fused]
+    return sorted(cfgs, key=lambda c: (-c.fit, c.node.id)), reports
