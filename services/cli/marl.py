@@ -27,6 +27,12 @@ def train_cmd(
     train_freq: int = typer.Option(1, help="Vector steps per update phase."),
     gradient_steps: int = typer.Option(1),
     tensorboard: bool = typer.Option(True),
+    spec: Path | None = typer.Option(
+        None,
+        "--spec",
+        help="A marl_spec (or a whole /v1/configure answer) as JSON; it sets the arms, layout, targets, "
+        "rewards, observation radius, action mode and limits, horizon, seed and budget.",
+    ),
 ) -> None:
     """Train one SAC on all agents' transitions; write the artifact under --out."""
     from tqdm import tqdm
@@ -37,20 +43,29 @@ def train_cmd(
 
     if action_mode not in ("joint", "task", "cylindrical"):
         raise typer.BadParameter("action mode must be joint, task or cylindrical")
-    cfg = TrainConfig(
-        env=default_env().with_(n_arms=arms, action_mode=action_mode),
-        total_timesteps=timesteps,
-        seed=seed,
-        out_dir=out,
-        target_success_rate=target_success if target_success > 0 else None,
-        curriculum=curriculum,
-        init_policy=init_policy,
-        torch_threads=threads,
-        batch_size=batch_size,
-        train_freq=train_freq,
-        gradient_steps=gradient_steps,
-        tensorboard=tensorboard,
-    )
+    common = {
+        "target_success_rate": target_success if target_success > 0 else None,
+        "curriculum": curriculum,
+        "init_policy": init_policy,
+        "torch_threads": threads,
+        "batch_size": batch_size,
+        "train_freq": train_freq,
+        "gradient_steps": gradient_steps,
+        "tensorboard": tensorboard,
+    }
+    if spec is not None:
+        from services.decomposition.marl_spec import build_train_config, load_spec
+
+        cfg = build_train_config(load_spec(spec), out_dir=out, **common)
+        timesteps = cfg.total_timesteps
+    else:
+        cfg = TrainConfig(
+            env=default_env().with_(n_arms=arms, action_mode=action_mode),
+            total_timesteps=timesteps,
+            seed=seed,
+            out_dir=out,
+            **common,  # type: ignore[arg-type]
+        )
     bar = tqdm(total=timesteps, unit="tr", dynamic_ncols=True)
 
     def report(p: dict[str, Any]) -> bool:

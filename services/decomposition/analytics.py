@@ -65,16 +65,19 @@ class EdgeList:
     def to_igraph(self) -> ig.Graph:
         g = ig.Graph(n=len(self.ids), edges=self.edges, directed=False)
         g.es["weight"] = self.weights
+        g.es["strength"] = [1.0 / w for w in self.weights]
         return g
 
     def to_networkx(self) -> nx.Graph:
+        """Parallel edges collapse: the cheapest cost, and strengths added up."""
         g = nx.Graph()
         g.add_nodes_from(range(len(self.ids)))
         for (a, b), w in zip(self.edges, self.weights, strict=True):
             if g.has_edge(a, b):
-                g[a][b]["weight"] += w  # parallel edges add up, as igraph's Louvain does
+                g[a][b]["weight"] = min(g[a][b]["weight"], w)
+                g[a][b]["strength"] += 1.0 / w
             else:
-                g.add_edge(a, b, weight=w)
+                g.add_edge(a, b, weight=w, strength=1.0 / w)
         return g
 
 
@@ -95,7 +98,10 @@ def pagerank(graph: EdgeList, damping: float, backend: Backend = DEFAULT_BACKEND
 
 
 def louvain(graph: EdgeList, backend: Backend = DEFAULT_BACKEND) -> dict[str, int]:
-    """Communities by Louvain's modularity gain (Eq. 6), on the edge weights; seeded."""
+    """Communities by Louvain's modularity gain (Eq. 6); seeded.
+
+    An IKG edge ``weight`` is a structural *cost* (what STR_D adds up), so the edge
+    weight of Eq. 6 is its inverse, the strength of the tie."""
     if not graph.ids:
         return {}
     if backend == "igraph":
@@ -103,9 +109,9 @@ def louvain(graph: EdgeList, backend: Backend = DEFAULT_BACKEND) -> dict[str, in
 
         random.seed(LOUVAIN_SEED)  # igraph draws from Python's RNG
         ig.set_random_number_generator(random)
-        membership = graph.to_igraph().community_multilevel(weights="weight").membership
+        membership = graph.to_igraph().community_multilevel(weights="strength").membership
     else:
-        communities = nx.community.louvain_communities(graph.to_networkx(), weight="weight", seed=LOUVAIN_SEED)
+        communities = nx.community.louvain_communities(graph.to_networkx(), weight="strength", seed=LOUVAIN_SEED)
         membership = [0] * len(graph.ids)
         for c, members in enumerate(communities):
             for i in members:

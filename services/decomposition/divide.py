@@ -25,11 +25,14 @@ from services.decomposition.models import (
     ResolvedResource,
     TaskRequest,
 )
-from services.decomposition.terms import Lexicon, Mention
+from services.decomposition.terms import Lexicon, Mention, count_in_text
 from services.graph.client import GraphClient
 
 MAX_COMPONENTS_PER_RESOURCE = 64
 MENTION_LABELS = {"ObjectEntity", "Task", "TaskSpace", "EnvironmentFactor", "Constraint", "TaskFunction"}
+TASK_MENTION_MIN = 0.45
+"""A Task named by at least half its words (scattered) is a component; rule search keeps
+it only inside the task context."""
 CONTEXT_SHARE = 0.75
 """Context tasks score at least this share of the best one."""
 SIMULATABLE_KINDS = {"robot"}
@@ -93,10 +96,11 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
     ]
     ids = sorted({ref.id for _, ref, _ in resolved if ref is not None})
     specs = {str(row["id"]): row for row in await client.read("decomposition/resources", ids=ids)} if ids else {}
+    said = count_in_text(task.description)
     resources = [
         ResolvedResource(
             name=task.resources[i].name,
-            count=task.resources[i].count,
+            count=task.resources[i].count or said or 1,
             node=ref,
             match=match,  # type: ignore[arg-type]
             simulatable=ref is not None and simulatable(specs.get(ref.id, {})),
@@ -115,7 +119,7 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
             source="description",
         )
         for m in mentions
-        if m.entry.label == "Task" and m.score >= 1.0 and m.entry.level != "task"
+        if m.entry.label == "Task" and m.score >= TASK_MENTION_MIN and m.entry.level != "task"
     ]
     context = await task_context(client, resources, mentions)
     return Division(
@@ -155,7 +159,9 @@ def _object_components(task: TaskRequest, lexicon: Lexicon, mentions: list[Menti
         partial = [m for m in lexicon.mentions(text, {"ObjectEntity"}) if m.score >= 0.5]
         hits = exact or partial
         node = _ref(hits[0].entry.id, hits[0].entry.label, hits[0].entry.name) if hits else None
-        out.append(Component(key=f"request.objects[{i}]", kind="object", text=text, node=node, source=f"request.objects[{i}]"))
+        out.append(
+            Component(key=f"request.objects[{i}]", kind="object", text=text, node=node, source=f"request.objects[{i}]")
+        )
     for m in mentions:
         if m.entry.label == "ObjectEntity" and m.score >= 1.0:
             out.append(

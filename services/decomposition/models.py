@@ -43,7 +43,12 @@ class ResourceRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     name: str = Field(min_length=1, max_length=100, description="Name, model or alias of a Resource node, e.g. UR5.")
-    count: int = Field(default=1, ge=1, le=MAX_AGENTS, description="How many of it take part (agents).")
+    count: int | None = Field(
+        default=None,
+        ge=1,
+        le=MAX_AGENTS,
+        description="How many take part; default: the count the description gives, or 1.",
+    )
 
 
 class LayoutRequest(BaseModel):

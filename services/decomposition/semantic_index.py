@@ -15,3 +15,8 @@ def semantic_index(app: Any, client: GraphClient) -> SemanticIndex:
         index = NoEmbeddings()
         app.state.semantic_index = index
     return index  # type: ignore[no-any-return]
+
+
+async def cli_semantic_index(client: GraphClient) -> SemanticIndex:
+    """The index for command-line runs (no app)."""
+    return NoEmbeddings()

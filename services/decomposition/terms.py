@@ -28,6 +28,8 @@ WORDS_FOR_NUMBERS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
 }  # fmt: skip
 PARTIAL_MIN_COVERAGE = 0.5
+SCATTERED = 0.9
+"""Score factor of a partial match (a whole phrase in order scores 1)."""
 PARTIAL_MAX_DF = 50
 """A word that occurs in more phrases than this is too common to carry a partial match."""
 
@@ -136,8 +138,8 @@ class Lexicon:
                 for entry in hits:
                     covered = tuple(w for w in entry.phrase if w in present)
                     coverage = len(set(covered)) / len(set(entry.phrase))
-                    if PARTIAL_MIN_COVERAGE <= coverage < 1.0:
-                        keep(Mention(entry, round(coverage, 3), covered))
+                    if coverage >= PARTIAL_MIN_COVERAGE:  # all words but not in order: a little less
+                        keep(Mention(entry, round(coverage * SCATTERED, 3), covered))
         return sorted(best.values(), key=lambda m: (-m.score, m.entry.id))
 
 
