@@ -1,0 +1,215 @@
+"""Latency of ``POST /v1/decompose`` and ``/v1/configure``, and the graph analytics behind them.
+
+In a dedicated Neo4j started here (port 18640, data under var/bench), two graphs in turn:
+
+  * ``seed``: the files of schema/seed/ (about 100 nodes);
+  * ``100k``: the same seed plus the generated IKG of ``bench_ingest_throughput``
+    (2000 robot cells x 50 nodes and 150 edges = 100k nodes, 300k edges).
+
+For each, the analytics are refreshed (PageRank + Louvain cached on the nodes), a real
+uvicorn API is started on port 18641 and the paper's example and a paraphrase are posted in
+turn, one request at a time (closed loop, warm-up first). p50/p99 per endpoint.
+
+On the 100k graph the analytics run with igraph (the choice) and networkx (the alternative)
+in the same run, on the same edge list: whole-graph PageRank (Eq. 5) and Louvain (Eq. 6),
+and Dijkstra (STR_D) between configuration pairs, both on the whole graph and on the
+bounded neighbourhood a configure request uses.
+
+Usage:  .venv/bin/python bench/bench_decompose.py [--requests 200] [--cells 2000]
+Writes bench/results/decompose.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import contextlib
+import random
+import shutil
+import statistics
+import sys
+import time
+from collections.abc import Iterator
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+for _p in (REPO_ROOT, REPO_ROOT / "bench"):
+    if str(_p) not in sys.path:
+        sys.path.insert(0, str(_p))
+
+import httpx  # noqa: E402
+from bench_api_latency import API_KEY, api_server  # noqa: E402
+from bench_ingest_throughput import (  # noqa: E402
+    generate_graph,
+    ingest_batches,
+    install_sigterm,
+    machine_info,
+    package_versions,
+    to_batches,
+    write_json,
+)
+
+from services.cli.graph_commands import default_seed_files  # noqa: E402
+from services.core.settings import Settings  # noqa: E402
+from services.decomposition import analytics  # noqa: E402
+from services.decomposition.models import PAPER_EXAMPLE, PARAPHRASE_EXAMPLE  # noqa: E402
+from services.graph.client import GraphClient  # noqa: E402
+from services.seed.loader import seed_files  # noqa: E402
+
+RESULT_PATH = REPO_ROOT / "bench" / "results" / "decompose.json"
+NEO4J_PORT = 18640
+API_PORT = 18641
+BENCH_VAR = REPO_ROOT / "var" / "bench"
+BODIES = [PAPER_EXAMPLE, PARAPHRASE_EXAMPLE]
+
+
+@contextlib.contextmanager
+def neo4j_server() -> Iterator[Settings]:
+    from services.neo4j_local import launcher
+
+    var_dir = BENCH_VAR / "decompose"
+    shutil.rmtree(var_dir, ignore_errors=True)
+    settings = Settings(var_dir=var_dir, neo4j_bolt_port=NEO4J_PORT, neo4j_uri=f"bolt://127.0.0.1:{NEO4J_PORT}")
+    try:
+        launcher.start(settings)
+        yield settings
+    finally:
+        launcher.stop(settings)
+        shutil.rmtree(var_dir, ignore_errors=True)
+
+
+def percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, max(0, round(q * (len(ordered) - 1))))]
+
+
+def latency(base: str, requests: int, warmup: int) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    with httpx.Client(base_url=base, headers={"X-API-Key": API_KEY}, timeout=30) as http:
+        for endpoint in ("/v1/decompose", "/v1/configure"):
+            for i in range(warmup):
+                http.post(endpoint, json=BODIES[i % 2]).raise_for_status()
+            times = []
+            for i in range(requests):
+                t0 = time.perf_counter()
+                r = http.post(endpoint, json=BODIES[i % 2])
+                times.append((time.perf_counter() - t0) * 1000)
+                r.raise_for_status()
+            out[endpoint] = {
+                "requests": requests,
+                "p50_ms": round(percentile(times, 0.5), 2),
+                "p99_ms": round(percentile(times, 0.99), 2),
+                "mean_ms": round(statistics.fmean(times), 2),
+            }
+            print(f"  {endpoint}: p50 {out[endpoint]['p50_ms']} ms, p99 {out[endpoint]['p99_ms']} ms", flush=True)
+    return out
+
+
+def timed(fn: Any, *args: Any, repeat: int = 1) -> tuple[float, Any]:
+    best, value = float("inf"), None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        value = fn(*args)
+        best = min(best, time.perf_counter() - t0)
+    return round(best, 4), value
+
+
+def compare_analytics(graph: analytics.EdgeList, config_ids: list[str], local: analytics.EdgeList) -> dict[str, Any]:
+    """igraph vs networkx on the same edge lists, same process, same run."""
+    rng = random.Random(0)
+    pairs_src = rng.sample(config_ids, min(5, len(config_ids)))
+    pairs_dst = rng.sample(config_ids, min(5, len(config_ids)))
+    local_ids = [i for i in config_ids if i in local.index]
+    out: dict[str, Any] = {"nodes": len(graph.ids), "edges": len(graph.edges), "local_edges": len(local.edges)}
+    for backend in ("igraph", "networkx"):
+        row: dict[str, Any] = {}
+        row["build_graph_s"] = timed(graph.to_igraph if backend == "igraph" else graph.to_networkx)[0]
+        row["pagerank_s"], ranks = timed(analytics.pagerank, graph, 0.85, backend)
+        row["louvain_s"], communities = timed(analytics.louvain, graph, backend)
+        row["communities"] = len(set(communities.values()))
+        row["dijkstra_whole_5x5_s"] = timed(analytics.dijkstra, graph, pairs_src, pairs_dst, backend)[0]
+        row["dijkstra_local_s"] = timed(analytics.dijkstra, local, local_ids, local_ids, backend, repeat=5)[0]
+        row["pagerank_local_s"] = timed(analytics.pagerank, local, 0.7, backend, repeat=5)[0]
+        row["louvain_local_s"] = timed(analytics.louvain, local, backend, repeat=5)[0]
+        top = sorted(ranks, key=lambda k: -ranks[k])[:10]
+        row["top10_pagerank"] = top
+        out[backend] = row
+        print(f"  {backend}: {row}", flush=True)
+    out["same_top10_pagerank"] = out["igraph"]["top10_pagerank"] == out["networkx"]["top10_pagerank"]
+    return out
+
+
+async def load_100k(settings: Settings, cells: int) -> dict[str, Any]:
+    client = GraphClient(settings)
+    try:
+        batches = to_batches(generate_graph(cells), settings.ingest_batch_size * 4)
+        return await ingest_batches(client, batches, settings.ingest_batch_size)
+    finally:
+        await client.close()
+
+
+async def refresh(settings: Settings) -> dict[str, Any]:
+    client = GraphClient(settings)
+    try:
+        report = await analytics.refresh(client, damping=settings.decomposition_damping)
+        graph = await analytics.load_graph(client)
+        rows = await client.read("decomposition/analytics_nodes")
+        config_ids = [str(r["id"]) for r in rows if str(r["id"]).startswith("config:")]
+        local_rows = await client.read("decomposition/neighbourhood", ids=config_ids, fanout=50, max_edges=5000)
+        local = analytics.EdgeList.from_rows(local_rows, config_ids)
+        return {"refresh": report.__dict__, "graph": graph, "config_ids": config_ids, "local": local}
+    finally:
+        await client.close()
+
+
+def run(args: argparse.Namespace) -> dict[str, Any]:
+    results: dict[str, Any] = {"graphs": {}}
+    with neo4j_server() as settings:
+        asyncio.run(seed_files(default_seed_files(), settings=settings))
+        for name in ("seed", "100k"):
+            print(f"[{name}]", flush=True)
+            entry: dict[str, Any] = {}
+            if name == "100k":
+                t0 = time.perf_counter()
+                entry["ingest"] = asyncio.run(load_100k(settings, args.cells))
+                print(f"  ingested in {time.perf_counter() - t0:.1f}s", flush=True)
+            info = asyncio.run(refresh(settings))
+            entry["refresh"] = info["refresh"]
+            entry["nodes"], entry["edges"] = info["refresh"]["nodes"], info["refresh"]["edges"]
+            print(f"  refresh {info['refresh']}", flush=True)
+            if name == "100k":
+                entry["analytics"] = compare_analytics(info["graph"], info["config_ids"], info["local"])
+            with api_server(settings, API_PORT, BENCH_VAR / "decompose-uvicorn.log") as base:
+                entry["latency"] = latency(base, args.requests, args.warmup)
+            results["graphs"][name] = entry
+    return results
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--requests", type=int, default=200, help="Timed requests per endpoint and graph.")
+    parser.add_argument("--warmup", type=int, default=20)
+    parser.add_argument("--cells", type=int, default=2000, help="Generated cells (50 nodes each).")
+    args = parser.parse_args(argv)
+    install_sigterm()
+    started = datetime.now(UTC).isoformat()
+    results = run(args)
+    payload = {
+        "benchmark": "decompose",
+        "command": "python bench/bench_decompose.py" + (f" --cells {args.cells}" if args.cells != 2000 else ""),
+        "started_at": started,
+        "machine": machine_info(),
+        "versions": package_versions("neo4j", "fastapi", "igraph", "networkx", "scipy"),
+        "parameters": {"requests": args.requests, "warmup": args.warmup, "cells": args.cells,
+                       "bodies": ["paper example", "paraphrase"], "concurrency": 1},  # fmt: skip
+        **results,
+    }
+    write_json(RESULT_PATH, payload)
+    print(f"wrote {RESULT_PATH}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,114 @@
+""":class:`SemanticIndex` over the graph embeddings of :mod:`services.embedding`.
+
+Adapts its searches to what Algorithm 1 asks: candidates restricted to the task
+context's sub-tasks (the search asks the vector index for ``top_k`` and keeps the
+allowed ones), cosines in [-1, 1] (the embedding searches report (1 + cos) / 2), and
+"no model yet" or "no such vector" as "nothing found" rather than an error.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+from services.decomposition.semantic import Hit
+from services.graph.client import GraphClient
+
+TOP_K = 50
+MODEL_TTL_S = 30.0
+TEXT_LABEL = "ObjectEntity"
+"""Text-only components are objects the graph does not know: embedded with that label."""
+
+
+class GraphEmbeddingIndex:
+    def __init__(self, client: GraphClient, *, model_ttl_s: float = MODEL_TTL_S) -> None:
+        self.client = client
+        self.model_ttl_s = model_ttl_s
+        self._model: Any = None
+        self._model_at = 0.0
+
+    async def _current(self) -> Any:
+        from services.embedding import NoEmbeddingModel, current_model
+
+        if self._model is None or time.monotonic() - self._model_at > self.model_ttl_s:
+            try:
+                self._model = await current_model(self.client)
+            except NoEmbeddingModel:
+                self._model = None
+            self._model_at = time.monotonic()
+        return self._model
+
+    async def available(self) -> bool:
+        return await self._current() is not None
+
+    def _source(self, node_id: str | None, text: str) -> Any:
+        from services.embedding import Source
+
+        return Source(node_id=node_id) if node_id is not None else Source(text=text, label=TEXT_LABEL)
+
+    async def translate(
+        self, *, head_id: str | None, text: str, relation: str, candidates: list[str] | None
+    ) -> Hit | None:
+        """Eq. 2 through ``translation_search``; the nearest allowed Task and its distance."""
+        from services.embedding import UnknownRelation, translation_search
+        from services.nodes.service import NodeNotFound
+
+        model = await self._current()
+        if model is None:
+            return None
+        try:
+            result = await translation_search(
+                self.client,
+                source=self._source(head_id, text),
+                relation=relation,
+                target_label="Task",
+                top_k=TOP_K,
+                model=model,
+            )
+        except (UnknownRelation, NodeNotFound):
+            return None
+        allowed = None if candidates is None else set(candidates)
+        hits = [h for h in result.hits if allowed is None or h.id in allowed]
+        if not hits:
+            return None
+        best = min(hits, key=lambda h: (h.distance if h.distance is not None else float("inf"), h.id))
+        return Hit(best.id, best.name or best.id, float(best.distance or 0.0))
+
+    async def most_similar(self, *, node_id: str | None, text: str, candidates: list[str] | None) -> Hit | None:
+        """Eq. 3 through ``maxprob_search``; the most similar allowed Task and its cosine."""
+        from services.embedding import maxprob_search
+        from services.nodes.service import NodeNotFound
+
+        model = await self._current()
+        if model is None:
+            return None
+        try:
+            result = await maxprob_search(
+                self.client,
+                source=self._source(node_id, text),
+                target_label="Task",
+                top_k=TOP_K,
+                threshold=0.0,
+                model=model,
+            )
+        except NodeNotFound:
+            return None
+        allowed = None if candidates is None else set(candidates)
+        hits = [h for h in result.hits if allowed is None or h.id in allowed]
+        if not hits:
+            return None
+        best = max(hits, key=lambda h: (h.score, h.id))
+        return Hit(best.id, best.name or best.id, 2.0 * float(best.score) - 1.0)
+
+    async def cosine(self, a: str, b: str) -> float | None:
+        """SEM_D (Eq. 3) of two nodes, None without a model or an embedding."""
+        from services.embedding import semantic_similarity
+        from services.nodes.service import NodeNotFound
+
+        model = await self._current()
+        if model is None:
+            return None
+        try:
+            return float(await semantic_similarity(self.client, a, b, model=model))
+        except NodeNotFound:
+            return None
