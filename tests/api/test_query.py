@@ -123,5 +123,5 @@ def test_injection_attempts_are_rejected_or_inert(api: TestClient, clean_graph: 
     response = api.post("/v1/query", json=inert)
     assert response.status_code == 200 and response.json()["count"] == 0
     by_id = {"start": {"id": "r:ur5' OR true //"}}
-    assert api.post("/v1/query", json=by_id).json()["count"] == 0
+    assert api.post("/v1/query", json=by_id).status_code == 422  # ids follow the node-id pattern
     assert count_graph(clean_graph) == (3, 0)
