@@ -83,8 +83,9 @@ class Settings(BaseSettings):
     """How often the service checks that the Neo4j store is still the one it set up the schema on."""
     max_body_bytes: int = Field(default=64 * 1024 * 1024, ge=1024)
     """Largest request body (JSON or multipart); larger gets 413 before it is read whole."""
-    rule_query_concurrency: int = Field(default=2, ge=1)
-    """Rule queries running at once; more wait, so they cannot starve node look-ups."""
+    rule_query_concurrency: int = Field(default=1, ge=1)
+    """Rule queries running at once (per process); more wait, so open-ended queries cannot
+    take the cores from node look-ups."""
 
     # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
     decomposition_lambda: float = Field(default=0.5, ge=-1.0, le=1.0)

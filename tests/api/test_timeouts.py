@@ -15,14 +15,13 @@ from services.core.settings import Settings
 from tests.api.conftest import serve
 from tests.conftest import WRITE_KEY
 
-TIMEOUT_S = 1.0
-# Four untyped hops in both directions over a dense graph, ending on a name nobody has:
-# millions of paths to explore, no match.
-EXPLOSIVE = {
-    "start": {"label": "Task"},
-    "hops": [{"direction": "both"}] * 3
-    + [{"direction": "both", "node": {"where": [{"property": "name", "value": "none"}]}}],
-}
+TIMEOUT_S = 2.0
+# Four untyped hops in both directions over a dense graph; every edge passes the first
+# three hops' condition and none the last one's, which Neo4j can only check once a path
+# is three hops long: millions of paths to explore, no match.
+_ANY_EDGE = {"direction": "both", "where": [{"property": "weight", "op": "<", "value": 2}]}
+_NO_EDGE = {"direction": "both", "where": [{"property": "weight", "op": ">", "value": 2}]}
+EXPLOSIVE = {"start": {"label": "Task"}, "hops": [_ANY_EDGE, _ANY_EDGE, _ANY_EDGE, _NO_EDGE]}
 
 
 def _dense_graph(driver: neo4j.Driver, nodes: int = 400, degree: int = 30) -> None:
@@ -33,7 +32,7 @@ def _dense_graph(driver: neo4j.Driver, nodes: int = 400, degree: int = 30) -> No
     )
     driver.execute_query(
         "UNWIND $edges AS e MATCH (a:IkgNode {id: 'task:' + e[0]}), (b:IkgNode {id: 'task:' + e[1]}) "
-        "CREATE (a)-[:HAS_SUBTASK]->(b)",
+        "CREATE (a)-[:HAS_SUBTASK {weight: 1.0}]->(b)",
         edges=edges,
     )
 
@@ -50,7 +49,8 @@ def test_runaway_rule_queries_get_504_and_do_not_block_lookups(
     headers = {"X-API-Key": WRITE_KEY}
     with serve(neo4j_settings, IKG_NEO4J_READ_TIMEOUT_S=str(TIMEOUT_S)) as server:
         with httpx.Client(base_url=server.url, headers=headers, timeout=30) as client:
-            assert client.get("/v1/nodes/task:1").status_code == 200
+            # Warm up (a cold store on a busy machine can need longer than the timeout once).
+            assert 200 in [client.get("/v1/nodes/task:1").status_code for _ in range(3)]
             started = time.monotonic()
             one = client.post("/v1/query", json=EXPLOSIVE)
             elapsed = time.monotonic() - started

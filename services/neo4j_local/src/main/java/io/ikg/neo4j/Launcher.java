@@ -90,6 +90,9 @@ public final class Launcher {
                 .setConfig(GraphDatabaseSettings.auth_enabled, true)
                 // A server-side bound on every transaction, whatever the client asks for.
                 .setConfig(GraphDatabaseSettings.transaction_timeout, Duration.ofSeconds(args.txTimeoutSeconds()))
+                // Check for timed-out transactions every 100 ms (default 2 s), so a query past its
+                // timeout stops close to it and stops taking CPU from the others.
+                .setConfig(GraphDatabaseSettings.transaction_monitor_check_interval, Duration.ofMillis(100))
                 .setConfig(GraphDatabaseSettings.default_listen_address, new SocketAddress(args.boltHost()))
                 .setConfig(GraphDatabaseSettings.default_advertised_address, new SocketAddress(args.boltHost()))
                 .setConfig(BoltConnector.enabled, true)
