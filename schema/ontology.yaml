@@ -13,11 +13,19 @@ common_node_properties:
   description: {type: string, description: "Free text; full-text searchable."}
   aliases: {type: string_list, description: "Other names for entity resolution (section 3.1.1)."}
   source: {type: string, description: "Where the knowledge came from (document, sensor, operator, training run)."}
+  # Provenance of knowledge extracted from text and tables (section 3.1.1, Figure 3).
+  provenance_documents: {type: string_list, description: "Ids of the documents this node was extracted from."}
+  provenance_spans: {type: string_list, description: "Mentions as `document#start-end` (character offsets, end exclusive)."}
+  extractor: {type: string, description: "What produced the node, e.g. `spacy-rules/1` or `spec-sheet/1`."}
+  confidence: {type: float, description: "Extraction or resolution confidence in [0, 1]."}
 
 common_edge_properties:
   weight: {type: float, description: "Structural cost used by STR_D (Dijkstra, Eq. 4); default 1.0."}
   confidence: {type: float, description: "Extraction or rule confidence in [0, 1]."}
   source: {type: string, description: "Where the relationship came from."}
+  provenance_document: {type: string, description: "Id of the document the relationship was extracted from."}
+  provenance_span: {type: string, description: "Character span `start-end` of the sentence that states it."}
+  extractor: {type: string, description: "What produced the relationship, e.g. `spacy-rules/1`."}
 
 labels:
   # --- Table 1 -------------------------------------------------------------

@@ -71,8 +71,7 @@ def test_neo4j_image_auth_volume_healthcheck(compose: dict[str, Any]) -> None:
     assert auth.startswith("neo4j/") and "IKG_NEO4J_PASSWORD" in auth
     assert "none" not in auth.lower()
     volumes = [
-        str(v) if not isinstance(v, dict) else f"{v['source']}:{v['target']}"
-        for v in neo4j.get("volumes") or []
+        str(v) if not isinstance(v, dict) else f"{v['source']}:{v['target']}" for v in neo4j.get("volumes") or []
     ]
     data_volumes = [v for v in volumes if v.split(":")[1] == "/data"]
     assert data_volumes, "neo4j needs a volume for /data"
@@ -138,9 +137,7 @@ def _docker_compose_available() -> bool:
     docker = shutil.which("docker")
     if docker is None:
         return False
-    probe = subprocess.run(
-        [docker, "compose", "version"], capture_output=True, text=True, timeout=30, check=False
-    )
+    probe = subprocess.run([docker, "compose", "version"], capture_output=True, text=True, timeout=30, check=False)
     return probe.returncode == 0
 
 

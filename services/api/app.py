@@ -9,7 +9,7 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 
 from services.api.problems import install_problem_handlers
-from services.api.routes import health, ingest, nodes, ontology, query
+from services.api.routes import extraction, health, ingest, nodes, ontology, quality, query
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.ontology import get_ontology
@@ -54,6 +54,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "nodes", "description": "Look-ups, fuzzy search and neighbourhoods."},
             {"name": "query", "description": "Rule-based search (Task_search_rule)."},
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
+            {"name": "quality", "description": "Quality check: uniqueness, validity, consistency, dangling, orphan."},
             {"name": "health", "description": "Liveness and readiness."},
         ],
     )
@@ -64,4 +65,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(nodes.router)
     app.include_router(query.router)
     app.include_router(ontology.router)
+    app.include_router(extraction.router)
+    app.include_router(quality.router)
     return app

@@ -53,6 +53,28 @@ class Settings(BaseSettings):
     retry_after_s: int = 5
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
+    # --- Knowledge extraction, entity resolution and quality (section 3.1.1) ---------
+    extraction_spacy_model: str = ""
+    """An installed spaCy pipeline (e.g. ``en_core_web_sm``) to tokenise and parse with;
+    empty = spaCy's blank English plus rules (no model download, ever)."""
+    extraction_max_documents: int = Field(default=100, ge=1)
+    """Documents accepted by one ``POST /v1/ingest/text``; more gives 413."""
+    extraction_max_document_chars: int = Field(default=100_000, ge=1)
+    """Characters per document; a longer one is a 422 naming its path."""
+    extraction_max_known_entities: int = Field(default=200_000, ge=1)
+    """Graph nodes loaded into the term corpus and the resolution index."""
+    extraction_merge_threshold: float = Field(default=0.9, ge=0.0, le=1.0)
+    """Resolution score at or above which an extracted entity becomes the existing node."""
+    extraction_proposal_threshold: float = Field(default=0.75, ge=0.0, le=1.0)
+    """Score at or above which a merge is proposed (listed by ``GET /v1/quality``) but not applied."""
+    extraction_conflict_policy: Literal["flag", "refuse"] = "flag"
+    """New data contradicting a stored value: ``refuse`` the request (422), or ``flag`` it
+    (kept as a separate node that ``GET /v1/quality`` reports as a conflict)."""
+    extraction_embedding_property: str = "embedding"
+    """Node property holding an embedding vector; used for resolution when both sides have one."""
+    quality_max_items: int = Field(default=500_000, ge=1)
+    """Nodes (and, separately, relationships) read by one quality check."""
+
     @field_validator("api_keys")
     @classmethod
     def _check_keys(cls, value: str) -> str:

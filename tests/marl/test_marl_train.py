@@ -124,9 +124,7 @@ def test_cli_eval_json(trained: TrainResult) -> None:
     )
     assert res.exit_code == 0, res.output
     data = json.loads(res.output)
-    assert {"success_rate", "collision_rate", "per_arm_reach_rate", "mean_steps_to_reach"} <= set(
-        data
-    )
+    assert {"success_rate", "collision_rate", "per_arm_reach_rate", "mean_steps_to_reach"} <= set(data)
 
 
 def test_cli_train_smoke(tmp_path: Path) -> None:

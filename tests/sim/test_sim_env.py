@@ -127,12 +127,8 @@ def test_action_penalty() -> None:
 
 
 def _head_on_env(**weights: float) -> MultiUR5Env:
-    layout = LayoutSpec(
-        base_positions=((-0.45, 0.0, 0.0), (0.45, 0.0, 0.0)), base_yaws=(0.0, 3.1416)
-    )
-    cfg = EnvConfig(
-        n_arms=2, layout=layout, action_mode="cylindrical", horizon=60, **{**ZERO_W, **weights}
-    )
+    layout = LayoutSpec(base_positions=((-0.45, 0.0, 0.0), (0.45, 0.0, 0.0)), base_yaws=(0.0, 3.1416))
+    cfg = EnvConfig(n_arms=2, layout=layout, action_mode="cylindrical", horizon=60, **{**ZERO_W, **weights})
     return MultiUR5Env(cfg)
 
 

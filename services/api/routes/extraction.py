@@ -1,0 +1,49 @@
+"""``POST /v1/ingest/text``: manufacturing text in, typed nodes and edges with provenance out."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi import APIRouter, HTTPException
+
+from services.api.deps import ClientDep, WriteScope
+from services.api.routes.ingest import _ERRORS
+from services.extraction.models import TextIngestRequest, TextIngestResponse
+from services.extraction.pipeline import ModelNotInstalled
+from services.extraction.service import TooManyDocuments, ingest_text
+
+router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope])
+
+_TEXT_ERRORS: dict[int | str, dict[str, Any]] = {
+    **_ERRORS,  # type: ignore[dict-item]
+    413: {
+        "description": "More documents than `IKG_EXTRACTION_MAX_DOCUMENTS`, or more nodes+edges than the ingest limit"
+    },
+    422: {
+        **_ERRORS[422],  # type: ignore[dict-item]
+        "description": "Empty, duplicate or over-long documents, an ontology violation, or (with "
+        "`IKG_EXTRACTION_CONFLICT_POLICY=refuse`) a value that contradicts the graph; each with its "
+        "path; nothing was written",
+    },
+    503: {"description": "Neo4j is unavailable, or the configured spaCy pipeline is not installed"},
+}
+
+
+@router.post(
+    "/text",
+    response_model=TextIngestResponse,
+    responses=_TEXT_ERRORS,  # type: ignore[arg-type]
+    summary="Extract knowledge from text and ingest it",
+)
+async def ingest_text_route(request: TextIngestRequest, client: ClientDep) -> TextIngestResponse:
+    """Named entities from the domain term corpus (ontology vocabulary, graph names, curated
+    manufacturing terms), relations typed by the ontology, attributes normalised to SI,
+    entity resolution against the graph, and provenance (document, span, extractor,
+    confidence) on every node and edge. `dry_run: true` returns the batch without writing;
+    otherwise it goes through the same validated, transactional ingest as `POST /v1/ingest`."""
+    try:
+        return await ingest_text(client, request)
+    except TooManyDocuments as exc:
+        raise HTTPException(413, str(exc)) from exc
+    except ModelNotInstalled as exc:
+        raise HTTPException(503, str(exc)) from exc

@@ -1,0 +1,228 @@
+"""Attribute extraction: numbers with units ("payload 5 kg", "reach 850 mm", "±0.1 mm",
+"180°/s", "below 40 °C"), normalised to SI with pint and attached to the mention of the
+same sentence whose label has the property (section 3.1.1, attribute extraction).
+
+The property is chosen by a keyword near the number (payload, reach, repeatability,
+weight, speed, ...) among those whose unit has the quantity's dimension; an environment
+factor (temperature, humidity, voltage) takes ``value`` / ``value_min`` / ``value_max``
+in SI with its ``unit``, by the comparison words in front of the number.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from spacy.tokens import Doc, Span
+
+from services.extraction import units
+from services.extraction.models import Attribute, Mention
+
+EXTRACTOR = "units-pint/1"
+_NUM = r"\d+(?:[.,]\d+)?"
+_SAFE_UNITS = "|".join(
+    re.escape(u).replace(r"\ ", r"\s?")
+    for u in sorted(units.UNIT_ALIASES, key=len, reverse=True)
+    if u not in ("db", "a", "n", "t", "h", "s", "k", "min", "w")
+)
+QUANTITY = re.compile(
+    rf"(?P<pm>±|\+/-|\+-)?\s?(?P<a>{_NUM})(?:\s?(?:-|–|to|and)\s?(?P<b>{_NUM}))?\s?(?P<unit>{_SAFE_UNITS})(?![A-Za-z0-9])",
+    re.IGNORECASE,
+)
+DOF = re.compile(
+    r"(?P<n>\d+|three|four|five|six|seven)[\s-]"
+    r"(?:rotating joints|revolute joints|joints|axes|axis|degrees of freedom|dof)\b",
+    re.IGNORECASE,
+)
+NUMBER_WORDS = {"three": 3, "four": 4, "five": 5, "six": 6, "seven": 7}
+
+_MASS = (
+    ("Resource", "weight_kg"),
+    ("ObjectEntity", "mass_kg"),
+    ("Component", "mass_kg"),
+    ("ObjectTemplate", "mass_kg"),
+)
+KEYWORDS: dict[str, tuple[tuple[str, str], ...]] = {
+    "payload": (("Resource", "payload_kg"),),
+    "reach": (("Resource", "reach_mm"),),
+    "repeatability": (("Resource", "repeatability_mm"),),
+    "weight": _MASS,
+    "weighs": _MASS,
+    "weighing": _MASS,
+    "mass": _MASS,
+    "speed": (("Resource", "max_speed_deg_s"),),
+    "velocity": (("Resource", "max_speed_deg_s"),),
+    "range": (("Resource", "joint_range_deg"),),
+    "rotation": (("Resource", "joint_range_deg"),),
+    "radius": (("TaskSpace", "radius_m"),),
+    "distance": (("Constraint", "min_distance_m"),),
+    "clearance": (("Constraint", "min_distance_m"),),
+    "away": (("Constraint", "min_distance_m"),),
+}
+KEYWORD_WINDOW = 6
+"""Tokens before (or 3 after) the number searched for a property keyword."""
+UPPER = ("below", "under", "less than", "lower than", "up to", "at most", "maximum", "max", "not exceed", "<", "≤")
+LOWER = ("above", "over", "at least", "more than", "minimum", "min", "exceeds", ">", "≥")
+ENV_UNITS = {"temperature": "kelvin", "humidity": "percent", "voltage": "volt", "electrical": "volt"}
+
+
+@dataclass
+class _Quantity:
+    start: int
+    end: int
+    text: str
+    low: float
+    high: float | None
+    unit: str
+    plus_minus: bool
+
+
+def _number(text: str) -> float:
+    return float(text.replace(",", "."))
+
+
+def quantities(text: str) -> list[_Quantity]:
+    out = []
+    for m in QUANTITY.finditer(text):
+        unit = units.pint_unit(m["unit"])
+        if unit is None:
+            continue
+        out.append(
+            _Quantity(
+                m.start(),
+                m.end(),
+                m.group(0).strip(),
+                _number(m["a"]),
+                _number(m["b"]) if m["b"] else None,
+                unit,
+                bool(m["pm"]),
+            )
+        )
+    return out
+
+
+def _window_words(doc: Doc, sentence: Span, q: _Quantity) -> tuple[list[str], list[str]]:
+    span = doc.char_span(q.start, q.end, alignment_mode="expand")
+    if span is None:
+        return [], []
+    before = [t.lower_ for t in doc[max(sentence.start, span.start - KEYWORD_WINDOW) : span.start]]
+    after = [t.lower_ for t in doc[span.end : min(sentence.end, span.end + 3)]]
+    # A line break ends a spec-sheet row: keywords on another line do not count.
+    if any("\n" in w for w in before):
+        before = before[max(i for i, w in enumerate(before) if "\n" in w) + 1 :]
+    if any("\n" in w for w in after):
+        after = after[: min(i for i, w in enumerate(after) if "\n" in w)]
+    return before, after
+
+
+def _keyword_properties(before: list[str], after: list[str], q: _Quantity) -> list[tuple[str, str]]:
+    found: list[tuple[str, str]] = []
+    for word in [*reversed(before), *after]:
+        for label, prop in KEYWORDS.get(word, ()):
+            target = units.property_unit(prop)
+            if target and units.same_dimension(q.unit, target) and (label, prop) not in found:
+                found.append((label, prop))
+    if not found and q.plus_minus:
+        for label, prop in (("Resource", "repeatability_mm"), ("Resource", "joint_range_deg")):
+            target = units.property_unit(prop)
+            if target and units.same_dimension(q.unit, target):
+                found.append((label, prop))
+    if not found and units.same_dimension(q.unit, "deg/s"):
+        found.append(("Resource", "max_speed_deg_s"))
+    return found
+
+
+def _nearest(
+    mentions: list[tuple[int, Mention]], q: _Quantity, labels: set[str], *, first: bool = False
+) -> tuple[int, Mention] | None:
+    """The closest mention with one of ``labels``: preceding ones first, then following.
+
+    ``first``: the first preceding one instead, the sentence subject ("The UR5 is a
+    collaborative robot with a payload of 5 kg" describes the UR5)."""
+    before = [(i, m) for i, m in mentions if m.label in labels and m.end <= q.start]
+    if before:
+        return min(before, key=lambda im: im[1].end) if first else max(before, key=lambda im: im[1].end)
+    after = [(i, m) for i, m in mentions if m.label in labels and m.start >= q.end]
+    return min(after, key=lambda im: im[1].start) if after else None
+
+
+def _comparison(before: list[str]) -> str:
+    text = " ".join(before[-3:])
+    if any(re.search(rf"(^|\s){re.escape(w)}($|\s)", text) for w in UPPER):
+        return "value_max"
+    if any(re.search(rf"(^|\s){re.escape(w)}($|\s)", text) for w in LOWER):
+        return "value_min"
+    return "value"
+
+
+def _attribute(
+    doc_id: str, index: int, prop: str, value: float, q: _Quantity, si: units.SIValue | None, confidence: float
+) -> Attribute:
+    return Attribute(
+        document_id=doc_id,
+        mention=index,
+        property=prop,
+        value=value,
+        value_si=si.value if si else None,
+        unit_si=si.unit if si else None,
+        text=q.text,
+        start=q.start,
+        end=q.end,
+        confidence=confidence,
+        extractor=EXTRACTOR,
+    )
+
+
+def _environment(doc_id: str, owner: tuple[int, Mention], q: _Quantity, before: list[str]) -> list[Attribute]:
+    index, mention = owner
+    expected = ENV_UNITS.get(mention.kind or "")
+    if expected is None or not units.same_dimension(q.unit, expected):
+        return []
+    low = units.to_si(q.low, q.unit)
+    if q.high is not None:
+        high = units.to_si(q.high, q.unit)
+        return [
+            _attribute(doc_id, index, "value_min", low.value, q, low, 0.8),
+            _attribute(doc_id, index, "value_max", high.value, q, high, 0.8),
+        ]
+    return [_attribute(doc_id, index, _comparison(before), low.value, q, low, 0.8)]
+
+
+def extract_attributes(doc: Doc, mentions: list[Mention]) -> list[Attribute]:
+    out: list[Attribute] = []
+    indexed = list(enumerate(mentions))
+    for sentence in doc.sents:
+        inside = [(i, m) for i, m in indexed if sentence.start_char <= m.start < sentence.end_char]
+        for q in quantities(sentence.text):
+            q.start += sentence.start_char
+            q.end += sentence.start_char
+            before, after = _window_words(doc, sentence, q)
+            env = _nearest(inside, q, {"EnvironmentFactor"})
+            if env is not None and (env_attrs := _environment(doc.user_data.get("id", ""), env, q, before)):
+                out.extend(a.model_copy(update={"document_id": env[1].document_id}) for a in env_attrs)
+                continue
+            for label, prop in _keyword_properties(before, after, q):
+                owner = _nearest(inside, q, {label}, first=label == "Resource") or _nearest(
+                    [(i, m) for i, m in indexed if m.end <= q.start], q, {label}
+                )
+                target = units.property_unit(prop)
+                if owner is None or target is None:
+                    continue
+                value = units.convert(q.low, q.unit, target)
+                if value is None:
+                    continue
+                si = units.to_si(q.low, q.unit)
+                out.append(_attribute(owner[1].document_id, owner[0], prop, round(value, 9), q, si, 0.8))
+                break
+        for m in DOF.finditer(sentence.text):
+            start = m.start() + sentence.start_char
+            q = _Quantity(start, m.end() + sentence.start_char, m.group(0), 0.0, None, "dimensionless", False)
+            owner = _nearest(inside, q, {"Resource"}, first=True) or _nearest(
+                [(i, m) for i, m in indexed if m.end <= q.start], q, {"Resource"}
+            )
+            if owner is None:
+                continue
+            n = m["n"].lower()
+            dof = float(NUMBER_WORDS.get(n, 0) or int(n))
+            out.append(_attribute(owner[1].document_id, owner[0], "dof", dof, q, None, 0.75))
+    return out

@@ -1,0 +1,137 @@
+"""The spaCy pipeline of the knowledge extraction (section 3.1.1, Figure 3).
+
+Named entities come from the domain term corpus through a PhraseMatcher (token-level,
+case-insensitive), one pattern per surface form; overlapping matches keep the longest.
+A surface with several senses is disambiguated by the words around it. With no model
+installed the pipeline is spaCy's blank English plus a sentencizer; a trained pipeline
+named by ``IKG_EXTRACTION_SPACY_MODEL`` is used when it is installed (never downloaded),
+and then relations also come from its dependency parse.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from functools import lru_cache
+
+import spacy
+from spacy.language import Language
+from spacy.matcher import PhraseMatcher
+from spacy.tokens import Doc, Span
+from spacy.util import filter_spans
+
+from services.extraction.attributes import extract_attributes
+from services.extraction.models import DocumentExtraction, Mention, TextDocument
+from services.extraction.relations import extract_relations
+from services.extraction.terms import TermCorpus, TermSense
+
+EXTRACTOR = "spacy-rules/1"
+CONTEXT_WINDOW = 12
+"""Tokens either side of a mention, within its sentence, whose words are cues for disambiguation."""
+
+
+class ModelNotInstalled(RuntimeError):
+    """The configured spaCy pipeline is not installed; we never download one at run time."""
+
+
+@lru_cache(maxsize=2)
+def load_nlp(model: str = "") -> Language:
+    """Blank English (no download) unless ``model`` names an installed pipeline."""
+    if model:
+        try:
+            nlp = spacy.load(model, exclude=["ner"])
+        except OSError as exc:
+            raise ModelNotInstalled(
+                f"spaCy pipeline {model!r} is not installed; install its package or unset IKG_EXTRACTION_SPACY_MODEL"
+            ) from exc
+    else:
+        nlp = spacy.blank("en")
+    if not (nlp.has_pipe("parser") or nlp.has_pipe("senter") or nlp.has_pipe("sentencizer")):
+        nlp.add_pipe("sentencizer")
+    return nlp
+
+
+@dataclass
+class TermMatcher:
+    """A PhraseMatcher over every surface of a :class:`TermCorpus`."""
+
+    corpus: TermCorpus
+    matcher: PhraseMatcher
+
+    @classmethod
+    def build(cls, nlp: Language, corpus: TermCorpus) -> TermMatcher:
+        matcher = PhraseMatcher(nlp.vocab, attr="LOWER")
+        keys = list(corpus.surfaces)
+        patterns = [nlp.make_doc(corpus.surfaces[k]) for k in keys]
+        for key, pattern in zip(keys, patterns, strict=True):
+            matcher.add(key, [pattern])
+        return cls(corpus, matcher)
+
+    def spans(self, doc: Doc) -> list[Span]:
+        found = [Span(doc, start, end, label=key) for key, start, end in self.matcher(doc)]
+        return filter_spans(found)
+
+
+def choose_sense(senses: list[TermSense], span: Span) -> tuple[TermSense | None, float]:
+    """Entity disambiguation: the sense whose cues occur most around the mention.
+
+    One sense without cues is taken as is; a sense that needs a cue is dropped without
+    one; among several senses, cue overlap decides and ties go to the first listed."""
+    doc, sentence = span.doc, span.sent
+    lo = max(sentence.start, span.start - CONTEXT_WINDOW)
+    hi = min(sentence.end, span.end + CONTEXT_WINDOW)
+    context = {t.lower_ for t in doc[lo:hi]} - {t.lower_ for t in span}
+    scored = [(len(s.cues & context), i, s) for i, s in enumerate(senses)]
+    scored = [(hits, i, s) for hits, i, s in scored if hits or not s.cue_required]
+    if not scored:
+        return None, 0.0
+    if len(scored) == 1:
+        hits, _, sense = scored[0]
+        return sense, 0.9 if hits or not sense.cues else 0.8
+    scored.sort(key=lambda item: (-item[0], item[1]))
+    best_hits, _, best = scored[0]
+    runner_up = scored[1][0]
+    return best, 0.85 if best_hits > runner_up else 0.6
+
+
+def mentions_of(doc: Doc, document_id: str, matcher: TermMatcher) -> list[Mention]:
+    mentions = []
+    for span in matcher.spans(doc):
+        sense, confidence = choose_sense(matcher.corpus.senses[span.label_], span)
+        if sense is None:
+            continue
+        mentions.append(
+            Mention(
+                document_id=document_id,
+                start=span.start_char,
+                end=span.end_char,
+                text=span.text,
+                label=sense.label,
+                name=sense.name,
+                kind=sense.kind,
+                node_id=sense.node_id,
+                confidence=confidence,
+                extractor=EXTRACTOR,
+            )
+        )
+    return mentions
+
+
+def extract_doc(doc: Doc, document_id: str, matcher: TermMatcher) -> DocumentExtraction:
+    mentions = mentions_of(doc, document_id, matcher)
+    return DocumentExtraction(
+        document_id=document_id,
+        mentions=mentions,
+        relations=extract_relations(doc, mentions, matcher.corpus),
+        attributes=extract_attributes(doc, mentions),
+        tokens=len(doc),
+    )
+
+
+def extract_documents(
+    documents: Iterable[TextDocument], nlp: Language, matcher: TermMatcher, batch_size: int = 32
+) -> Iterator[DocumentExtraction]:
+    """Run the pipeline over documents with ``nlp.pipe`` (batched tokenisation)."""
+    docs = list(documents)
+    for doc, document in zip(nlp.pipe((d.text for d in docs), batch_size=batch_size), docs, strict=True):
+        yield extract_doc(doc, document.id, matcher)

@@ -1,0 +1,125 @@
+"""``POST /v1/ingest/text``: documents in, validated, resolved, provenance-carrying
+graph data out, through the same transactional ingest as ``POST /v1/ingest``."""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Any
+
+from services.core.settings import Settings
+from services.extraction.builder import Plan, plan_batch
+from services.extraction.models import Conflict, TextDocument, TextIngestRequest, TextIngestResponse
+from services.extraction.pipeline import EXTRACTOR, TermMatcher, extract_documents, load_nlp
+from services.extraction.terms import build_corpus
+from services.graph.client import GraphClient
+from services.ingest import writer
+from services.ingest.validation import validate_batch
+from services.ontology import Ontology
+from services.ontology.validation import Violation
+
+
+class TooManyDocuments(ValueError):
+    def __init__(self, count: int, limit: int) -> None:
+        super().__init__(f"{count} documents; the limit is {limit}")
+        self.count = count
+        self.limit = limit
+
+
+def check_documents(documents: list[TextDocument], settings: Settings) -> list[Violation]:
+    """Limits first, before any work: count (413, raised), then every per-document problem."""
+    if len(documents) > settings.extraction_max_documents:
+        raise TooManyDocuments(len(documents), settings.extraction_max_documents)
+    violations: list[Violation] = []
+    if not documents:
+        violations.append(Violation("documents", "at least one document is required", "too_short"))
+    first: dict[str, int] = {}
+    for i, doc in enumerate(documents):
+        if doc.id in first:
+            violations.append(
+                Violation(
+                    f"documents[{i}].id", f"duplicate id {doc.id!r} (first at documents[{first[doc.id]}])", "duplicate"
+                )
+            )
+        first.setdefault(doc.id, i)
+        if len(doc.text) > settings.extraction_max_document_chars:
+            violations.append(
+                Violation(
+                    f"documents[{i}].text",
+                    f"{len(doc.text)} characters; the limit is {settings.extraction_max_document_chars}",
+                    "too_long",
+                )
+            )
+        elif not doc.text.strip():
+            violations.append(Violation(f"documents[{i}].text", "empty or whitespace-only document", "empty"))
+    return violations
+
+
+def plan_documents(
+    documents: list[TextDocument], known_rows: list[dict[str, Any]], settings: Settings, ontology: Ontology
+) -> tuple[Plan, list[Any]]:
+    """CPU part (spaCy + resolution); runs in a worker thread from the API."""
+    nlp = load_nlp(settings.extraction_spacy_model)
+    graph_rows = [
+        {"id": r["id"], "label": r["label"], **{k: r["properties"].get(k) for k in ("name", "aliases", "description")}}
+        for r in known_rows
+    ]
+    matcher = TermMatcher.build(nlp, build_corpus(ontology, graph_rows))
+    extractions = list(extract_documents(documents, nlp, matcher))
+    plan = plan_batch(
+        documents,
+        extractions,
+        known_rows,
+        ontology,
+        merge_threshold=settings.extraction_merge_threshold,
+        proposal_threshold=settings.extraction_proposal_threshold,
+        conflict_policy=settings.extraction_conflict_policy,
+        embedding_property=settings.extraction_embedding_property,
+        extractor=EXTRACTOR,
+    )
+    return plan, extractions
+
+
+def conflict_violations(conflicts: list[Conflict], documents: list[TextDocument]) -> list[Violation]:
+    position = {d.id: i for i, d in enumerate(documents)}
+    return [
+        Violation(
+            f"documents[{position.get(c.document_id, 0)}].text",
+            f"{c.node_id}.{c.property} is {c.existing!r} in the graph; the document says {c.new!r}",
+            "conflict",
+        )
+        for c in conflicts
+    ]
+
+
+async def known_entities(client: GraphClient) -> list[dict[str, Any]]:
+    return await client.read("extraction/known_entities", limit=client.settings.extraction_max_known_entities)
+
+
+async def ingest_text(client: GraphClient, request: TextIngestRequest) -> TextIngestResponse:
+    settings = client.settings
+    violations = check_documents(request.documents, settings)
+    if violations:
+        raise writer.IngestRejected(violations)
+    known = await known_entities(client)
+    ontology = client.queries.ontology
+    plan, extractions = await asyncio.to_thread(plan_documents, request.documents, known, settings, ontology)
+    refused = [c for c in plan.conflicts if c.action == "refused"]
+    if refused:
+        raise writer.IngestRejected(conflict_violations(refused, request.documents))
+    result = None
+    if request.dry_run:
+        _, problems = validate_batch(plan.batch, ontology)
+        if problems:
+            raise writer.IngestRejected(problems)
+    else:
+        result = await writer.ingest(client, plan.batch)
+    return TextIngestResponse(
+        dry_run=request.dry_run,
+        documents=len(request.documents),
+        extractions=extractions,
+        batch=plan.batch,
+        merges=plan.merges,
+        proposals=plan.proposals,
+        conflicts=plan.conflicts,
+        result=result,
+    )
