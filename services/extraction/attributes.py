@@ -146,6 +146,32 @@ def _nearest(
     return min(after, key=lambda im: im[1].start) if after else None
 
 
+def _owner(
+    inside: list[tuple[int, Mention]], indexed: list[tuple[int, Mention]], q: _Quantity, label: str
+) -> tuple[int, tuple[int, Mention]] | None:
+    """Who the quantity describes, and how sure (level 0 best): a mention of the sentence
+    before it (a resource: the sentence subject), else the closest one earlier in the
+    document ("UR5 specifications. Payload: 5 kg."), else one after it in the sentence.
+    Named mentions win over class words ("the UR5 is a collaborative robot")."""
+
+    def pick(options: list[tuple[int, Mention]], first: bool) -> tuple[int, Mention] | None:
+        named = [o for o in options if not o[1].generic] or options
+        if not named:
+            return None
+        return named[0] if first else named[-1]
+
+    same = [(i, m) for i, m in inside if m.label == label and m.end <= q.start]
+    if found := pick(same, first=label == "Resource"):
+        return 0, found
+    earlier = [(i, m) for i, m in indexed if m.label == label and m.end <= q.start]
+    if found := pick(earlier, first=False):
+        return 1, found
+    later = [(i, m) for i, m in inside if m.label == label and m.start >= q.end]
+    if found := pick(later, first=True):
+        return 2, found
+    return None
+
+
 def _comparison(before: list[str]) -> str:
     text = " ".join(before[-3:])
     if any(re.search(rf"(^|\s){re.escape(w)}($|\s)", text) for w in UPPER):
@@ -201,19 +227,20 @@ def extract_attributes(doc: Doc, mentions: list[Mention]) -> list[Attribute]:
             if env is not None and (env_attrs := _environment(doc.user_data.get("id", ""), env, q, before)):
                 out.extend(a.model_copy(update={"document_id": env[1].document_id}) for a in env_attrs)
                 continue
-            for label, prop in _keyword_properties(before, after, q):
-                owner = _nearest(inside, q, {label}, first=label == "Resource") or _nearest(
-                    [(i, m) for i, m in indexed if m.end <= q.start], q, {label}
-                )
-                target = units.property_unit(prop)
-                if owner is None or target is None:
-                    continue
-                value = units.convert(q.low, q.unit, target)
-                if value is None:
-                    continue
-                si = units.to_si(q.low, q.unit)
-                out.append(_attribute(owner[1].document_id, owner[0], prop, round(value, 9), q, si, 0.8))
-                break
+            owned = [
+                (found, label, prop)
+                for label, prop in _keyword_properties(before, after, q)
+                if (found := _owner(inside, indexed, q, label)) is not None
+            ]
+            if not owned:
+                continue
+            (level, (index, mention)), label, prop = min(owned, key=lambda o: o[0][0])
+            target = units.property_unit(prop)
+            value = units.convert(q.low, q.unit, target) if target else None
+            if value is None:
+                continue
+            si = units.to_si(q.low, q.unit)
+            out.append(_attribute(mention.document_id, index, prop, round(value, 9), q, si, 0.8 - 0.1 * level))
         for m in DOF.finditer(sentence.text):
             start = m.start() + sentence.start_char
             q = _Quantity(start, m.end() + sentence.start_char, m.group(0), 0.0, None, "dimensionless", False)

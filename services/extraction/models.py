@@ -48,6 +48,7 @@ class Mention(BaseModel):
     name: str
     kind: str | None = None
     node_id: str | None = Field(default=None, description="Set when the term corpus entry is a graph node.")
+    generic: bool = Field(default=False, description='A class word ("robot") rather than a named thing.')
     confidence: float
     extractor: str
 

@@ -94,26 +94,58 @@ def choose_sense(senses: list[TermSense], span: Span) -> tuple[TermSense | None,
     return best, 0.85 if best_hits > runner_up else 0.6
 
 
+def _names_a_quantity(span: Span) -> bool:
+    """ "reach 901 mm", "a reach of 850 mm": a spec keyword, not the task."""
+    doc = span.doc
+    nxt = doc[span.end : span.end + 2]
+    return bool(len(nxt) and (nxt[0].like_num or (len(nxt) == 2 and nxt[0].lower_ == "of" and nxt[1].like_num)))
+
+
+def _mention(span: Span, sense: TermSense, document_id: str, confidence: float) -> Mention:
+    return Mention(
+        document_id=document_id,
+        start=span.start_char,
+        end=span.end_char,
+        text=span.text,
+        label=sense.label,
+        name=sense.name,
+        kind=sense.kind,
+        node_id=sense.node_id,
+        generic=sense.generic,
+        confidence=confidence,
+        extractor=EXTRACTOR,
+    )
+
+
 def mentions_of(doc: Doc, document_id: str, matcher: TermMatcher) -> list[Mention]:
-    mentions = []
+    """Term matches -> typed mentions. A sense that needs a cue is also accepted where the
+    document already used it with one ("Reaching requires ..." after "reaches its target");
+    a generic word right after a named resource belongs to it ("the UR10 robot arm": one mention, UR10)."""
+    chosen: list[tuple[Span, TermSense | None, float]] = []
     for span in matcher.spans(doc):
-        sense, confidence = choose_sense(matcher.corpus.senses[span.label_], span)
-        if sense is None:
+        senses = matcher.corpus.senses[span.label_]
+        sense, confidence = choose_sense(senses, span)
+        if sense is not None and sense.label == "Task" and _names_a_quantity(span):
             continue
-        mentions.append(
-            Mention(
-                document_id=document_id,
-                start=span.start_char,
-                end=span.end_char,
-                text=span.text,
-                label=sense.label,
-                name=sense.name,
-                kind=sense.kind,
-                node_id=sense.node_id,
-                confidence=confidence,
-                extractor=EXTRACTOR,
-            )
-        )
+        chosen.append((span, sense, confidence))
+    accepted = {s.name for _, s, _ in chosen if s is not None}
+    mentions: list[Mention] = []
+    for span, sense, confidence in chosen:
+        if sense is None:
+            fallback = [s for s in matcher.corpus.senses[span.label_] if s.name in accepted]
+            if not fallback or _names_a_quantity(span):
+                continue
+            sense, confidence = fallback[0], 0.7
+        previous = mentions[-1] if mentions else None
+        if (
+            sense.generic
+            and previous is not None
+            and previous.label == sense.label
+            and not previous.generic
+            and doc.text[previous.end : span.start_char].strip() == ""
+        ):
+            continue  # the class word belongs to the name before it
+        mentions.append(_mention(span, sense, document_id, confidence))
     return mentions
 
 

@@ -39,6 +39,8 @@ class Rule:
     forbid: tuple[str, ...] = ()
     """Phrases that must not occur in between (adjacency rules)."""
     confidence: float = 0.8
+    breaks_ok: frozenset[str] = frozenset()
+    """Clause-break tokens this rule may cross ("Maintenance: lubricate ...")."""
 
 
 def _labels(*names: str) -> frozenset[str]:
@@ -119,7 +121,14 @@ RULES: tuple[Rule, ...] = (
         ),
         14,
     ),
-    Rule("HAS_COMPONENT", ("Component",), _labels("Resource"), ("of the", "of", "on the", "of each"), 3, reverse=True),
+    Rule(
+        "HAS_COMPONENT",
+        ("Component",),
+        _labels("Resource", "Component"),
+        ("of the", "of", "on the", "of each"),
+        3,
+        reverse=True,
+    ),
     Rule("HAS_COMPONENT", ("Resource",), _labels("Component"), (), 0, confidence=0.7),
     Rule(
         "ATTRIBUTE",
@@ -132,12 +141,12 @@ RULES: tuple[Rule, ...] = (
         "OPERATES_ON",
         ("ObjectEntity",),
         _labels("Task"),
-        ("is", "are", "be", "been", "gets", "get"),
+        ("is", "are", "was", "were", "be", "been", "gets", "get"),
         4,
         reverse=True,
     ),
     Rule("HAS_PROPERTY", ("Task",), _labels("Component"), ("with", "using", "by", "via"), 6, reverse=True),
-    Rule("USES_RESOURCE", ("Task",), _labels("Resource"), ("with", "using", "by", "on"), 6),
+    Rule("USES_RESOURCE", ("Task",), _labels("Resource"), ("with", "using", "by"), 6),
     Rule("HAS_PROPERTY", ("Component",), _labels("Task"), (), 4, forbid=(",", "and", "which", "that"), confidence=0.7),
     Rule(
         "USES_RESOURCE",
@@ -150,6 +159,17 @@ RULES: tuple[Rule, ...] = (
         confidence=0.7,
     ),
     Rule("OPERATES_ON", ("Task",), _labels("ObjectEntity"), (), 5, forbid=(",", *_OBJECT_STOPS), confidence=0.7),
+    # A task done to a part ("lubricate the gearbox"): OPERATES_ON cannot end at a Component.
+    Rule(
+        "HAS_PROPERTY",
+        ("Task",),
+        _labels("Component"),
+        (),
+        4,
+        reverse=True,
+        forbid=(",", *_OBJECT_STOPS),
+        confidence=0.7,
+    ),
     Rule(
         "ENVIRONMENT",
         ("Task", "ObjectEntity"),
@@ -162,9 +182,10 @@ RULES: tuple[Rule, ...] = (
         "HAS_FUNCTION",
         ("TaskFunction",),
         _labels("Task"),
-        ("during", "in", ",", "starts", "step", "begins"),
+        ("during", "in", ",", ":", "starts", "step", "begins"),
         14,
         reverse=True,
+        breaks_ok=frozenset({":"}),
     ),
 )
 
@@ -186,15 +207,28 @@ def _between(doc: Doc, a: _Slot, b: _Slot) -> list[str]:
     return [t.lower_ for t in doc[a.span.end : b.span.start]]
 
 
-def _matches(rule: Rule, words: list[str]) -> str | None:
-    """The trigger that makes ``rule`` fire over ``words``, or None."""
-    if len(words) > rule.max_gap or any(w in CLAUSE_BREAK or w.isspace() for w in words):
+def _matches(rule: Rule, words: list[str], intervening: int) -> str | None:
+    """The trigger that makes ``rule`` fire over ``words``, or None. Adjacency rules do not
+    reach over another mention ("picks the module from the tray" is not picks -> tray)."""
+    if len(words) > rule.max_gap or any((w in CLAUSE_BREAK and w not in rule.breaks_ok) or w.isspace() for w in words):
         return None
     if rule.triggers:
         return next((t for t in rule.triggers if _has_phrase(words, t)), None)
-    if any(_has_phrase(words, f) for f in rule.forbid):
+    if intervening or any(_has_phrase(words, f) for f in rule.forbid):
         return None
     return "adjacent"
+
+
+def _nearest(earlier: list[_Slot], label: str) -> _Slot | None:
+    """The closest earlier mention of ``label``; a named one over a class word before it
+    ("The UR5 is a collaborative robot with six joints": the UR5 has the joints)."""
+    same = [s for s in earlier if s.mention.label == label]
+    if not same:
+        return None
+    named = [s for s in same if not s.mention.generic]
+    if same[-1].mention.generic and named:
+        return named[-1]
+    return same[-1]
 
 
 def _quantity(doc: Doc, slot: _Slot) -> int | None:
@@ -218,10 +252,11 @@ def _surface_relations(doc: Doc, slots: list[_Slot], sentence: Span) -> list[Rel
                 continue
             earlier = slots[:j]
             for label in rule.left:
-                a = next((s for s in reversed(earlier) if s.mention.label == label), None)
+                a = _nearest(earlier, label)
                 if a is None or frozenset((a.index, b.index)) in linked or a.mention.name == b.mention.name:
                     continue
-                trigger = _matches(rule, _between(doc, a, b))
+                intervening = sum(1 for s in earlier if s.span.start >= a.span.end)
+                trigger = _matches(rule, _between(doc, a, b), intervening)
                 if trigger is None or (trigger != "adjacent" and (b.index, trigger) in claimed):
                     continue
                 src, dst = (b, a) if rule.reverse else (a, b)
@@ -266,6 +301,34 @@ def _shared_subjects(doc: Doc, slots: list[_Slot], found: list[Relation], senten
                 continue
             extra.append(rel.model_copy(update={"source": src, "target": dst, "trigger": "and", "confidence": 0.6}))
     return extra
+
+
+SEQUENCE_OPENERS = frozenset({"then", "next", "afterwards", "finally", "subsequently"})
+
+
+def _sequence_across(sentence: Span, previous: list[_Slot], inside: list[_Slot]) -> list[Relation]:
+    """ "... tighten the screws. Then the robot inserts the connector.": the last task of the
+    previous sentence PRECEDES the first task of a sentence that opens with "Then"."""
+    if not previous or not inside or sentence[0].lower_ not in SEQUENCE_OPENERS:
+        return []
+    before = [s for s in previous if s.mention.label == "Task"]
+    after = [s for s in inside if s.mention.label == "Task"]
+    if not before or not after:
+        return []
+    a, b = before[-1], after[0]
+    return [
+        Relation(
+            document_id=b.mention.document_id,
+            source=a.index,
+            target=b.index,
+            type="PRECEDES",
+            start=a.span.sent.start_char,
+            end=sentence.end_char,
+            trigger=sentence[0].lower_,
+            confidence=0.7,
+            extractor=EXTRACTOR_SURFACE,
+        )
+    ]
 
 
 _SUBJECT = re.compile(r"^nsubj$")
@@ -318,8 +381,11 @@ def extract_relations(doc: Doc, mentions: list[Mention], corpus: TermCorpus | No
             slots.append(_Slot(i, m, span))
     out: list[Relation] = []
     parsed = doc.has_annotation("DEP")
+    previous: list[_Slot] = []
     for sentence in doc.sents:
         inside = [s for s in slots if sentence.start <= s.span.start < sentence.end]
+        out += _sequence_across(sentence, previous, inside)
+        previous = inside or previous
         if len(inside) < 2:
             continue
         found = _dependency_relations(doc, inside, sentence) if parsed else []

@@ -57,6 +57,8 @@ class TermSense:
     cues: frozenset[str] = frozenset()
     cue_required: bool = False
     """The surface is a term only when a cue is present (``reach`` the task vs. reach the spec)."""
+    generic: bool = False
+    """A class word ("robot") rather than a named thing: attributes and relations prefer named ones."""
 
 
 @dataclass
@@ -103,6 +105,7 @@ def _curated(path: Path) -> tuple[tuple[str, TermSense], ...]:
             kind=entry.get("kind"),
             cues=frozenset(c.lower() for c in entry.get("cues", [])),
             cue_required=bool(entry.get("cue_required", False)),
+            generic=bool(entry.get("generic", False)),
         )
         for surface in [entry["name"], *entry.get("variants", [])]:
             out.append((surface, sense))

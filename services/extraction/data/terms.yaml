@@ -16,7 +16,7 @@ terms:
   - {label: Resource, name: ABB IRB 1200, kind: robot, variants: ["IRB 1200", "IRB1200"]}
   - {label: Resource, name: Fanuc CRX-10iA, kind: robot, variants: ["CRX-10iA", "CRX 10iA"]}
   - {label: Resource, name: Franka Panda, kind: robot, variants: ["Panda", "Franka Emika Panda"]}
-  - {label: Resource, name: robot arm, kind: robot, variants: ["robot arms", "robotic arm", "robotic arms", "robot", "robots", "manipulator", "manipulators", "cobot", "cobots", "collaborative robot", "collaborative robots", "industrial robot", "industrial robots"]}
+  - {label: Resource, name: robot arm, kind: robot, generic: true, variants: ["robot arms", "robotic arm", "robotic arms", "robot", "robots", "manipulator", "manipulators", "cobot", "cobots", "collaborative robot", "collaborative robots", "industrial robot", "industrial robots"]}
   - {label: Resource, name: CNC machine, kind: cnc, variants: ["CNC machines", "CNC mill", "milling machine", "CNC lathe", "lathe"]}
   - {label: Resource, name: 3D printer, kind: printer, variants: ["3D printers"]}
   - {label: Resource, name: vision system, kind: vision_system, variants: ["machine vision system", "vision systems", "camera system"]}
@@ -52,7 +52,7 @@ terms:
   # --- Object entities (workpieces, battery parts, materials) --------------------------
   - {label: ObjectEntity, name: battery pack, kind: battery, variants: ["battery packs", "EV battery pack", "EV battery", "battery", "batteries", "traction battery"]}
   - {label: ObjectEntity, name: battery module, kind: battery, variants: ["battery modules", "module", "modules"]}
-  - {label: ObjectEntity, name: battery cell, kind: battery, variants: ["battery cells", "cell", "cells", "pouch cell", "pouch cells", "cylindrical cell", "cylindrical cells"]}
+  - {label: ObjectEntity, name: battery cell, kind: battery, variants: ["battery cells", "pouch cell", "pouch cells", "cylindrical cell", "cylindrical cells"]}
   - {label: ObjectEntity, name: cover, kind: housing, variants: ["pack cover", "lid", "top cover", "battery cover", "covers", "housing cover"]}
   - {label: ObjectEntity, name: housing, kind: housing, variants: ["pack housing", "casing", "enclosure"]}
   - {label: ObjectEntity, name: screw, kind: fastener, variants: ["screws", "cover screw", "cover screws", "M6 screw", "M6 screws", "bolt", "bolts", "fastener", "fasteners"]}
@@ -63,7 +63,8 @@ terms:
   - {label: ObjectEntity, name: terminal, kind: conductor, variants: ["terminals", "high-voltage terminal", "high-voltage terminals"]}
   - {label: ObjectEntity, name: cooling plate, kind: thermal, variants: ["cooling plates", "cold plate"]}
   - {label: ObjectEntity, name: battery management system, kind: electronics, variants: ["BMS"]}
-  - {label: ObjectEntity, name: workpiece, kind: workpiece, variants: ["workpieces", "part", "parts"]}
+  - {label: ObjectEntity, name: workpiece, kind: workpiece, variants: ["workpieces"]}
+  - {label: ObjectEntity, name: part, kind: workpiece, variants: ["parts"]}
   - {label: ObjectEntity, name: electrolyte, kind: material}
   - {label: ObjectEntity, name: base, kind: chemical, variants: ["alkaline base", "bases"], cues: [acid, acids, electrolyte, chemical, chemicals, neutralise, neutralize, neutralised, solution, ph, alkaline, spill, spills, leak, leaking, corrosive, lye]}
   - {label: ObjectEntity, name: acid, kind: chemical, variants: ["acids"]}
@@ -83,18 +84,18 @@ terms:
   - {label: Task, name: Disconnect, kind: disconnect, variants: ["disconnects", "disconnecting", "disconnected", "unplug", "unplugs", "unplugging"]}
   - {label: Task, name: Reach, kind: reach, variants: ["reaches", "reaching"], cues: [target, targets, pose, poses, goal, move, moves], cue_required: true}
   - {label: Task, name: Rotate, kind: rotate, variants: ["rotates", "rotating", "rotated", "turn", "turns", "turning"]}
-  - {label: Task, name: Move, kind: move, variants: ["moves", "moving", "transport", "transports", "transporting", "carry", "carries"]}
-  - {label: Task, name: Hold, kind: hold, variants: ["holds", "holding", "clamp", "clamps", "clamping"]}
+  - {label: Task, name: Move, kind: move, variants: ["moves", "moving", "moved", "transport", "transported", "transports", "transporting", "carry", "carries"]}
+  - {label: Task, name: Hold, kind: hold, variants: ["holds", "holding", "held", "clamp", "clamps", "clamping", "clamped"]}
   - {label: Task, name: Insert, kind: insert, variants: ["inserts", "inserting", "inserted"]}
-  - {label: Task, name: Inspect, kind: inspect, variants: ["inspects", "inspecting", "inspection", "check", "checks", "checking"]}
-  - {label: Task, name: Locate, kind: locate, variants: ["locates", "locating", "detect", "detects", "detecting", "localise", "localises", "localize", "localizes"]}
-  - {label: Task, name: Sort, kind: sort, variants: ["sorts", "sorting"]}
+  - {label: Task, name: Inspect, kind: inspect, variants: ["inspects", "inspecting", "inspected", "inspection", "check", "checks", "checking", "checked"]}
+  - {label: Task, name: Locate, kind: locate, variants: ["locates", "locating", "located", "detect", "detects", "detecting", "detected", "localise", "localises", "localize", "localizes"]}
+  - {label: Task, name: Sort, kind: sort, variants: ["sorts", "sorting", "sorted"]}
   - {label: Task, name: Discharge, kind: discharge, variants: ["discharges", "discharging", "discharged"]}
-  - {label: Task, name: Weld, kind: weld, variants: ["welds"]}
-  - {label: Task, name: Clean, kind: clean, variants: ["cleans", "cleaning", "wipe", "wipes"]}
-  - {label: Task, name: Calibrate, kind: calibrate, variants: ["calibrates", "calibrating", "calibration"]}
-  - {label: Task, name: Lubricate, kind: lubricate, variants: ["lubricates", "lubricating", "lubrication", "grease", "greasing"]}
-  - {label: Task, name: Replace, kind: replace, variants: ["replaces", "replacing", "replacement", "exchange", "exchanging"]}
+  - {label: Task, name: Weld, kind: weld, variants: ["welds", "welded"]}
+  - {label: Task, name: Clean, kind: clean, variants: ["cleans", "cleaning", "cleaned", "wipe", "wipes"]}
+  - {label: Task, name: Calibrate, kind: calibrate, variants: ["calibrates", "calibrating", "calibrated", "calibration"]}
+  - {label: Task, name: Lubricate, kind: lubricate, variants: ["lubricates", "lubricating", "lubrication", "lubricated", "grease", "greasing"]}
+  - {label: Task, name: Replace, kind: replace, variants: ["replaces", "replacing", "replaced", "replacement", "exchange", "exchanging"]}
   - {label: Task, name: Avoid collision, kind: avoid_collision, variants: ["avoid collisions", "avoids collisions", "collision avoidance", "avoiding collisions"]}
   # --- Task functions (usages) ---------------------------------------------------------
   - {label: TaskFunction, name: Disassembly, kind: disassembly, variants: ["disassembling", "dismantling", "dismantle", "disassemble"]}
@@ -125,6 +126,8 @@ terms:
   - {label: TaskSpace, name: workspace, kind: workspace, variants: ["workspaces", "work envelope", "working envelope", "work cell", "workcell", "cell"], cues: [robot, robots, arm, arms, shared, crowded, compact, share, overlap, layout, envelope]}
   - {label: TaskSpace, name: observation radius, kind: radius, variants: ["sensing radius"]}
   - {label: TaskSpace, name: field of view, kind: view, variants: ["camera field of view"]}
+  # "cell" alone is a work cell unless battery words are around it.
+  - {label: ObjectEntity, name: battery cell, kind: battery, variants: ["cell", "cells"], cues: [battery, batteries, pouch, cylindrical, module, modules, voltage, lithium, electrolyte, pack], cue_required: true}
   # --- Constraints ---------------------------------------------------------------------
   - {label: Constraint, name: payload limit, kind: payload_limit, variants: ["payload limits", "maximum payload limit"]}
   - {label: Constraint, name: safety distance, kind: safety_distance, variants: ["minimum distance", "safety distances", "clearance"]}
