@@ -1,0 +1,120 @@
+"""``ikg extract text|eval`` and ``ikg quality``: knowledge extraction and the quality
+check from the command line (the same service functions as the API)."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+from pathlib import Path
+from typing import Any
+
+import typer
+
+from services.core.settings import REPO_ROOT
+
+EVAL_RESULTS = REPO_ROOT / "bench" / "results" / "extraction_eval.json"
+
+
+def _fmt(score: dict[str, Any]) -> str:
+    counts = f"(tp {score['tp']}, fp {score['fp']}, fn {score['fn']})"
+    return f"P {score['precision']:.3f}  R {score['recall']:.3f}  F1 {score['f1']:.3f}  {counts}"
+
+
+def register(app: typer.Typer) -> None:
+    extract_app = typer.Typer(
+        help="Knowledge extraction from manufacturing text (spaCy + rules).", no_args_is_help=True
+    )
+    app.add_typer(extract_app, name="extract")
+
+    @extract_app.command("text")
+    def text(
+        files: list[Path] = typer.Argument(
+            ..., help="Text or Markdown files; each file is one document (id = file stem)."
+        ),
+        dry_run: bool = typer.Option(True, "--dry-run/--write", help="Only show what would be written (default)."),
+    ) -> None:
+        """Extract from files and ingest (``--write``) or print the planned batch (``--dry-run``)."""
+        from services.core.settings import get_settings
+        from services.extraction.models import TextDocument, TextIngestRequest
+        from services.extraction.service import ingest_text
+        from services.graph.client import GraphClient, GraphUnavailable
+        from services.ingest.writer import IngestRejected
+
+        documents = [TextDocument(id=p.stem, text=p.read_text(encoding="utf-8"), source=str(p)) for p in files]
+
+        async def run() -> Any:
+            client = GraphClient(get_settings())
+            try:
+                return await ingest_text(client, TextIngestRequest(documents=documents, dry_run=dry_run))
+            finally:
+                await client.close()
+
+        try:
+            response = asyncio.run(run())
+        except IngestRejected as exc:
+            for v in exc.violations:
+                typer.echo(f"error: {v.path}: {v.message}", err=True)
+            raise typer.Exit(1) from exc
+        except GraphUnavailable as exc:
+            typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(1) from exc
+        typer.echo(response.model_dump_json(indent=2, exclude={"extractions"}))
+
+    @extract_app.command("eval")
+    def evaluate(
+        out: Path = typer.Option(EVAL_RESULTS, help="Where to write the figures as JSON."),
+        show_errors: bool = typer.Option(False, help="List every missed and spurious item."),
+    ) -> None:
+        """Entity, relation and attribute P/R/F1 on both corpus halves, and resolution accuracy."""
+        from services.core.settings import get_settings
+        from services.extraction.evaluation import evaluate as run_eval
+
+        settings = get_settings()
+        report = run_eval(model=settings.extraction_spacy_model, merge_threshold=settings.extraction_merge_threshold)
+        typer.echo(f"pipeline: {report['pipeline']}")
+        for half, figures in report["halves"].items():
+            typer.echo(f"{half} ({figures['documents']} documents, {figures['tokens']} tokens)")
+            for part in ("entities", "relations", "attributes"):
+                typer.echo(f"  {part:<10} {_fmt(figures[part])}")
+            if show_errors:
+                for part, errors in figures["errors"].items():
+                    for kind, items in errors.items():
+                        for item in items:
+                            typer.echo(f"    {part} {kind}: {item}")
+        res = report["resolution"]
+        typer.echo(
+            f"resolution accuracy {res['accuracy']:.3f} ({res['correct']}/{res['variants']} name variants, "
+            f"merge threshold {res['merge_threshold']})"
+        )
+        if show_errors:
+            for item in res["errors"]:
+                typer.echo(f"    resolution: {item}")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(json.dumps({"command": "ikg extract eval", **report}, indent=2) + "\n", encoding="utf-8")
+        typer.echo(f"wrote {out}")
+
+    @app.command()
+    def quality(as_json: bool = typer.Option(False, "--json", help="Print the machine-readable report.")) -> None:
+        """Quality check of the graph: uniqueness, validity, consistency, dangling, orphan."""
+        from services.core.settings import get_settings
+        from services.graph.client import GraphClient, GraphUnavailable
+        from services.quality.service import quality_report
+
+        async def run() -> Any:
+            client = GraphClient(get_settings())
+            try:
+                return await quality_report(client)
+            finally:
+                await client.close()
+
+        try:
+            report = asyncio.run(run())
+        except GraphUnavailable as exc:
+            typer.echo(f"error: {exc}", err=True)
+            raise typer.Exit(1) from exc
+        if as_json:
+            typer.echo(report.model_dump_json(indent=2))
+            return
+        typer.echo(report.text)
+        for issue in report.issues:
+            typer.echo(f"  [{issue.severity}] {issue.check}/{issue.kind}: {issue.message}")

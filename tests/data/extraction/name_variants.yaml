@@ -1,0 +1,59 @@
+# Gold set for entity resolution against the seed graph (schema/seed/*.yaml): a name as
+# written in a document, its IKG label, and the seed node it means (null: no seed node;
+# it must not be merged). Includes different names for one thing (resolution) and the
+# same or a similar name for different things (kept apart by label or model number).
+variants:
+  - {name: "UR5", label: Resource, expected: "resource:ur5"}
+  - {name: "UR-5", label: Resource, expected: "resource:ur5"}
+  - {name: "UR 5", label: Resource, expected: "resource:ur5"}
+  - {name: "ur5", label: Resource, expected: "resource:ur5"}
+  - {name: "Universal Robots UR5 arm", label: Resource, expected: "resource:ur5"}
+  - {name: "UR5 CB3 robot", label: Resource, expected: "resource:ur5"}
+  - {name: "Universal Robots UR-5", label: Resource, expected: "resource:ur5"}
+  - {name: "the UR5 cobot", label: Resource, expected: "resource:ur5"}
+  - {name: "UR10", label: Resource, expected: null}
+  - {name: "UR3e", label: Resource, expected: null}
+  - {name: "UR5", label: Component, expected: null}
+  - {name: "machine vision system", label: Resource, expected: "resource:vision_system"}
+  - {name: "Machine-vision system", label: Resource, expected: "resource:vision_system"}
+  - {name: "tool changer rack", label: Resource, expected: "resource:tool_rack"}
+  - {name: "gripper", label: Component, expected: "component:ur5:gripper"}
+  - {name: "UR5 gripper", label: Component, expected: "component:ur5:gripper"}
+  - {name: "two finger gripper", label: Component, expected: "component:ur5:gripper"}
+  - {name: "end-effector", label: Component, expected: "component:ur5:gripper"}
+  - {name: "vacuum gripper", label: Component, expected: "component:tool:vacuum_gripper"}
+  - {name: "Vacuum-gripper", label: Component, expected: "component:tool:vacuum_gripper"}
+  - {name: "nutrunner", label: Component, expected: "component:tool:nutrunner"}
+  - {name: "nut-runner", label: Component, expected: "component:tool:nutrunner"}
+  - {name: "insulated cable cutter", label: Component, expected: "component:tool:cable_cutter"}
+  - {name: "wrist 3", label: Component, expected: "component:ur5:wrist_3"}
+  - {name: "UR5 wrist 3", label: Component, expected: "component:ur5:wrist_3"}
+  - {name: "wrist 1", label: Component, expected: "component:ur5:wrist_1"}
+  - {name: "wrist 2 joint", label: Component, expected: "component:ur5:wrist_2"}
+  - {name: "wrist 4", label: Component, expected: null}
+  - {name: "UR5 elbow joint", label: Component, expected: "component:ur5:elbow"}
+  - {name: "UR5 shoulder joint", label: Component, expected: "component:ur5:shoulder"}
+  - {name: "UR5 base joint", label: Component, expected: "component:ur5:base"}
+  - {name: "base", label: ObjectEntity, expected: null}
+  - {name: "battery module", label: ObjectEntity, expected: "object:battery_module"}
+  - {name: "Battery-module", label: ObjectEntity, expected: "object:battery_module"}
+  - {name: "battery pack cover", label: ObjectEntity, expected: "object:pack_cover"}
+  - {name: "cover screw", label: ObjectEntity, expected: "object:cover_screw"}
+  - {name: "cover screws", label: ObjectEntity, expected: "object:cover_screw"}
+  - {name: "sense cable", label: ObjectEntity, expected: "object:sense_cable"}
+  - {name: "battery cell", label: ObjectEntity, expected: null}
+  - {name: "Disassembly", label: TaskFunction, expected: "function:disassembly"}
+  - {name: "dismantling", label: TaskFunction, expected: "function:disassembly"}
+  - {name: "disassembly", label: Task, expected: null}
+  - {name: "Recycling", label: TaskFunction, expected: "function:recycling"}
+  - {name: "pick", label: Task, expected: "task:pick"}
+  - {name: "Pick battery module", label: Task, expected: "task:pick_module"}
+  - {name: "place battery module", label: Task, expected: "task:place_module"}
+  - {name: "cut cables", label: Task, expected: "task:cut_cables"}
+  - {name: "remove the cover", label: Task, expected: "task:remove_cover"}
+  - {name: "ambient temperature", label: EnvironmentFactor, expected: "env:ambient_temperature"}
+  - {name: "relative humidity", label: EnvironmentFactor, expected: "env:humidity"}
+  - {name: "fume extraction", label: EnvironmentFactor, expected: "env:fume_extraction"}
+  - {name: "high voltage isolation", label: EnvironmentFactor, expected: "env:hv_isolation"}
+  - {name: "payload limit", label: Constraint, expected: "constraint:payload_limit"}
+  - {name: "UR5 payload limit", label: Constraint, expected: "constraint:payload_limit"}
