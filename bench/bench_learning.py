@@ -97,11 +97,7 @@ def main() -> None:
     if args.flex:
         flex: list[dict[str, Any]] = []
         for n in (2, 3, 5):
-            flex.append(
-                evaluate(
-                    result.artifact_path, n_arms=n, episodes=args.episodes, seed=10_000
-                ).to_dict()
-            )
+            flex.append(evaluate(result.artifact_path, n_arms=n, episodes=args.episodes, seed=10_000).to_dict())
         for s in (1, 2):
             layout = LayoutSpec.compact(args.arms).shuffled(s)
             flex.append(

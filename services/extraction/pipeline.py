@@ -21,6 +21,7 @@ from spacy.tokens import Doc, Span
 from spacy.util import filter_spans
 
 from services.extraction.attributes import extract_attributes
+from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import DocumentExtraction, Mention, TextDocument
 from services.extraction.relations import extract_relations
 from services.extraction.terms import TermCorpus, TermSense
@@ -28,10 +29,6 @@ from services.extraction.terms import TermCorpus, TermSense
 EXTRACTOR = "spacy-rules/1"
 CONTEXT_WINDOW = 12
 """Tokens either side of a mention, within its sentence, whose words are cues for disambiguation."""
-
-
-class ModelNotInstalled(RuntimeError):
-    """The configured spaCy pipeline is not installed; we never download one at run time."""
 
 
 @lru_cache(maxsize=2)

@@ -18,6 +18,7 @@ import re
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
+from itertools import islice
 
 from rapidfuzz import fuzz
 
@@ -93,9 +94,10 @@ class Candidate:
 class ResolutionIndex:
     """Blocking index over names and aliases."""
 
-    max_block: int = 1_000
-    """Postings longer than this (very common tokens) are not used for blocking."""
-    max_candidates: int = 200
+    max_block: int = 100
+    """Postings longer than this (common words) are used only if nothing rarer matched,
+    and then only their first ``max_block`` entries: the cost of one look-up is bounded."""
+    max_candidates: int = 100
     embedding_weight: float = 0.3
     context_weight: float = 0.1
     entities: list[KnownEntity] = field(default_factory=list)
@@ -127,11 +129,9 @@ class ResolutionIndex:
         postings = sorted((self._by_token.get(t, set()) for t in set(toks)), key=len)
         postings += sorted((self._by_prefix.get(t[:PREFIX], set()) for t in set(toks)), key=len)
         for posting in postings:
-            if len(found) >= self.max_candidates:
+            if len(found) >= self.max_candidates or (len(posting) > self.max_block and found):
                 break
-            if len(posting) > self.max_block and found:
-                break
-            found.update(posting if len(posting) <= self.max_block else list(posting)[: self.max_block])
+            found.update(posting if len(posting) <= self.max_block else islice(posting, self.max_block))
         return found
 
     def candidates(

@@ -9,7 +9,6 @@ from typing import Any
 from services.core.settings import Settings
 from services.extraction.builder import Plan, plan_batch
 from services.extraction.models import Conflict, TextDocument, TextIngestRequest, TextIngestResponse
-from services.extraction.pipeline import EXTRACTOR, TermMatcher, extract_documents, load_nlp
 from services.extraction.terms import build_corpus
 from services.graph.client import GraphClient
 from services.ingest import writer
@@ -58,6 +57,8 @@ def plan_documents(
     documents: list[TextDocument], known_rows: list[dict[str, Any]], settings: Settings, ontology: Ontology
 ) -> tuple[Plan, list[Any]]:
     """CPU part (spaCy + resolution); runs in a worker thread from the API."""
+    from services.extraction.pipeline import EXTRACTOR, TermMatcher, extract_documents, load_nlp
+
     nlp = load_nlp(settings.extraction_spacy_model)
     graph_rows = [
         {"id": r["id"], "label": r["label"], **{k: r["properties"].get(k) for k in ("name", "aliases", "description")}}

@@ -11,8 +11,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-
-import pint
+from typing import Any
 
 # Surface spellings seen in manufacturing text -> pint unit expressions.
 UNIT_ALIASES: dict[str, str] = {
@@ -88,8 +87,10 @@ UNIT_PATTERN = "|".join(
 
 
 @lru_cache(maxsize=1)
-def registry() -> pint.UnitRegistry:  # type: ignore[type-arg]
-    """One registry per process (building one takes ~0.3 s)."""
+def registry() -> Any:
+    """One registry per process (building one takes ~0.3 s; pint is imported on first use)."""
+    import pint
+
     return pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
 
 
@@ -107,10 +108,30 @@ def pint_unit(surface: str) -> str | None:
     return UNIT_ALIASES.get(key)
 
 
+OFFSET_UNITS = frozenset({"degC", "degF"})
+"""Units whose conversion is affine, not a factor: always converted by pint itself."""
+
+
+@lru_cache(maxsize=1024)
+def _si_factor(unit: str) -> tuple[float, str]:
+    quantity = registry().Quantity(1.0, unit).to_base_units()
+    return float(quantity.magnitude), str(quantity.units)
+
+
+@lru_cache(maxsize=1024)
+def _factor(unit: str, target: str) -> float:
+    return float(registry().Quantity(1.0, unit).to(target).magnitude)
+
+
 def to_si(value: float, unit: str) -> SIValue:
-    """``to_si(40, "degC") == SIValue(313.15, "kelvin")``; ``unit`` is a pint expression."""
-    quantity = registry().Quantity(value, unit).to_base_units()
-    return SIValue(float(quantity.magnitude), str(quantity.units))
+    """``to_si(40, "degC") == SIValue(313.15, "kelvin")``; ``unit`` is a pint expression.
+
+    Multiplicative units use a cached pint factor (parsing a unit costs ~0.5 ms)."""
+    if unit in OFFSET_UNITS:
+        quantity = registry().Quantity(value, unit).to_base_units()
+        return SIValue(float(quantity.magnitude), str(quantity.units))
+    factor, base = _si_factor(unit)
+    return SIValue(value * factor, base)
 
 
 def property_unit(prop: str) -> str | None:
@@ -123,13 +144,14 @@ def property_unit(prop: str) -> str | None:
 
 def convert(value: float, unit: str, target: str) -> float | None:
     """``value`` ``unit`` in ``target`` units, or ``None`` when the dimensions differ."""
-    ureg = registry()
-    try:
-        return float(ureg.Quantity(value, unit).to(target).magnitude)
-    except pint.DimensionalityError:
+    if not same_dimension(unit, target):
         return None
+    if unit in OFFSET_UNITS or target in OFFSET_UNITS:
+        return float(registry().Quantity(value, unit).to(target).magnitude)
+    return value * _factor(unit, target)
 
 
+@lru_cache(maxsize=1024)
 def same_dimension(unit: str, target: str) -> bool:
     ureg = registry()
     return bool(ureg.Quantity(1, unit).dimensionality == ureg.Quantity(1, target).dimensionality)

@@ -55,3 +55,20 @@ def test_csv_ontology_errors_are_mapped_to_rows(api: TestClient, clean_graph: ne
     missing = upload(api, "id,name\na,b\n", None)
     assert missing.json()["violations"][0]["path"] == "nodes.csv.header"
     assert count_graph(clean_graph) == (0, 0)
+
+
+def test_spec_sheet_table_with_mapping(api: TestClient, clean_graph: neo4j.Driver) -> None:
+    mapping = "label: Resource\ncolumns: {Model: name, 'Payload (lb)': payload_kg, 'Reach [m]': reach_mm}\n"
+    sheet = "Model,Payload (lb),Reach [m]\nUR10,22.0462,1.3\n"
+    files = {
+        "spec_sheet": ("robots.csv", sheet.encode(), "text/csv"),
+        "mapping": ("mapping.yaml", mapping.encode(), "application/yaml"),
+    }
+    response = api.post("/v1/ingest/csv", files=files)
+    assert response.status_code == 200, response.text
+    ur10 = api.get("/v1/nodes/resource:ur10").json()["properties"]
+    assert abs(ur10["payload_kg"] - 10.0) < 1e-3 and ur10["reach_mm"] == 1300.0
+    assert ur10["extractor"] == "spec-sheet/1" and ur10["provenance_spans"]
+    bad = api.post("/v1/ingest/csv", files={"spec_sheet": files["spec_sheet"]})
+    assert bad.status_code == 422 and bad.json()["violations"][0]["path"] == "mapping"
+    assert count_graph(clean_graph) == (1, 0)

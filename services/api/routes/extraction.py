@@ -8,8 +8,8 @@ from fastapi import APIRouter, HTTPException
 
 from services.api.deps import ClientDep, WriteScope
 from services.api.routes.ingest import _ERRORS
+from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import TextIngestRequest, TextIngestResponse
-from services.extraction.pipeline import ModelNotInstalled
 from services.extraction.service import TooManyDocuments, ingest_text
 
 router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope])

@@ -7,6 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter, File, UploadFile
 
 from services.api.deps import ClientDep, WriteScope
+from services.extraction.spec_sheet import spec_sheet_batch
 from services.ingest import writer
 from services.ingest.csv_reader import CsvRejected, parse_csv, to_csv_paths
 from services.ingest.models import IngestBatch, IngestResult
@@ -58,12 +59,18 @@ async def ingest_csv(
     client: ClientDep,
     nodes: Annotated[UploadFile | None, File(description="nodes.csv: id,label,<property>...")] = None,
     edges: Annotated[UploadFile | None, File(description="edges.csv: source,target,type,<property>...")] = None,
+    spec_sheet: Annotated[UploadFile | None, File(description="A spec-sheet table, one row per entity")] = None,
+    mapping: Annotated[UploadFile | None, File(description="YAML mapping of spec_sheet columns to properties")] = None,
 ) -> IngestResult:
     """Same semantics as `POST /v1/ingest`. Lists are `;`-separated; violations name row and column."""
     nodes_text = (await nodes.read()).decode("utf-8-sig") if nodes else None
     edges_text = (await edges.read()).decode("utf-8-sig") if edges else None
     try:
         batch = parse_csv(nodes_text, edges_text, client.queries.ontology)
+        if spec_sheet is not None:  # units in headers/cells normalised with pint (services/extraction/spec_sheet.py)
+            mapping_text = (await mapping.read()).decode("utf-8-sig") if mapping else None
+            sheet = await spec_sheet_batch(client, (await spec_sheet.read()).decode("utf-8-sig"), mapping_text)
+            batch = IngestBatch(nodes=[*batch.nodes, *sheet.nodes], edges=batch.edges)
         return await writer.ingest(client, batch)
     except CsvRejected as exc:
         raise writer.IngestRejected(exc.violations) from exc
