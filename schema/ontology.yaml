@@ -13,16 +13,13 @@ common_node_properties:
   description: {type: string, description: "Free text; full-text searchable."}
   aliases: {type: string_list, description: "Other names for entity resolution (section 3.1.1)."}
   source: {type: string, description: "Where the knowledge came from (document, sensor, operator, training run)."}
-<<<<<<< HEAD
   # Provenance of knowledge extracted from text and tables (section 3.1.1, Figure 3).
   provenance_documents: {type: string_list, description: "Ids of the documents this node was extracted from."}
   provenance_spans: {type: string_list, description: "Mentions as `document#start-end` (character offsets, end exclusive)."}
   extractor: {type: string, description: "What produced the node, e.g. `spacy-rules/1` or `spec-sheet/1`."}
   confidence: {type: float, description: "Extraction or resolution confidence in [0, 1]."}
-=======
   pagerank: {type: float, description: "Cached node importance, PageRank of Eq. 5 (Fusion); written by `ikg decompose refresh`."}
   community: {type: integer, description: "Cached Louvain community (Eq. 6, Fusion); written by `ikg decompose refresh`."}
->>>>>>> main
 
 common_edge_properties:
   weight: {type: float, description: "Structural cost used by STR_D (Dijkstra, Eq. 4); default 1.0."}

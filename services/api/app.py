@@ -9,11 +9,7 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 
 from services.api.problems import install_problem_handlers
-<<<<<<< HEAD
-from services.api.routes import extraction, health, ingest, nodes, ontology, quality, query
-=======
-from services.api.routes import decomposition, health, ingest, nodes, ontology, query
->>>>>>> main
+from services.api.routes import decomposition, extraction, health, ingest, nodes, ontology, quality, query
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.ontology import get_ontology

@@ -15,15 +15,12 @@ def _register() -> None:
     app.add_typer(neo4j.app, name="neo4j", help="Run the local (embedded) Neo4j 5.26.")
     serve.register(app)
     graph_commands.register(app)
-<<<<<<< HEAD
     from services.cli import extraction
 
     extraction.register(app)
-=======
     from services.cli import decompose
 
     app.add_typer(decompose.app, name="decompose", help="Task decomposition and configuration search (Algorithm 1).")
->>>>>>> main
     try:
         from services.cli import sim
 
