@@ -125,6 +125,28 @@ labels:
       config_hash: {type: string}
       error: {type: string}
 
+  # --- Embeddings (Eq. 1-3) ----------------------------------------------------
+  EmbeddingModel:
+    description: "A trained GCN + TransE embedding of the IKG (Eq. 1-2), written by the embedding service; node embeddings carry its version."
+    properties:
+      version: {type: integer, description: "Increases by one per training run; nodes store it as embedding_version."}
+      status: {type: string, enum: [writing, ready], description: "ready once every embedding is written and indexed."}
+      trained_at: {type: string, description: "ISO 8601 time the training finished."}
+      train_seconds: {type: float}
+      params_json: {type: string, description: "All hyper-parameters (EmbeddingConfig) as JSON."}
+      features_json: {type: string, description: "The fitted feature layout (labels, n-gram hashing, numeric statistics) as JSON."}
+      metrics_json: {type: string, description: "Training loss and held-out link-prediction metrics as JSON."}
+      mrr: {type: float, description: "Filtered MRR on held-out edges, if evaluated."}
+      hits_at_10: {type: float}
+      snapshot_hash: {type: string, description: "sha256 over the nodes and edges the model was trained on."}
+      n_nodes: {type: integer}
+      n_edges: {type: integer}
+      dim: {type: integer}
+      relation_types: {type: string_list, description: "Relationship types, in the order of relation_vectors_json."}
+      relation_vectors_json: {type: string, description: "TransE relation vectors e_r (Eq. 2) as a JSON list of lists."}
+      artifact_uri: {type: string, description: "Where the encoder weights are stored (needed to embed unseen nodes)."}
+      sha256: {type: string, description: "sha256 of the weights artifact."}
+
 relationships:
   # --- Table 1 -------------------------------------------------------------
   HAS_PROPERTY:

@@ -53,6 +53,22 @@ class Settings(BaseSettings):
     retry_after_s: int = 5
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
+    # --- embedding (GCN + TransE, Eq. 1-3; hyper-parameters live in EmbeddingConfig) ---
+    embedding_page_size: int = Field(default=2_000, ge=1)
+    """Nodes per page when the training graph is streamed from Neo4j, and rows per write-back batch."""
+    embedding_threshold: float = Field(default=0.8, ge=0.0, le=1.0)
+    """Default lambda of Find_maxprob_task: a cosine match counts when its score (1 + cos) / 2 reaches it."""
+    embedding_max_top_k: int = Field(default=100, ge=1)
+    """Largest top_k a semantic query may ask for."""
+    embedding_max_text_length: int = Field(default=2_000, ge=1)
+    """Longest bare text a semantic query may embed."""
+    embedding_index_oversample: int = Field(default=4, ge=1)
+    """The vector index is asked for top_k times this, then filtered to the current version."""
+    embedding_torch_threads: int = Field(default=1, ge=1)
+    """torch threads for embedding training and inference (the machine is shared)."""
+    embedding_holdout_fraction: float = Field(default=0.1, ge=0.0, lt=1.0)
+    """Edges held out to measure link prediction when the IKG model is trained with evaluation."""
+
     @field_validator("api_keys")
     @classmethod
     def _check_keys(cls, value: str) -> str:
@@ -75,6 +91,11 @@ class Settings(BaseSettings):
     @property
     def neo4j_dir(self) -> Path:
         return self.var_dir / "neo4j"
+
+    @property
+    def embedding_dir(self) -> Path:
+        """Encoder weights of each EmbeddingModel version."""
+        return self.var_dir / "embeddings"
 
 
 def parse_api_keys(value: str) -> dict[str, Scope]:

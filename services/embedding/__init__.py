@@ -1,0 +1,115 @@
+"""Graph embeddings of the IKG: a PyG GCN encoder (Eq. 1) with a TransE head (Eq. 2),
+written back to Neo4j with a cosine vector index, and the semantic searches built on
+them (Eq. 2 translation search, Eq. 3 cosine max-probability match, SEM_D).
+
+Service API (all ``async``, keyword-only after the client; ``services.embedding.service``)
+-----------------------------------------------------------------------------------------
+
+Training and status::
+
+    model = await train_model(client, settings, config=EmbeddingConfig(seed=0, epochs=150),
+                              evaluate=False, progress=None)   # -> ModelInfo
+    model = await current_model(client)     # newest ready model, or raises NoEmbeddingModel
+    st = await status(client)               # EmbeddingStatus(model, stale_nodes)
+
+``train_model`` streams the graph out of Neo4j page by page (``cypher/embedding/``),
+trains (seeded, deterministic, ``settings.embedding_torch_threads`` threads; a couple of
+seconds on the seed graphs), writes ``n.embedding`` + ``n.embedding_version`` on every
+node, keeps one cosine vector index per label (``ikg_<label>_vector``) and records an
+``(:IkgNode:EmbeddingModel {id: 'embedding-model-v<N>'})`` node with version, params,
+metrics, snapshot hash, training time and the relation vectors. ``ModelInfo`` exposes
+``version``, ``relation_vector(rel)``, ``metrics``, ``params``...
+
+Searches (``Source(node_id=...)`` or ``Source(text=..., label=...)``)::
+
+    # Task_search_semantic: argmin_t ||h + e_r - t|| over target_label (Eq. 2)
+    res = await translation_search(client, source=Source(node_id="component:x"),
+                                   relation="HAS_PROPERTY", target_label="Task", top_k=5)
+    # Find_maxprob_task: best cosine (Eq. 3) as a score (1 + cos) / 2 in [0, 1] vs lambda
+    res = await maxprob_search(client, source=Source(node_id="task:y"), target_label="Task",
+                               top_k=5, threshold=settings.embedding_threshold)
+    res.hits            # [Hit(id, name, score in [0, 1], distance or None)], best first
+    res.matched         # maxprob only: best score >= threshold
+    res.version         # embedding model version used
+    # SEM_D of Eq. 4: cosine in [-1, 1] of two nodes' embeddings
+    cos = await semantic_similarity(client, "task:a", "task:b")
+
+Both searches use the Neo4j vector index by default; ``exact=True`` is brute force over
+the label. They exclude the source node itself. Errors: ``NoEmbeddingModel`` (no model
+yet), ``services.nodes.service.NodeNotFound`` (unknown id), ``UnknownRelation`` (no
+vector for that type), ``ValueError`` (label not in the ontology),
+``ModelArtifactMissing`` (weights file gone: only the inductive path needs it).
+
+Inductive (no retraining)::
+
+    vec = await embed_text(client, "lithium battery module", label="ObjectEntity")
+    vec = await embed_new(client, NewNode(label="ObjectEntity", properties={...},
+                                          neighbor_ids=["task:unscrew"]))
+    vectors, computed = await node_vectors(client, ids, model=model)  # stored, else inductive
+
+A node added after training (no current embedding) is embedded on the fly from its
+features and its neighbourhood with the trained weights; ``refresh`` writes such
+embeddings back::
+
+    result = await refresh(client, settings, node_ids=ingested_ids)   # RefreshResult
+
+It re-embeds nodes with no current embedding, the given ids and their neighbours.
+
+Pure parts (no Neo4j): ``train.train(GraphData, EmbeddingConfig)``,
+``evaluate.link_prediction`` (filtered, both directions, realistic ties) and
+``features.FeatureSpace`` (label one-hot + hashed n-grams + normalised numbers).
+"""
+
+from services.embedding.config import EmbeddingConfig
+from services.embedding.service import (
+    EmbeddingStatus,
+    Hit,
+    ModelArtifactMissing,
+    ModelInfo,
+    NewNode,
+    NoEmbeddingModel,
+    RefreshResult,
+    SearchResult,
+    Source,
+    UnknownRelation,
+    cosine,
+    cosine_score,
+    current_model,
+    embed_new,
+    embed_text,
+    maxprob_search,
+    nearest,
+    node_vectors,
+    refresh,
+    semantic_similarity,
+    status,
+    train_model,
+    translation_search,
+)
+
+__all__ = [
+    "EmbeddingConfig",
+    "EmbeddingStatus",
+    "Hit",
+    "ModelArtifactMissing",
+    "ModelInfo",
+    "NewNode",
+    "NoEmbeddingModel",
+    "RefreshResult",
+    "SearchResult",
+    "Source",
+    "UnknownRelation",
+    "cosine",
+    "cosine_score",
+    "current_model",
+    "embed_new",
+    "embed_text",
+    "maxprob_search",
+    "nearest",
+    "node_vectors",
+    "refresh",
+    "semantic_similarity",
+    "status",
+    "train_model",
+    "translation_search",
+]

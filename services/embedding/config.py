@@ -1,0 +1,56 @@
+"""Hyper-parameters of the GCN + TransE embedding (the one source of their defaults)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+
+@dataclass(frozen=True)
+class EmbeddingConfig:
+    """Every field is recorded on the ``EmbeddingModel`` node and in benchmark JSON."""
+
+    dim: int = 64
+    """Embedding dimension d of entities and relations (output of the last GCN layer)."""
+    hidden: int = 64
+    """Width of the input projection and of the hidden GCN layer."""
+    layers: int = 2
+    """Number of GCN propagation layers (Eq. 1)."""
+    residual: bool = True
+    """Add the input projection to the GCN output, so nodes with the same neighbours
+    but different features stay apart (guards against over-smoothing)."""
+    text_buckets: int = 256
+    """Width of the signed hashed n-gram text features."""
+    ngram: int = 3
+    """Character n-gram length of the text features (words are hashed too)."""
+    use_text: bool = True
+    """Use name/description text features (off for benchmarks whose names are opaque ids)."""
+    id_embedding: bool = True
+    """Learn a free vector per training node, added to its projected features: the
+    transductive capacity plain TransE has. Unseen nodes get none."""
+    id_dropout: float = 0.3
+    """Probability of hiding a node's free vector in a training step, so the encoder also
+    learns to embed a node from features and neighbours alone (the inductive case)."""
+    epochs: int = 150
+    """Passes over the training triples."""
+    batch_size: int = 16384
+    """Triples per optimisation step; every step re-encodes the whole graph."""
+    lr: float = 0.01
+    """Adam learning rate."""
+    weight_decay: float = 0.0
+    margin: float = 0.5
+    """TransE margin gamma of the ranking loss max(0, gamma + d(h,r,t) - d(h',r,t'))."""
+    negatives: int = 4
+    """Corrupted triples per positive (head or tail replaced uniformly at random)."""
+    p_norm: float = 2.0
+    """Norm of the translation distance ||h + e_r - t|| (Eq. 2)."""
+    seed: int = 0
+    """Seeds torch and numpy: same graph, same seed, same embeddings."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> EmbeddingConfig:
+        known = {f.name for f in fields(cls)}
+        return cls(**{k: v for k, v in data.items() if k in known})

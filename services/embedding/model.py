@@ -1,0 +1,85 @@
+"""The GCN encoder (Eq. 1) with a TransE head (Eq. 2).
+
+Encoder, Eq. 1 of the paper::
+
+    H^(l+1) = sigma( D~^(-1/2) A~ D~^(-1/2) H^(l) W^(l) ),   A~ = A + I
+
+with PyG's :class:`~torch_geometric.nn.GCNConv` (self-loops and symmetric
+normalisation), over the IKG's edges taken in both directions. ``H^(0)`` is a linear
+projection of the node features (label one-hot, hashed text, numeric properties), plus
+an optional free vector per training node. Outputs are L2-normalised, the entity-norm
+constraint of TransE; with unit targets ``||q - t||^2 = ||q||^2 + 1 - 2 q.t``, so the
+translation argmin over t is exactly a cosine search for ``q = h + e_r`` and can use the
+Neo4j cosine vector index.
+
+Head, Eq. 2: a vector ``e_r`` per relationship type, distance ``||h + e_r - t||_p``.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from services.embedding.config import EmbeddingConfig
+
+
+class GCNTransE(nn.Module):
+    def __init__(self, in_dim: int, num_nodes: int, num_relations: int, config: EmbeddingConfig) -> None:
+        from torch_geometric.nn import GCNConv  # PyG is heavy to import: only when a model is built
+
+        super().__init__()
+        self.config = config
+        self.project = nn.Linear(in_dim, config.hidden)
+        self.node_vectors = nn.Embedding(num_nodes, config.hidden) if config.id_embedding and num_nodes else None
+        if self.node_vectors is not None:
+            nn.init.normal_(self.node_vectors.weight, std=0.1)
+        widths = [config.hidden] * config.layers + [config.dim]
+        self.convs = nn.ModuleList(
+            GCNConv(widths[i], widths[i + 1], add_self_loops=True, normalize=True, cached=False)
+            for i in range(config.layers)
+        )
+        self.skip = nn.Linear(config.hidden, config.dim, bias=False) if config.residual else None
+        self.relations = nn.Embedding(max(num_relations, 1), config.dim)
+        nn.init.uniform_(self.relations.weight, -6.0 / config.dim**0.5, 6.0 / config.dim**0.5)
+
+    def encode(
+        self,
+        x: torch.Tensor,
+        edge_index: torch.Tensor,
+        node_index: torch.Tensor | None = None,
+        id_dropout: float = 0.0,
+        edge_weight: torch.Tensor | None = None,
+    ) -> torch.Tensor:
+        """Unit-norm entity embeddings for the nodes of ``x``.
+
+        ``node_index[i]`` is the training index of row ``i`` (its free vector), or -1 for
+        a node the model never saw (features and neighbours only). ``edge_weight`` (1 per
+        edge by default) lets a subgraph carry each boundary node's true degree."""
+        h = self.project(x)
+        if self.node_vectors is not None and node_index is not None:
+            known = node_index >= 0
+            if id_dropout > 0.0 and self.training:
+                known = known & (torch.rand(known.shape[0]) >= id_dropout)
+            ids = node_index.clamp(min=0)
+            h = h + self.node_vectors(ids) * known.unsqueeze(1).to(h.dtype)
+        h0 = h
+        for i, conv in enumerate(self.convs):
+            h = conv(h, edge_index, edge_weight)
+            if i < len(self.convs) - 1:
+                h = F.relu(h)
+        if self.skip is not None:
+            h = h + self.skip(h0)
+        return F.normalize(h, p=2.0, dim=-1)
+
+    def distance(self, head: torch.Tensor, rel: torch.Tensor, tail: torch.Tensor) -> torch.Tensor:
+        """||h + e_r - t||_p for aligned rows (Eq. 2)."""
+        distance: torch.Tensor = torch.linalg.vector_norm(
+            head + self.relations(rel) - tail, ord=self.config.p_norm, dim=-1
+        )
+        return distance
+
+
+def undirected(edge_index: torch.Tensor) -> torch.Tensor:
+    """Both directions of every edge: GCN propagation ignores edge direction (Eq. 1's A)."""
+    return torch.cat([edge_index, edge_index.flip(0)], dim=1)
