@@ -9,7 +9,7 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 
 from services.api.problems import install_problem_handlers
-from services.api.routes import health, ingest, nodes, ontology, query
+from services.api.routes import embeddings, health, ingest, nodes, ontology, query, semantic
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.ontology import get_ontology
@@ -53,6 +53,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "ingest", "description": "Validated, transactional, idempotent writes."},
             {"name": "nodes", "description": "Look-ups, fuzzy search and neighbourhoods."},
             {"name": "query", "description": "Rule-based search (Task_search_rule)."},
+            {
+                "name": "embeddings",
+                "description": "GCN + TransE graph embeddings (Eq. 1-3): semantic search and model status.",
+            },
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
             {"name": "health", "description": "Liveness and readiness."},
         ],
@@ -63,5 +67,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(ingest.router)
     app.include_router(nodes.router)
     app.include_router(query.router)
+    app.include_router(semantic.router)
+    app.include_router(embeddings.router)
     app.include_router(ontology.router)
     return app

@@ -21,6 +21,9 @@ def _register() -> None:
         app.add_typer(sim.app, name="sim", help="MuJoCo multi-UR5 scene tools.")
     except ImportError:  # pragma: no cover - sim lands in its own issue
         pass
+    from services.cli import embed
+
+    app.add_typer(embed.app, name="embed", help="GCN + TransE graph embeddings: train, status, refresh, eval.")
     try:
         from services.cli import marl
 

@@ -1,0 +1,43 @@
+"""``GET /v1/embeddings``: the status of the current embedding model."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter
+
+from services.api.deps import ClientDep, ReadScope
+from services.embedding import service, store
+from services.embedding.models import EmbeddingModelOut, EmbeddingStatusOut
+
+router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[ReadScope])
+
+
+@router.get(
+    "",
+    response_model=EmbeddingStatusOut,
+    summary="Current embedding model: version, when trained, metrics, nodes newer than it",
+    responses={401: {"description": "No or unknown API key"}, 503: {"description": "Neo4j is unavailable"}},
+)
+async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
+    """`model` is null before the first training; `stale_nodes` counts the nodes that have
+    no embedding from the current model (added since it was trained, not yet refreshed)."""
+    try:
+        st = await service.status(client)
+    except service.NoEmbeddingModel as exc:
+        return EmbeddingStatusOut(model=None, stale_nodes=await store.stale_count(client, version=-1), detail=str(exc))
+    m = st.model
+    return EmbeddingStatusOut(
+        model=EmbeddingModelOut(
+            id=m.id,
+            version=m.version,
+            trained_at=m.trained_at,
+            train_seconds=m.train_seconds,
+            n_nodes=m.n_nodes,
+            n_edges=m.n_edges,
+            dim=m.dim,
+            snapshot_hash=m.snapshot_hash,
+            relation_types=m.relation_types,
+            params=m.params,
+            metrics=m.metrics,
+        ),
+        stale_nodes=st.stale_nodes,
+    )
