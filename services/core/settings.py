@@ -62,8 +62,6 @@ class Settings(BaseSettings):
     """Largest top_k a semantic query may ask for."""
     embedding_max_text_length: int = Field(default=2_000, ge=1)
     """Longest bare text a semantic query may embed."""
-    embedding_index_oversample: int = Field(default=4, ge=1)
-    """The vector index is asked for top_k times this, then filtered to the current version."""
     embedding_torch_threads: int = Field(default=1, ge=1)
     """torch threads for embedding training and inference (the machine is shared)."""
     embedding_holdout_fraction: float = Field(default=0.1, ge=0.0, lt=1.0)

@@ -29,6 +29,9 @@ from services.embedding.train import GraphData, Progress, TrainedEmbedding, enco
 from services.graph.client import GraphClient
 
 Method = Literal["translation", "cosine"]
+INDEX_OVERSAMPLE = 4
+"""The vector index is asked for top_k times this many candidates (approximate search,
+and hits of an older version or the source itself are dropped before rescoring)."""
 
 
 class UnknownRelation(ValueError):
@@ -400,30 +403,31 @@ async def nearest(
     model: ModelInfo,
     exact: bool = False,
     exclude: Sequence[str] = (),
-    oversample: int = 4,
+    oversample: int = INDEX_OVERSAMPLE,
 ) -> list[Hit]:
     """The ``top_k`` nodes of ``target_label`` with the highest cosine to ``vector``.
 
-    Through the label's Neo4j vector index (approximate, HNSW), or with ``exact`` by
-    brute force over every embedding of the label."""
+    Candidates come from the label's Neo4j vector index (approximate, HNSW; asked for
+    ``top_k * oversample``) and are rescored exactly, or with ``exact`` from a brute-force
+    scan of every embedding of the label."""
     client.queries.ontology.require_label(target_label)
     query_norm = float(np.linalg.norm(vector))
     unit = vector / query_norm if query_norm > 0 else vector
     skip = set(exclude)
     if exact:
         rows = await store.label_embeddings(client, label=target_label, version=model.version)
-        rows = [r for r in rows if r["id"] not in skip]
-        if not rows:
-            return []
-        matrix = np.asarray([r["embedding"] for r in rows], dtype=np.float32)
-        norms = np.linalg.norm(matrix, axis=1)
-        cos = matrix @ unit / np.where(norms > 0, norms, 1.0)
-        order = np.lexsort((np.array([r["id"] for r in rows]), -cos))[:top_k]
-        scored = [(rows[i]["id"], rows[i]["name"], cosine_score(float(cos[i]))) for i in order]
     else:
+        # The index proposes candidates; they are rescored exactly (the index quantises).
         k = top_k * max(oversample, 1) + len(skip)
         rows = await store.query_index(client, label=target_label, vector=unit.tolist(), k=k, version=model.version)
-        scored = [(r["id"], r["name"], float(r["score"])) for r in rows if r["id"] not in skip][:top_k]
+    rows = [r for r in rows if r["id"] not in skip]
+    if not rows:
+        return []
+    matrix = np.asarray([r["embedding"] for r in rows], dtype=np.float32)
+    norms = np.linalg.norm(matrix, axis=1)
+    cos = matrix @ unit / np.where(norms > 0, norms, 1.0)
+    order = np.lexsort((np.array([r["id"] for r in rows]), -cos))[:top_k]
+    scored = [(rows[i]["id"], rows[i]["name"], cosine_score(float(cos[i]))) for i in order]
     hits = []
     for node_id, name, score in scored:
         cos_value = 2.0 * score - 1.0

@@ -85,7 +85,7 @@ def test_translation_search_via_index_matches_brute_force(trained_seed: Trained)
     distances = [h.distance for h in exact.hits]
     assert distances == sorted(distances)  # type: ignore[type-var]
     for h_idx, h_exact in zip(indexed.hits, exact.hits, strict=True):
-        assert h_idx.score == pytest.approx(h_exact.score, abs=5e-3)  # the index quantises
+        assert h_idx.score == pytest.approx(h_exact.score, abs=1e-6)  # index candidates are rescored exactly
 
 
 def test_maxprob_scores_in_unit_interval_against_threshold(trained_seed: Trained) -> None:
