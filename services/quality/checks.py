@@ -76,6 +76,11 @@ def _label(node: dict[str, Any]) -> str | None:
     return labels[0] if len(labels) == 1 else None
 
 
+def _ignored(key: str, ignore: frozenset[str]) -> bool:
+    """Service-managed properties outside the ontology: the embedding and its ``embedding_*`` bookkeeping."""
+    return key in ignore or any(key.startswith(f"{prefix}_") for prefix in ignore)
+
+
 def validity(
     nodes: list[dict[str, Any]], edges: list[dict[str, Any]], ontology: Ontology, ignore: frozenset[str]
 ) -> list[Issue]:
@@ -94,7 +99,7 @@ def validity(
                 )
             )
             continue
-        props = {k: v for k, v in (n.get("properties") or {}).items() if k != "id" and k not in ignore}
+        props = {k: v for k, v in (n.get("properties") or {}).items() if k != "id" and not _ignored(k, ignore)}
         _, violations = validate_properties(label_model(labels[0], ontology), props, f"{n['id']}.properties")
         out += [
             Issue(
@@ -134,7 +139,7 @@ def validity(
                     nodes=ends,
                 )
             )
-        props = {k: v for k, v in (e.get("properties") or {}).items() if k not in ignore}
+        props = {k: v for k, v in (e.get("properties") or {}).items() if not _ignored(k, ignore)}
         _, violations = validate_properties(relationship_model(e["type"], ontology), props, f"{e['type']}.properties")
         out += [
             Issue(
