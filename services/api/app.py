@@ -13,7 +13,18 @@ from fastapi_offline import FastAPIOffline
 from services.api.guard import RequestGuard
 from services.api.openapi import complete_openapi
 from services.api.problems import install_problem_handlers
-from services.api.routes import decomposition, health, ingest, nodes, ontology, query
+from services.api.routes import (
+    decomposition,
+    embeddings,
+    extraction,
+    health,
+    ingest,
+    nodes,
+    ontology,
+    quality,
+    query,
+    semantic,
+)
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
@@ -64,10 +75,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "nodes", "description": "Look-ups, fuzzy search and neighbourhoods."},
             {"name": "query", "description": "Rule-based search (Task_search_rule)."},
             {
+                "name": "embeddings",
+                "description": "GCN + TransE graph embeddings (Eq. 1-3): semantic search and model status.",
+            },
+            {
                 "name": "decomposition",
                 "description": "Task decomposition and configuration searching (Algorithm 1, section 3.1.2).",
             },
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
+            {"name": "quality", "description": "Quality check: uniqueness, validity, consistency, dangling, orphan."},
             {"name": "health", "description": "Liveness and readiness."},
         ],
     )
@@ -85,6 +101,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(ingest.router)
     app.include_router(nodes.router)
     app.include_router(query.router)
+    app.include_router(semantic.router)
+    app.include_router(embeddings.router)
     app.include_router(decomposition.router)
     app.include_router(ontology.router)
+    app.include_router(extraction.router)
+    app.include_router(quality.router)
     return app

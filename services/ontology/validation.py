@@ -105,7 +105,7 @@ def validate_properties(
         owner = model.__name__.removesuffix("Properties")
         for v in pydantic_violations(exc, loc):
             if v.type == "extra_forbidden":
-                v = unknown_property(v.loc, str(v.loc[-1]), owner, model.model_fields)
+                v = unknown_property(tuple(v.loc), str(v.loc[-1]), owner, model.model_fields)
             violations.append(v)
         return {}, violations
     if violations:

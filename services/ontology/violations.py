@@ -58,9 +58,13 @@ def render_path(loc: Sequence[PathPart]) -> str:
 class Violation:
     """One problem in a request, at a structured location."""
 
-    loc: Loc
+    loc: Loc | str
     message: str
     type: str = "value_error"
+
+    def __post_init__(self) -> None:
+        if isinstance(self.loc, str):  # an already rendered path: one opaque part
+            object.__setattr__(self, "loc", (self.loc,))
 
     @property
     def path(self) -> str:

@@ -8,10 +8,11 @@ from fastapi import APIRouter, File, UploadFile
 from starlette.concurrency import run_in_threadpool
 
 from services.api.deps import ClientDep, OntologyDep, SettingsDep, WriteScope
+from services.extraction.spec_sheet import spec_sheet_batch
 from services.ingest import writer
 from services.ingest.csv_reader import parse_csv, to_csv_locations
 from services.ingest.models import IngestBatch, IngestResult
-from services.ontology.violations import ViolationError
+from services.ontology.violations import BATCH_REJECTED, Violation, ViolationError, VType
 
 router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope])
 
@@ -62,6 +63,8 @@ async def ingest_csv(
     settings: SettingsDep,
     nodes: Annotated[UploadFile | None, File(description="nodes.csv: id,label,<property>...")] = None,
     edges: Annotated[UploadFile | None, File(description="edges.csv: source,target,type,<property>...")] = None,
+    spec_sheet: Annotated[UploadFile | None, File(description="A spec-sheet table, one row per entity")] = None,
+    mapping: Annotated[UploadFile | None, File(description="YAML mapping of spec_sheet columns to properties")] = None,
 ) -> IngestResult:
     """Same semantics as `POST /v1/ingest`. Files are UTF-8; lists are `;`-separated;
     violations name row and column. Rows are read as a stream up to `IKG_INGEST_MAX_ITEMS`."""
@@ -73,6 +76,20 @@ async def ingest_csv(
         max_rows=settings.ingest_max_items,
     )
     try:
+        if spec_sheet is not None:  # units in headers/cells normalised with pint (services/extraction/spec_sheet.py)
+            sheet_text = _utf8(await spec_sheet.read(), "spec_sheet")
+            mapping_text = _utf8(await mapping.read(), "mapping") if mapping else None
+            sheet = await spec_sheet_batch(client, sheet_text, mapping_text)
+            batch = IngestBatch(nodes=[*batch.nodes, *sheet.nodes], edges=batch.edges)
         return await writer.ingest(client, batch, ontology=ontology)
     except ViolationError as exc:
         raise to_csv_locations(exc) from exc
+
+
+def _utf8(raw: bytes, file: str) -> str:
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ViolationError(
+            [Violation((file,), f"not UTF-8: bad byte at offset {exc.start}", VType.NOT_UTF8)], title=BATCH_REJECTED
+        ) from exc
