@@ -60,7 +60,7 @@ def serve(settings: Settings, **env: str) -> Iterator[LiveServer]:
     cmd = [sys.executable, "-m", "uvicorn", "services.api.app:create_app", "--factory", "--port", str(port)]
     proc = subprocess.Popen(cmd, env=full_env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        deadline = time.monotonic() + 60
+        deadline = time.monotonic() + 240  # the app imports torch and spaCy; the machine may be busy
         while True:
             try:
                 httpx.get(f"http://127.0.0.1:{port}/healthz", timeout=2)
@@ -74,7 +74,8 @@ def serve(settings: Settings, **env: str) -> Iterator[LiveServer]:
         proc.wait(timeout=30)
 
 
-@pytest.fixture
+@pytest.fixture(scope="session")
 def live_server(neo4j_settings: Settings) -> Iterator[LiveServer]:
+    """One server for the session: starting the app costs tens of seconds."""
     with serve(neo4j_settings, IKG_MAX_BODY_BYTES=str(2 * GIB)) as server:
         yield server
