@@ -378,6 +378,13 @@ def _wait_exit(pid: int, timeout_s: float) -> bool:
     return True
 
 
+def _printed_ready(settings: Settings) -> bool:
+    try:
+        return "\nREADY bolt://" in log_file(settings).read_text(encoding="utf-8", errors="replace")
+    except FileNotFoundError:
+        return False
+
+
 def _wait_until_answering(settings: Settings, pid: int, proc: subprocess.Popen[bytes] | None) -> None:
     deadline = time.monotonic() + settings.neo4j_start_timeout_s
     uri = bolt_uri(settings)
@@ -389,7 +396,9 @@ def _wait_until_answering(settings: Settings, pid: int, proc: subprocess.Popen[b
                 f"Neo4j launcher (pid {pid}) {how} before {uri} answered. "
                 f"Tail of {log_file(settings)}:\n{_log_tail(settings)}"
             )
-        if _bolt_answers(settings):
+        # Probe only once the JVM printed READY (after it set the password): earlier probes
+        # would fail authentication, and enough failures lock the user out for a while.
+        if _printed_ready(settings) and _bolt_answers(settings):
             return
         if time.monotonic() > deadline:
             raise Neo4jLauncherError(
