@@ -18,6 +18,9 @@ from services.graph.queries import get_queries
 WRITE_KEY = "test-write-key"
 READ_KEY = "test-read-key"
 TEST_NEO4J_PORT = int(os.environ.get("IKG_TEST_NEO4J_PORT", "17687"))
+# The test Neo4j runs with authentication like any other; one password for the session,
+# in the environment so every Settings() (and every subprocess) of the tests uses it.
+os.environ.setdefault("IKG_NEO4J_PASSWORD", "ikg-test-only-password")
 
 
 def _free(port: int) -> bool:

@@ -71,7 +71,7 @@ class Settings(BaseSettings):
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
     # --- foundation: limits, timeouts, retries --------------------------------------------
-    neo4j_read_timeout_s: float = Field(default=5.0, gt=0)
+    neo4j_read_timeout_s: float = Field(default=15.0, gt=0)
     """Transaction timeout of every read; past it Neo4j stops the query and the API answers 504."""
     neo4j_write_timeout_s: float = Field(default=60.0, gt=0)
     """Transaction timeout of every write (one ingest request is one transaction)."""
