@@ -1,27 +1,42 @@
-"""Learning benchmark: wall clock and transitions to 90% success, final 100-episode eval.
+"""Learning benchmark: one training seed, then the final deterministic evaluation.
 
-Trains shared-parameter SAC on N arms (compact layout) under a wall-clock budget, then
-evaluates the deterministic policy on 100 seeded episodes (seeds 10_000+, never used
-in training) and, with ``--flex``, on other arm counts and shuffled layouts without
-retraining (the paper's flexibility property).
+Trains shared-parameter SAC under a budget, then evaluates the deterministic policy on
+``EvalConfig`` episodes (seeds never used in training) on both target distributions,
+and with ``--flex`` on other arm counts and unseen layouts, graded by difficulty.
 
-    .venv/bin/python bench/bench_learning.py --arms 4 --timesteps 600000 --budget-s 1800 \\
-        --out-dir var/runs/learn4 --json bench/results/learning_4arms.json --flex
+The budget is **process CPU time** (``--budget-cpu-s``): on an idle 2-core machine one
+single-threaded run per core has CPU time = wall clock, while on a shared machine wall
+clock measures the neighbours. Wall clock is recorded too. The options are generated
+from ``TrainConfig`` / ``EnvConfig`` / ``EvalConfig``, like ``ikg marl train``.
+
+    .venv/bin/python bench/bench_learning.py --seed 0 --demo-episodes 50 \\
+        --budget-cpu-s 1740 --out var/runs/contested_s0 \\
+        --json bench/results/learning_contested_s0.json
 """
 
 from __future__ import annotations
 
-import argparse
+import inspect
 import json
 import time
 from pathlib import Path
 from typing import Any
 
+import typer
+
+from services.cli.dataclass_options import OptionGroup, with_options
+from services.cli.marl import ENV_OPTIONS, TRAIN_OPTIONS, train_config_from
 from services.marl.callbacks import ProgressCallback
-from services.marl.config import TrainConfig, default_env
+from services.marl.config import EvalConfig, TrainConfig
 from services.marl.evaluate import evaluate
 from services.marl.train import train
 from services.sim.scene import LayoutSpec
+
+FINAL_EVAL_OPTIONS = OptionGroup(EvalConfig, prefix="final_")
+"""``--final-episodes`` / ``--final-seed`` of the final evaluation (``EvalConfig``)."""
+FLEX_ARMS = (2, 3, 5, 8)
+UNSEEN_LAYOUTS = (101, 102, 103)
+"""Shuffle seeds of the 4-arm layouts never used in training (``LayoutSpec.shuffled``)."""
 
 
 def first_at(rows: list[dict[str, float]], key: str, level: float) -> dict[str, float] | None:
@@ -31,96 +46,92 @@ def first_at(rows: list[dict[str, float]], key: str, level: float) -> dict[str, 
     return None
 
 
-def main() -> None:
-    p = argparse.ArgumentParser()
-    p.add_argument("--arms", type=int, default=4)
-    p.add_argument("--timesteps", type=int, default=600_000)
-    p.add_argument("--budget-s", type=float, default=1800.0)
-    p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--out-dir", type=Path, default=Path("var/runs/learn"))
-    p.add_argument("--json", type=Path, default=None)
-    p.add_argument("--episodes", type=int, default=100)
-    p.add_argument("--flex", action="store_true")
-    p.add_argument("--init-policy", type=Path, default=None)
-    p.add_argument("--set", action="append", default=[], help="TrainConfig field=value (json)")
-    p.add_argument("--env-set", action="append", default=[], help="EnvConfig field=value (json)")
-    args = p.parse_args()
+def _kw(name: str, default: Any, annotation: Any) -> inspect.Parameter:
+    return inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=default, annotation=annotation)
 
-    env_changes = {k: json.loads(v) for k, v in (s.split("=", 1) for s in args.env_set)}
-    changes: dict[str, Any] = {k: json.loads(v) for k, v in (s.split("=", 1) for s in args.set)}
-    if "net_arch" in changes:
-        changes["net_arch"] = tuple(changes["net_arch"])
-    cfg = TrainConfig(
-        env=default_env().with_(n_arms=args.arms, **env_changes),
-        total_timesteps=args.timesteps,
-        seed=args.seed,
-        out_dir=args.out_dir,
-        init_policy=args.init_policy,
-    ).with_(**changes)
-    t_start = time.perf_counter()
+
+EXTRA = [
+    _kw("budget_cpu_s", typer.Option(1740.0, help="Process CPU-time budget (s)."), float),
+    _kw("budget_wall_s", typer.Option(None, help="Optional wall-clock cap (s)."), float | None),
+    _kw("json_out", typer.Option(None, "--json", help="Result JSON path."), Path | None),
+    _kw("flex", typer.Option(False, help="Also 2/3/5/8 arms and unseen layouts."), bool),
+]
+
+
+def flexibility(policy: Path, ev: EvalConfig, distribution: str) -> list[dict[str, Any]]:
+    """The policy, unchanged, on other arm counts and on unseen 4-arm layouts."""
+    rows = []
+    overrides = {"target_distribution": distribution}
+    for n in FLEX_ARMS:
+        rows.append(evaluate(policy, n_arms=n, episodes=ev.episodes, seed=ev.seed, env_overrides=overrides).to_dict())
+    for s in UNSEEN_LAYOUTS:
+        layout = LayoutSpec.compact(4).shuffled(s)
+        rows.append(
+            evaluate(
+                policy,
+                n_arms=4,
+                episodes=ev.episodes,
+                seed=ev.seed,
+                layout=layout,
+                layout_name=f"shuffled:{s}",
+                env_overrides=overrides,
+            ).to_dict()
+        )
+    return rows
+
+
+@with_options(TRAIN_OPTIONS, ENV_OPTIONS, FINAL_EVAL_OPTIONS, extra=EXTRA)
+def main(**values: Any) -> None:
+    cfg: TrainConfig = train_config_from(values)
+    ev = EvalConfig(**FINAL_EVAL_OPTIONS.changes(values))
+    cpu0, wall0 = time.process_time(), time.perf_counter()
+    budget_wall = values["budget_wall_s"]
 
     def report(prog: dict[str, Any]) -> bool:
-        print(
-            json.dumps(
-                {
-                    k: prog[k]
-                    for k in (
-                        "timesteps",
-                        "elapsed_s",
-                        "success_rate",
-                        "collision_rate",
-                        "tolerance",
-                        "eval_success_rate",
-                        "eval_collision_rate",
-                    )
-                }
-            ),
-            flush=True,
-        )
-        return time.perf_counter() - t_start < args.budget_s
+        cpu = time.process_time() - cpu0
+        keys = ("timesteps", "success_rate", "collision_rate", "tolerance", "eval_success_rate")
+        print(json.dumps({"cpu_s": round(cpu, 1), **{k: prog[k] for k in keys}}), flush=True)
+        wall_ok = budget_wall is None or time.perf_counter() - wall0 < budget_wall
+        return cpu < values["budget_cpu_s"] and wall_ok
 
-    result = train(cfg, callback=ProgressCallback(report, every=10_000))
-    final = evaluate(result.artifact_path, n_arms=args.arms, episodes=args.episodes, seed=10_000)
+    result = train(cfg, callback=ProgressCallback(report, every=5_000))
+    cpu_s, wall_s = time.process_time() - cpu0, time.perf_counter() - wall0
+    finals = {
+        dist: evaluate(
+            result.artifact_path,
+            episodes=ev.episodes,
+            seed=ev.seed,
+            env_overrides={"target_distribution": dist},
+        ).to_dict()
+        for dist in ("contested", "spread")
+    }
     at90 = first_at(result.eval_curve, "success_rate", 0.9)
     out: dict[str, Any] = {
         "benchmark": "learning",
-        "arms": args.arms,
-        "seed": args.seed,
+        "seed": cfg.seed,
         "train_config": cfg.to_dict(),
-        "train": {k: v for k, v in result.to_dict().items() if k not in ("curve",)},
+        "eval_config": ev.to_dict(),
+        "budget": {"cpu_s": values["budget_cpu_s"], "wall_s": budget_wall},
+        "train": {k: v for k, v in result.to_dict().items() if k != "curve"},
+        "train_cpu_s": cpu_s,
+        "train_wall_s": wall_s,
         "budget_stopped": result.cancelled,
         "steps_to_90pct_eval_success": None if at90 is None else at90["timesteps"],
         "wall_s_to_90pct_eval_success": None if at90 is None else at90["wall_s"],
-        "final_eval": final.to_dict(),
+        "cpu_s_to_90pct_eval_success": None if at90 is None else at90["cpu_s"],
+        "final_eval": finals[cfg.env.target_distribution],
+        "final_eval_by_distribution": finals,
     }
-    print(json.dumps(out["final_eval"]), flush=True)
-    if args.flex:
-        flex: list[dict[str, Any]] = []
-        for n in (2, 3, 5):
-            flex.append(
-                evaluate(
-                    result.artifact_path, n_arms=n, episodes=args.episodes, seed=10_000
-                ).to_dict()
-            )
-        for s in (1, 2):
-            layout = LayoutSpec.compact(args.arms).shuffled(s)
-            flex.append(
-                evaluate(
-                    result.artifact_path,
-                    n_arms=args.arms,
-                    episodes=args.episodes,
-                    seed=10_000,
-                    layout=layout,
-                    layout_name=f"shuffled:{s}",
-                ).to_dict()
-            )
-        out["flexibility"] = flex
-        for row in flex:
-            print(row["n_arms"], row["layout"], row["success_rate"], row["collision_rate"])
-    if args.json is not None:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2, default=str))
+    print(json.dumps({d: (r["success_rate"], r["collision_rate"]) for d, r in finals.items()}), flush=True)
+    if values["flex"]:
+        out["flexibility"] = flexibility(result.artifact_path, ev, cfg.env.target_distribution)
+        for row in out["flexibility"]:
+            print(row["n_arms"], row["layout"], row["success_rate"], row["collision_rate"], flush=True)
+    if values["json_out"] is not None:
+        path: Path = values["json_out"]
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(out, indent=2, default=str))
 
 
 if __name__ == "__main__":
-    main()
+    typer.run(main)

@@ -1,7 +1,13 @@
-"""``ikg marl``: train, evaluate and benchmark shared-parameter SAC (Algorithm 2)."""
+"""``ikg marl``: train, evaluate, benchmark and export shared-parameter SAC (Algorithm 2).
+
+The options of ``train``, ``eval`` and ``baseline`` are generated from ``TrainConfig``,
+``EnvConfig`` and ``EvalConfig`` (``services.cli.dataclass_options``): every default
+and its help text live in those dataclasses.
+"""
 
 from __future__ import annotations
 
+import inspect
 import json
 import os
 from pathlib import Path
@@ -9,49 +15,52 @@ from typing import Any
 
 import typer
 
+from services.cli.dataclass_options import OptionGroup, with_options
+from services.marl.config import EvalConfig, TrainConfig
+from services.sim.config import EnvConfig
+
 app = typer.Typer(no_args_is_help=True, help="Train and evaluate shared-parameter SAC.")
+
+ENV_OPTIONS = OptionGroup(
+    EnvConfig,
+    skip=frozenset({"layout", "seed", "extra"}),
+    flags={"n_arms": "--arms"},
+)
+"""Environment options shared by ``train``, ``eval`` and ``baseline``."""
+TRAIN_OPTIONS = OptionGroup(
+    TrainConfig,
+    skip=frozenset({"env"}),
+    flags={"out_dir": "--out", "total_timesteps": "--timesteps", "torch_threads": "--threads"},
+)
+EVAL_OPTIONS = OptionGroup(EvalConfig)
+
+
+def _param(name: str, default: Any, annotation: Any) -> inspect.Parameter:
+    return inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=default, annotation=annotation)
+
+
+def train_config_from(values: dict[str, Any], base: TrainConfig | None = None) -> TrainConfig:
+    """``base`` (default ``TrainConfig()``) with the options the user set applied."""
+    base = base or TrainConfig()
+    env = base.env.with_(**ENV_OPTIONS.changes(values))
+    return base.with_(env=env, **TRAIN_OPTIONS.changes(values))
+
+
+def _echo_json(data: dict[str, Any], as_json: bool) -> None:
+    typer.echo(json.dumps(data, default=str) if as_json else json.dumps(data, indent=2, default=str))
 
 
 @app.command("train")
-def train_cmd(
-    out: Path = typer.Option(..., "--out", help="Run directory, e.g. runs/<name>."),
-    arms: int = typer.Option(4, "--arms", min=1, max=30),
-    timesteps: int = typer.Option(400_000, "--timesteps", help="Agent transitions."),
-    seed: int = typer.Option(0, "--seed"),
-    action_mode: str = typer.Option("task", help="joint | task (Cartesian, learned fastest) | cylindrical"),
-    target_success: float = typer.Option(0.97, help="Early-stop rolling success (<=0: off)."),
-    curriculum: bool = typer.Option(True, help="Shrink the tolerance from 10 cm."),
-    init_policy: Path | None = typer.Option(None, help="Artifact to fine-tune from."),
-    threads: int = typer.Option(1, help="torch.set_num_threads"),
-    batch_size: int = typer.Option(512),
-    train_freq: int = typer.Option(1, help="Vector steps per update phase."),
-    gradient_steps: int = typer.Option(1),
-    tensorboard: bool = typer.Option(True),
-) -> None:
+@with_options(TRAIN_OPTIONS, ENV_OPTIONS)
+def train_cmd(**values: Any) -> None:
     """Train one SAC on all agents' transitions; write the artifact under --out."""
     from tqdm import tqdm
 
     from services.marl.callbacks import ProgressCallback
-    from services.marl.config import TrainConfig, default_env
     from services.marl.train import train
 
-    if action_mode not in ("joint", "task", "cylindrical"):
-        raise typer.BadParameter("action mode must be joint, task or cylindrical")
-    cfg = TrainConfig(
-        env=default_env().with_(n_arms=arms, action_mode=action_mode),
-        total_timesteps=timesteps,
-        seed=seed,
-        out_dir=out,
-        target_success_rate=target_success if target_success > 0 else None,
-        curriculum=curriculum,
-        init_policy=init_policy,
-        torch_threads=threads,
-        batch_size=batch_size,
-        train_freq=train_freq,
-        gradient_steps=gradient_steps,
-        tensorboard=tensorboard,
-    )
-    bar = tqdm(total=timesteps, unit="tr", dynamic_ncols=True)
+    cfg = train_config_from(values)
+    bar = tqdm(total=cfg.total_timesteps, unit="tr", dynamic_ncols=True)
 
     def report(p: dict[str, Any]) -> bool:
         bar.n = p["timesteps"]
@@ -63,44 +72,63 @@ def train_cmd(
         bar.refresh()
         return True
 
-    result = train(cfg, callback=ProgressCallback(report, total_timesteps=timesteps, every=1000))
+    result = train(cfg, callback=ProgressCallback(report, total_timesteps=cfg.total_timesteps))
     bar.close()
     summary = result.to_dict()
     summary.pop("curve")
-    (Path(out) / "train_result.json").write_text(json.dumps(summary, indent=2))
-    typer.echo(json.dumps(summary, indent=2))
+    summary["train_config"] = cfg.to_dict()
+    (Path(cfg.out_dir) / "train_result.json").write_text(json.dumps(summary, indent=2, default=str))
+    typer.echo(json.dumps(summary, indent=2, default=str))
+
+
+_EVAL_EXTRA = [
+    _param("policy", typer.Option(..., "--policy", help="Artifact dir, .json or .zip."), Path),
+    _param("shuffle_seed", typer.Option(None, help="Evaluate on a shuffled layout."), int | None),
+    _param(
+        "render",
+        typer.Option(None, help="PNG of the last episode's final poses."),
+        Path | None,
+    ),
+    _param("as_json", typer.Option(False, "--json", help="Print one JSON object."), bool),
+]
 
 
 @app.command("eval")
-def eval_cmd(
-    policy: Path = typer.Option(..., "--policy", help="Artifact dir, .json or .zip."),
-    arms: int = typer.Option(4, "--arms", min=1, max=30),
-    episodes: int = typer.Option(100, "--episodes", min=1),
-    seed: int = typer.Option(10_000, "--seed", help="First evaluation seed."),
-    tolerance: float | None = typer.Option(None, help="Override the reach tolerance (m)."),
-    shuffle_seed: int | None = typer.Option(None, help="Evaluate on a shuffled layout."),
-    render: Path | None = typer.Option(None, help="PNG of the last episode's final poses."),
-    as_json: bool = typer.Option(False, "--json", help="Print one JSON object."),
-) -> None:
-    """Deterministic evaluation on seeded episodes never used in training."""
-    if render is not None:
+@with_options(EVAL_OPTIONS, ENV_OPTIONS, extra=_EVAL_EXTRA)
+def eval_cmd(**values: Any) -> None:
+    """Deterministic evaluation on seeded episodes never used in training.
+
+    Environment options override the artifact's recorded environment (e.g.
+    ``--target-distribution spread`` or ``--arms 5``).
+    """
+    if values["render"] is not None:
         os.environ.setdefault("MUJOCO_GL", "egl")
     from services.marl.evaluate import evaluate
     from services.sim.scene import LayoutSpec
 
-    layout = None if shuffle_seed is None else LayoutSpec.compact(arms).shuffled(shuffle_seed)
+    ev = EvalConfig(**EVAL_OPTIONS.changes(values))
+    overrides = ENV_OPTIONS.changes(values)
+    arms = overrides.pop("n_arms", None)
+    shuffle = values["shuffle_seed"]
+    layout = None
+    if shuffle is not None:
+        from services.marl.artifact import load_policy_artifact
+
+        n = arms if arms is not None else int(load_policy_artifact(values["policy"])[1]["env_config"]["n_arms"])
+        layout = LayoutSpec.compact(n).shuffled(shuffle)
+        arms = n
     report = evaluate(
-        policy,
+        values["policy"],
         n_arms=arms,
-        episodes=episodes,
-        seed=seed,
+        episodes=ev.episodes,
+        seed=ev.seed,
         layout=layout,
-        layout_name="compact" if layout is None else f"shuffled:{shuffle_seed}",
-        tolerance=tolerance,
-        render_png=render,
+        layout_name="compact" if layout is None else f"shuffled:{shuffle}",
+        env_overrides=overrides or None,
+        render_png=values["render"],
     )
     data = report.to_dict()
-    if as_json:
+    if values["as_json"]:
         typer.echo(json.dumps(data))
         return
     for key in ("success_rate", "collision_rate", "mean_reach_rate", "success_rate_5cm"):
@@ -109,27 +137,49 @@ def eval_cmd(
     typer.echo(f"{'mean_steps_to_reach':>20}: {data['mean_steps_to_reach']}")
 
 
+_BASELINE_EXTRA = [
+    _param(
+        "kind",
+        typer.Option(
+            "prioritised",
+            help="scripted (joint IK) | cartesian (task P) | cylindrical (P) | prioritised",
+        ),
+        str,
+    ),
+    _param("as_json", typer.Option(False, "--json", help="Print one JSON object."), bool),
+]
+
+
 @app.command("baseline")
-def baseline_cmd(
-    arms: int = typer.Option(4, "--arms", min=1, max=30),
-    episodes: int = typer.Option(100, "--episodes", min=1),
-    seed: int = typer.Option(10_000, "--seed"),
-    kind: str = typer.Option("scripted", help="scripted (joint IK) | pcontrol (task space)"),
-    as_json: bool = typer.Option(False, "--json"),
-) -> None:
-    """Evaluate a hand-written controller in the same harness as the policy."""
-    from services.marl.baselines import ScriptedIKController, TaskSpacePController
-    from services.marl.config import default_env
+@with_options(EVAL_OPTIONS, ENV_OPTIONS, extra=_BASELINE_EXTRA)
+def baseline_cmd(**values: Any) -> None:
+    """Evaluate a hand-written controller in the same harness as the policy.
+
+    Each kind commands its own action mode (recorded with the whole env config).
+    """
+    from services.marl.baselines import BASELINE_MODES, BASELINES
     from services.marl.evaluate import run_episodes
     from services.sim.env import MultiUR5Env
 
-    if kind == "scripted":
-        env = MultiUR5Env(default_env().with_(n_arms=arms, action_mode="joint"))
-        ctrl: Any = ScriptedIKController(env)
-    elif kind == "pcontrol":
-        env = MultiUR5Env(default_env().with_(n_arms=arms))
-        ctrl = TaskSpacePController(env)
-    else:
-        raise typer.BadParameter("kind must be scripted or pcontrol")
-    report = run_episodes(env, ctrl, episodes=episodes, seed=seed, controller_name=kind)
-    typer.echo(json.dumps(report.to_dict()) if as_json else json.dumps(report.to_dict(), indent=2))
+    kind = values["kind"]
+    if kind not in BASELINES:
+        raise typer.BadParameter(f"kind must be one of {', '.join(BASELINES)}")
+    changes = ENV_OPTIONS.changes(values)
+    if changes.get("action_mode", BASELINE_MODES[kind]) != BASELINE_MODES[kind]:
+        raise typer.BadParameter(f"the {kind} baseline commands action mode {BASELINE_MODES[kind]}")
+    env = MultiUR5Env(EnvConfig(**{**changes, "action_mode": BASELINE_MODES[kind]}))
+    ev = EvalConfig(**EVAL_OPTIONS.changes(values))
+    report = run_episodes(env, BASELINES[kind](env), episodes=ev.episodes, seed=ev.seed, controller_name=kind)
+    _echo_json(report.to_dict(), values["as_json"])
+
+
+@app.command("export")
+def export_cmd(
+    policy: Path = typer.Option(..., "--policy", help="Artifact dir, .json or .zip."),
+    onnx: Path = typer.Option(..., "--onnx", help="Where to write the actor as ONNX."),
+) -> None:
+    """Write the deterministic actor as ONNX (observation -> action in [-1, 1])."""
+    from services.marl.onnx_export import export_onnx
+
+    path = export_onnx(policy, onnx)
+    typer.echo(json.dumps({"onnx": str(path)}))

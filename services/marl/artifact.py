@@ -22,7 +22,12 @@ import stable_baselines3
 import torch
 from stable_baselines3 import SAC
 
-FORMAT_VERSION = 1
+from services.sim.config import EnvConfig
+from services.sim.observation import POSITION_SCALE, layout_table
+from services.sim.ur5 import MAX_JOINT_SPEED
+
+FORMAT_VERSION = 2
+"""2: adds ``observation_layout`` and ``action_scaling``."""
 
 
 def sha256_file(path: Path) -> str:
@@ -56,6 +61,42 @@ def _space(space: gym.spaces.Space[Any]) -> dict[str, Any]:
     }
 
 
+def action_scaling(env_config: dict[str, Any]) -> dict[str, Any]:
+    """What an action component of +-1 commands in the artifact's action mode."""
+    cfg = EnvConfig.from_dict(env_config)
+    if cfg.action_mode == "joint":
+        return {"mode": "joint", "components": ["qdot_1..6"], "unit_per_1": MAX_JOINT_SPEED, "unit": "rad/s"}
+    if cfg.action_mode == "task":
+        return {
+            "mode": "task",
+            "components": ["vx", "vy", "vz"],
+            "frame": "arm base",
+            "unit_per_1": cfg.max_flange_speed,
+            "unit": "m/s",
+            "to_joints": f"damped least squares, damping {cfg.dls_damping}, joint speeds "
+            f"scaled down together to at most {MAX_JOINT_SPEED:.4f} rad/s",
+        }
+    return {
+        "mode": "cylindrical",
+        "components": ["radial", "pan_rate", "vertical"],
+        "frame": "arm base, cylindrical",
+        "unit_per_1": {"radial": cfg.max_flange_speed, "pan_rate": MAX_JOINT_SPEED, "vertical": cfg.max_flange_speed},
+        "unit": {"radial": "m/s", "pan_rate": "rad/s", "vertical": "m/s"},
+        "to_joints": f"damped least squares, damping {cfg.dls_damping}",
+    }
+
+
+def observation_layout(env_config: dict[str, Any]) -> dict[str, Any]:
+    """The observation's named slices and units (``services.sim.observation``)."""
+    cfg = EnvConfig.from_dict(env_config)
+    return {
+        "frame": "the arm's own base frame",
+        "position_scale_m": POSITION_SCALE,
+        "observation_radius_m": cfg.obs_radius,
+        "fields": layout_table(cfg.n_neighbour_points),
+    }
+
+
 def save_policy_artifact(
     model: SAC,
     out_dir: Path,
@@ -82,6 +123,8 @@ def save_policy_artifact(
         "env_config": env_config,
         "observation_space": _space(model.observation_space),
         "action_space": _space(model.action_space),
+        "observation_layout": observation_layout(env_config),
+        "action_scaling": action_scaling(env_config),
         "metrics": metrics,
         "versions": versions(),
         "created_at": datetime.now(UTC).isoformat(),

@@ -1,25 +1,44 @@
-"""Baselines evaluated in the same harness as the learned policy.
+"""Hand-written controllers evaluated in the same harness as the learned policy.
 
-* :class:`ScriptedIKController`: solve each arm's IK once, then move all joints in a
-  synchronised joint-space interpolation at up to 180 deg/s. No collision reasoning,
-  so it shows what the learned policy's collision avoidance buys in compact layouts.
-* :class:`TaskSpacePController`: a proportional flange-velocity controller, the
-  obvious hand-written policy for the ``task``/``cylindrical`` action modes.
+* ``scripted``: solve each arm's IK once, then a synchronised joint-space interpolation
+  at up to 180 deg/s (``joint`` action mode). No collision reasoning.
+* ``cartesian``: proportional flange velocity toward the target (``task`` mode).
+* ``cylindrical``: proportional in the base's cylindrical frame (radial, pan rate,
+  vertical), so the flange swings around the pan axis instead of through it.
+* ``prioritised``: the cylindrical law, but arms move in a fixed priority order and an
+  arm holds still while any higher-priority arm's links are within ``clearance`` of its
+  own. Slow but safe: it shows the price of not coordinating.
+
+Each baseline names the action mode it commands (``BASELINE_MODES``); the harness builds
+the environment in that mode and records it in the result.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from typing import Any
 
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from services.sim.config import ActionMode
 from services.sim.env import MultiUR5Env
 from services.sim.ik import solve_position_ik
+from services.sim.observation import OBS, POSITION_SCALE
+from services.sim.ur5 import MAX_JOINT_SPEED
 
 FloatArray = NDArray[np.float64]
+Obs = dict[str, NDArray[Any]]
+
+BASELINE_MODES: dict[str, ActionMode] = {
+    "scripted": "joint",
+    "cartesian": "task",
+    "cylindrical": "cylindrical",
+    "prioritised": "cylindrical",
+}
+"""Baseline kind -> the action mode it commands."""
 
 
 class ScriptedIKController:
@@ -36,7 +55,6 @@ class ScriptedIKController:
     def reset(self) -> None:
         env = self.env
         for i in range(env.n):
-            self._scratch.qpos[:] = env.data.qpos
             best, best_err = env.data.qpos[env.qadr[i]].copy(), np.inf
             # A few seeds around the current pose; keep the closest good solution.
             for k in range(4):
@@ -54,7 +72,7 @@ class ScriptedIKController:
                     best, best_err = q, err
             self.goals[i] = best
 
-    def __call__(self, obs: dict[str, NDArray[Any]]) -> dict[str, FloatArray]:
+    def __call__(self, obs: Obs) -> dict[str, FloatArray]:
         env = self.env
         out: dict[str, FloatArray] = {}
         dt = 1.0 / env.config.control_hz
@@ -68,25 +86,121 @@ class ScriptedIKController:
         return out
 
 
-class TaskSpacePController:
-    """Proportional flange-velocity command from the observation (no collision logic)."""
+class CartesianPController:
+    """Proportional flange-velocity command ``gain * (target - flange)`` (task mode)."""
 
-    def __init__(self, env: MultiUR5Env, gain: float = 4.0) -> None:
-        self.env = env
+    def __init__(self, env: MultiUR5Env, *, gain: float = 4.0) -> None:
+        if env.config.action_mode != "task":
+            raise ValueError("the Cartesian P-controller commands task-space velocities")
         self.gain = gain
 
     def reset(self) -> None:
         return None
 
-    def __call__(self, obs: dict[str, NDArray[Any]]) -> dict[str, FloatArray]:
-        mode = self.env.config.action_mode
+    def __call__(self, obs: Obs) -> dict[str, FloatArray]:
+        return {
+            a: np.clip(np.asarray(x[OBS["delta"]], dtype=np.float64) * self.gain, -1.0, 1.0) for a, x in obs.items()
+        }
+
+
+def cylindrical_command(x: NDArray[Any], gain: float, pan_gain: float) -> FloatArray:
+    """Radial, pan-rate and vertical command from one observation (cylindrical mode)."""
+    cyl = np.asarray(x[OBS["delta_cyl"]], dtype=np.float64)
+    return np.clip(cyl * np.array([gain, pan_gain, gain]), -1.0, 1.0)
+
+
+def cylindrical_to_task(env: MultiUR5Env, arm: int, cmd: FloatArray) -> FloatArray:
+    """The same flange velocity as a ``task``-mode action (direction kept, scaled to +-1)."""
+    vmax = env.config.max_flange_speed
+    flange = env.data.site_xpos[env.flange_ids[arm]]
+    rel = env.base_rot[arm].T @ (flange - env.base_pos[arm])
+    rad = max(math.hypot(rel[0], rel[1]), 1e-3)
+    cos, sin = rel[0] / rad, rel[1] / rad
+    radial, tang = cmd[0] * vmax, cmd[1] * MAX_JOINT_SPEED * rad
+    v = np.array([radial * cos - tang * sin, radial * sin + tang * cos, cmd[2] * vmax]) / vmax
+    peak = float(np.max(np.abs(v)))
+    return v / peak if peak > 1.0 else v
+
+
+class CylindricalPController:
+    """Proportional control in the base's cylindrical frame (cylindrical or task mode)."""
+
+    def __init__(self, env: MultiUR5Env, *, gain: float = 4.0, pan_gain: float = 4.0) -> None:
+        if env.config.action_mode == "joint":
+            raise ValueError("the cylindrical P-controller needs a task-space action mode")
+        self.env = env
+        self.gain = gain
+        self.pan_gain = pan_gain
+
+    def reset(self) -> None:
+        return None
+
+    def command(self, arm: int, x: NDArray[Any]) -> FloatArray:
+        cmd = cylindrical_command(x, self.gain, self.pan_gain)
+        if self.env.config.action_mode == "task":
+            return cylindrical_to_task(self.env, arm, cmd)
+        return cmd
+
+    def __call__(self, obs: Obs) -> dict[str, FloatArray]:
+        return {a: self.command(i, obs[a]) for i, a in enumerate(self.env.possible_agents) if a in obs}
+
+
+class PrioritisedController(CylindricalPController):
+    """Cylindrical P-control in priority order with a clearance rule.
+
+    Arm ``k`` (priority = index) moves to its target only while every higher-priority
+    arm's link points are at least ``clearance`` from its own; otherwise it backs off
+    toward its start position and waits there (higher-priority arms never yield).
+    """
+
+    def __init__(self, env: MultiUR5Env, *, clearance: float = 0.25, **gains: float) -> None:
+        super().__init__(env, **gains)
+        self.clearance = clearance
+        self._home = np.zeros((env.n, 3))
+
+    def reset(self) -> None:
+        self._home = self.env.data.site_xpos[self.env.flange_ids].copy()
+
+    def _retreat(self, k: int, x: NDArray[Any]) -> FloatArray:
+        """The cylindrical law toward the start flange position instead of the target."""
+        env = self.env
+        scale = 1.0 / POSITION_SCALE
+        home = env.base_rot[k].T @ (self._home[k] - env.base_pos[k])
+        flange = np.asarray(x[OBS["flange"]], dtype=np.float64) / scale
+        dphi = math.atan2(home[1], home[0]) - math.atan2(flange[1], flange[0])
+        dphi = (dphi + math.pi) % (2 * math.pi) - math.pi
+        cyl = np.array(
+            [
+                (math.hypot(home[0], home[1]) - math.hypot(flange[0], flange[1])) * scale,
+                dphi / math.pi,
+                (home[2] - flange[2]) * scale,
+            ]
+        )
+        cmd = np.clip(cyl * np.array([self.gain, self.pan_gain, self.gain]), -1.0, 1.0)
+        return cylindrical_to_task(env, k, cmd) if env.config.action_mode == "task" else cmd
+
+    def __call__(self, obs: Obs) -> dict[str, FloatArray]:
+        env = self.env
+        pts = env.link_points()
         out: dict[str, FloatArray] = {}
-        for agent, x in obs.items():
-            if mode == "cylindrical":
-                cmd = np.asarray(x[33:36], dtype=np.float64) * np.array([self.gain, 4.0, self.gain])
-            elif mode == "task":
-                cmd = np.asarray(x[24:27], dtype=np.float64) * self.gain
-            else:
-                raise ValueError("TaskSpacePController needs a task-space action mode")
-            out[agent] = np.clip(cmd, -1.0, 1.0)
+        for k, agent in enumerate(env.possible_agents):
+            if agent not in obs:
+                continue
+            blocked = False
+            for j in range(k):
+                gap = np.linalg.norm(pts[k][:, None, :] - pts[j][None, :, :], axis=2).min()
+                if gap < self.clearance:
+                    blocked = True
+                    break
+            x = obs[agent]
+            out[agent] = self._retreat(k, x) if blocked else self.command(k, x)
         return out
+
+
+BASELINES: dict[str, Callable[[MultiUR5Env], Any]] = {
+    "scripted": ScriptedIKController,
+    "cartesian": CartesianPController,
+    "cylindrical": CylindricalPController,
+    "prioritised": PrioritisedController,
+}
+"""Baseline kind -> controller factory."""

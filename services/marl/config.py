@@ -10,8 +10,22 @@ from services.sim.config import EnvConfig
 
 
 def default_env() -> EnvConfig:
-    """The environment settings chosen by measurement (see the README, "Self-optimisation")."""
-    return EnvConfig(n_arms=4, action_mode="task")
+    """``EnvConfig()``: the environment defaults live there and nowhere else."""
+    return EnvConfig()
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    """The final, deterministic evaluation of a policy or a baseline."""
+
+    episodes: int = 100
+    """Seeded episodes per evaluation."""
+    seed: int = 10_000
+    """First evaluation seed (episodes use ``seed, seed + 1, ...``); far from the
+    training stream and from the periodic evaluation's ``TrainConfig.eval_seed``."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
 
 
 @dataclass(frozen=True)
@@ -69,7 +83,7 @@ class TrainConfig:
     eval_episodes: int = 20
     """Episodes per periodic evaluation (fixed seeds from ``eval_seed``)."""
     eval_seed: int = 20_000
-    """First seed of the periodic evaluation; the final evaluation uses 10_000+."""
+    """First seed of the periodic evaluation (the final one uses ``EvalConfig.seed``)."""
     max_collision_rate: float = 0.05
     """Early stop also requires the periodic evaluation's collision rate at most this."""
     checkpoint_every: int = 100_000
@@ -80,6 +94,10 @@ class TrainConfig:
     """Transitions between progress reports."""
     init_policy: Path | None = None
     """Optional artifact to fine-tune from (e.g. train on 2 arms, continue on 4)."""
+    demo_episodes: int = 0
+    """Successful baseline episodes put in the replay buffer before learning (0: off)."""
+    demo_controller: str = "prioritised"
+    """Baseline that produces the demonstrations (one of ``services.marl.baselines``)."""
 
     @property
     def n_arms(self) -> int:

@@ -1,6 +1,6 @@
 """Deterministic evaluation of a shared policy (or a baseline) on seeded episodes.
 
-Evaluation episodes are seeded ``seed, seed+1, ...`` with a default of 10_000, far
+Evaluation episodes are seeded ``seed, seed+1, ...`` (``EvalConfig.seed``), far
 from the training seed (the training env draws every episode from one stream seeded
 with the training seed and is never re-seeded), so targets are never training ones.
 The same policy serves any N (the paper's *flexibility* property): its observation
@@ -19,13 +19,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from services.marl.artifact import load_policy_artifact
+from services.marl.config import EvalConfig
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 from services.sim.scene import LayoutSpec
+from services.sim.targets import DIFFICULTIES
 
 Obs = dict[str, NDArray[Any]]
 Actions = dict[str, NDArray[np.float64]]
-EVAL_SEED = 10_000
 
 
 class Controller(Protocol):
@@ -60,6 +61,12 @@ class EvalReport:
     wall_time_s: float
     layout: str = "compact"
     controller: str = "policy"
+    mean_success_time_s: float | None = None
+    """Mean episode duration (s) of the successful episodes: time until the team holds."""
+    by_difficulty: dict[str, dict[str, float]] = field(default_factory=dict)
+    """Per grade (easy / medium / hard): episodes, success and collision rates."""
+    env_config: dict[str, Any] = field(default_factory=dict)
+    """The whole resolved environment configuration (action mode, distribution, ...)."""
     extra: dict[str, Any] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
@@ -85,9 +92,11 @@ def run_episodes(
     first_steps: list[int] = []
     final_dist: list[float] = []
     lengths: list[int] = []
+    grades: list[str] = []
     t0 = time.perf_counter()
     for k in range(episodes):
         obs, _ = env.reset(seed=seed + k)
+        grades.append(env.difficulty())
         controller.reset()
         info: dict[str, dict[str, Any]] = {}
         while env.agents:
@@ -106,6 +115,17 @@ def run_episodes(
         if on_episode_end is not None:
             on_episode_end(k, env)
     steps = float(np.mean(first_steps)) if first_steps else None
+    hz = env.config.control_hz
+    won = [n_steps for n_steps, ok in zip(lengths, success, strict=True) if ok]
+    by_grade: dict[str, dict[str, float]] = {}
+    for grade in DIFFICULTIES:
+        mask = np.array([g == grade for g in grades])
+        if mask.any():
+            by_grade[grade] = {
+                "episodes": float(mask.sum()),
+                "success_rate": float(success[mask].mean()),
+                "collision_rate": float(collision[mask].mean()),
+            }
     return EvalReport(
         n_arms=n,
         episodes=episodes,
@@ -116,7 +136,7 @@ def run_episodes(
         per_arm_reach_rate=[float(v) for v in reach.mean(axis=0)],
         mean_reach_rate=float(reach.mean()),
         mean_steps_to_reach=steps,
-        mean_time_to_reach_s=None if steps is None else steps / env.config.control_hz,
+        mean_time_to_reach_s=None if steps is None else steps / hz,
         success_rate_5cm=float(reach5.all(axis=1).mean()),
         per_arm_reach_rate_5cm=[float(v) for v in reach5.mean(axis=0)],
         mean_final_distance=float(np.mean(final_dist)),
@@ -124,6 +144,9 @@ def run_episodes(
         wall_time_s=time.perf_counter() - t0,
         layout=layout_name,
         controller=controller_name,
+        mean_success_time_s=float(np.mean(won)) / hz if won else None,
+        by_difficulty=by_grade,
+        env_config=env.config.to_dict(),
     )
 
 
@@ -165,9 +188,9 @@ def eval_env_config(
 def evaluate(
     policy_path: Path,
     *,
-    n_arms: int,
-    episodes: int = 100,
-    seed: int = EVAL_SEED,
+    n_arms: int | None = None,
+    episodes: int | None = None,
+    seed: int | None = None,
     layout: LayoutSpec | None = None,
     layout_name: str | None = None,
     tolerance: float | None = None,
@@ -175,11 +198,17 @@ def evaluate(
     env_overrides: dict[str, Any] | None = None,
     render_png: Path | None = None,
 ) -> EvalReport:
-    """Evaluate a saved policy artifact on ``n_arms`` arms without retraining."""
+    """Evaluate a saved policy artifact on ``n_arms`` arms without retraining.
+
+    ``None`` means: the artifact's arm count, ``EvalConfig``'s episodes and seed.
+    """
+    defaults = EvalConfig()
+    episodes = defaults.episodes if episodes is None else episodes
+    seed = defaults.seed if seed is None else seed
     model, meta = load_policy_artifact(policy_path)
     cfg = eval_env_config(
         meta["env_config"],
-        n_arms=n_arms,
+        n_arms=int(meta["env_config"]["n_arms"]) if n_arms is None else n_arms,
         layout=layout,
         tolerance=tolerance,
         overrides=env_overrides,

@@ -4,6 +4,8 @@ One SB3 SAC (twin Q networks, target networks with Polyak factor tau, automatic
 temperature by Eq. 9) acts for every agent and learns from every agent's transitions:
 the :class:`AgentSlotVecEnv` puts N transitions per vector step into one replay buffer
 (Algorithm 2 lines 9-12); each update phase (lines 13-18) minimises Eqs. 11 and 12.
+
+``train()`` is build -> callbacks -> learn -> summarise -> package, one function each.
 """
 
 from __future__ import annotations
@@ -16,23 +18,31 @@ from typing import Any
 
 import torch
 from stable_baselines3 import SAC
-from stable_baselines3.common.callbacks import BaseCallback, CallbackList, CheckpointCallback
+from stable_baselines3.common.callbacks import (
+    BaseCallback,
+    CallbackList,
+    CheckpointCallback,
+    EveryNTimesteps,
+)
 from stable_baselines3.common.utils import set_random_seed
 
 from services.marl.artifact import load_policy_artifact, save_policy_artifact
 from services.marl.callbacks import (
-    CurriculumCallback,
-    CurveCallback,
-    EarlyStopCallback,
-    EpisodeStats,
-    PeriodicEvalCallback,
     ProgressCallback,
-    StatsCallback,
+    StopOnTeamSuccess,
+    TeamEpisodeMonitor,
+    TeamEvalCallback,
+    ToleranceCurriculum,
+    UpdateCounter,
 )
 from services.marl.config import TrainConfig
+from services.marl.demonstrations import add_demonstrations
 from services.marl.plots import plot_learning_curves
 from services.marl.vec_env import AgentSlotVecEnv
 from services.sim.env import MultiUR5Env
+
+DEMO_SEED_OFFSET = 1_000_000
+"""Demonstration episodes use ``seed + DEMO_SEED_OFFSET``, a stream apart from training."""
 
 
 @dataclass
@@ -55,12 +65,24 @@ class TrainResult:
     curve: list[dict[str, float]] = field(default_factory=list)
     eval_curve: list[dict[str, float]] = field(default_factory=list)
     curve_png: Path | None = None
+    demonstrations: dict[str, Any] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         data = asdict(self)
         data["artifact_path"] = str(self.artifact_path)
         data["curve_png"] = None if self.curve_png is None else str(self.curve_png)
         return data
+
+
+@dataclass
+class RunCallbacks:
+    """The callbacks of one run and the ones whose data the summary reads."""
+
+    all: list[BaseCallback]
+    monitor: TeamEpisodeMonitor
+    updates: UpdateCounter
+    evaluator: TeamEvalCallback | None = None
+    stopper: StopOnTeamSuccess | None = None
 
 
 def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
@@ -87,92 +109,117 @@ def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
     )
 
 
-def train(config: TrainConfig, *, callback: BaseCallback | None = None) -> TrainResult:
-    """Train one shared policy for ``config.env.n_arms`` agents; write the artifact."""
+def build(config: TrainConfig) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | None]:
+    """Training env, model (optionally fine-tuned from an artifact), demonstrations."""
     torch.set_num_threads(config.torch_threads)
     set_random_seed(config.seed)
-    out = Path(config.out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    env = MultiUR5Env(config.env.with_(seed=config.seed))
-    venv = AgentSlotVecEnv(env, seed=config.seed)
+    Path(config.out_dir).mkdir(parents=True, exist_ok=True)
+    venv = AgentSlotVecEnv(MultiUR5Env(config.env.with_(seed=config.seed)), seed=config.seed)
     model = make_model(config, venv)
     if config.init_policy is not None:
         init, _ = load_policy_artifact(config.init_policy, device=config.device)
         model.policy.load_state_dict(init.policy.state_dict())
-
-    stats = EpisodeStats(config.success_window)
-    final_tol = config.env.tolerance
-    callbacks: list[BaseCallback] = [StatsCallback(stats)]
-    if config.curriculum:
-        callbacks.append(
-            CurriculumCallback(
-                stats,
-                start=config.curriculum_start_tolerance,
-                final=final_tol,
-                factor=config.curriculum_factor,
-                threshold=config.curriculum_threshold,
-            )
+    demos = None
+    if config.demo_episodes > 0:
+        demos = add_demonstrations(
+            model.replay_buffer,
+            config.env,
+            controller=config.demo_controller,
+            episodes=config.demo_episodes,
+            seed=config.seed + DEMO_SEED_OFFSET,
         )
-    else:
-        stats.tolerance = final_tol
-    periodic: PeriodicEvalCallback | None = None
+    return venv, model, demos
+
+
+def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | None) -> RunCallbacks:
+    """Monitor -> curriculum, EveryNTimesteps -> evaluation -> early stop, checkpoints."""
+    final_tol = config.env.tolerance
+    curriculum = None
+    if config.curriculum:
+        curriculum = ToleranceCurriculum(
+            start=config.curriculum_start_tolerance,
+            final=final_tol,
+            factor=config.curriculum_factor,
+            threshold=config.curriculum_threshold,
+        )
+    monitor = TeamEpisodeMonitor(config.success_window, every=config.report_every, callback=curriculum)
+    updates = UpdateCounter(learning_starts=config.learning_starts, gradient_steps=config.gradient_steps)
+    run = RunCallbacks(all=[monitor, updates], monitor=monitor, updates=updates)
     if config.eval_every > 0:
+        if config.target_success_rate is not None:
+            run.stopper = StopOnTeamSuccess(target=config.target_success_rate, max_collision=config.max_collision_rate)
         eval_cfg = config.env.with_(seed=None)
-        periodic = PeriodicEvalCallback(
-            stats,
+        run.evaluator = TeamEvalCallback(
             lambda: MultiUR5Env(eval_cfg),
-            every=config.eval_every,
             episodes=config.eval_episodes,
             seed=config.eval_seed,
+            callback_after_eval=run.stopper,
         )
-        callbacks.append(periodic)
-    early: EarlyStopCallback | None = None
-    if config.target_success_rate is not None:
-        early = EarlyStopCallback(
-            stats,
-            target=config.target_success_rate,
-            final_tolerance=final_tol,
-            max_collision=config.max_collision_rate,
-            use_eval=periodic is not None,
-        )
-        callbacks.append(early)
-    curve = CurveCallback(stats, config.report_every)
-    callbacks.append(curve)
+        run.all.append(EveryNTimesteps(config.eval_every, run.evaluator))
     if config.checkpoint_every > 0:
-        callbacks.append(
+        run.all.append(
             CheckpointCallback(
-                save_freq=max(1, config.checkpoint_every // env.n),
-                save_path=str(out / "checkpoints"),
+                save_freq=max(1, config.checkpoint_every // n_agents),
+                save_path=str(Path(config.out_dir) / "checkpoints"),
                 name_prefix="sac",
             )
         )
-    if callback is not None:
-        if isinstance(callback, ProgressCallback) and callback.stats is None:
-            callback.stats = stats
-        callbacks.append(callback)
+    if isinstance(user, ProgressCallback):
+        user.read_from(monitor, run.evaluator)
+    if user is not None:
+        run.all.append(user)
+    return run
 
+
+def learn(model: SAC, config: TrainConfig, callbacks: RunCallbacks) -> float:
+    """Algorithm 2's loop; returns the wall-clock seconds it took."""
     t0 = time.perf_counter()
     model.learn(
         total_timesteps=config.total_timesteps,
-        callback=CallbackList(callbacks),
+        callback=CallbackList(callbacks.all),
         tb_log_name="sac",
         progress_bar=False,
     )
-    wall = time.perf_counter() - t0
-    cancelled = isinstance(callback, ProgressCallback) and callback.cancelled
-    reached_at = early.reached_at if early else None
-    metrics = {
-        "train_success_rate": stats.success_rate,
-        "train_collision_rate": stats.collision_rate,
-        "train_tolerance": stats.tolerance,
-        "timesteps": int(model.num_timesteps),
-        "wall_time_s": wall,
-        "target_reached_at": reached_at,
-        "cancelled": cancelled,
-        "eval_success_rate": stats.eval_success,
-        "eval_collision_rate": stats.eval_collision,
-    }
-    artifact = save_policy_artifact(
+    return time.perf_counter() - t0
+
+
+def summarise(
+    model: SAC,
+    run: RunCallbacks,
+    *,
+    wall: float,
+    user: BaseCallback | None,
+    demos: dict[str, Any] | None,
+) -> TrainResult:
+    """The run's figures, read from the callbacks that measured them."""
+    last = run.evaluator.last_report if run.evaluator is not None else None
+    reached_at = run.stopper.reached_at if run.stopper is not None else None
+    steps = int(model.num_timesteps)
+    return TrainResult(
+        artifact_path=Path(),
+        timesteps=steps,
+        wall_time_s=wall,
+        stopped_early=reached_at is not None,
+        cancelled=isinstance(user, ProgressCallback) and user.cancelled,
+        final_tolerance=run.monitor.tolerance,
+        success_rate=run.monitor.success_rate,
+        collision_rate=run.monitor.collision_rate,
+        updates_per_s=run.updates.updates / wall if wall > 0 else 0.0,
+        transitions_per_s=steps / wall if wall > 0 else 0.0,
+        target_reached_at=reached_at,
+        eval_success_rate=None if last is None else last.success_rate,
+        eval_collision_rate=None if last is None else last.collision_rate,
+        curve=run.monitor.rows,
+        eval_curve=run.evaluator.rows if run.evaluator is not None else [],
+        demonstrations=demos,
+    )
+
+
+def package(model: SAC, config: TrainConfig, result: TrainResult) -> TrainResult:
+    """Write the artifact, ``curve.json`` and the learning-curve PNG into ``out_dir``."""
+    out = Path(config.out_dir)
+    metrics = {k: v for k, v in result.to_dict().items() if k not in ("curve", "eval_curve", "artifact_path")}
+    result.artifact_path = save_policy_artifact(
         model,
         out,
         train_config=config.to_dict(),
@@ -180,32 +227,26 @@ def train(config: TrainConfig, *, callback: BaseCallback | None = None) -> Train
         metrics=metrics,
         seed=config.seed,
     )
-    updates = max(0, model._n_updates)
-    curve_png: Path | None = None
-    eval_rows = periodic.rows if periodic is not None else []
-    if curve.rows:
-        (out / "curve.json").write_text(json.dumps({"train": curve.rows, "eval": eval_rows}))
-        curve_png = plot_learning_curves(
-            {f"{env.n} arms (train, stochastic)": curve.rows, f"{env.n} arms (eval)": eval_rows},
+    if result.curve:
+        (out / "curve.json").write_text(json.dumps({"train": result.curve, "eval": result.eval_curve}))
+        n = config.env.n_arms
+        result.curve_png = plot_learning_curves(
+            {f"{n} arms (train, stochastic)": result.curve, f"{n} arms (eval)": result.eval_curve},
             out / "learning_curve.png",
             title=str(out.name),
         )
-    venv.close()
-    return TrainResult(
-        artifact_path=artifact,
-        timesteps=int(model.num_timesteps),
-        wall_time_s=wall,
-        stopped_early=reached_at is not None,
-        cancelled=cancelled,
-        final_tolerance=stats.tolerance,
-        success_rate=stats.success_rate,
-        collision_rate=stats.collision_rate,
-        updates_per_s=updates / wall if wall > 0 else 0.0,
-        transitions_per_s=model.num_timesteps / wall if wall > 0 else 0.0,
-        target_reached_at=reached_at,
-        eval_success_rate=stats.eval_success,
-        eval_collision_rate=stats.eval_collision,
-        curve=curve.rows,
-        eval_curve=eval_rows,
-        curve_png=curve_png,
-    )
+    return result
+
+
+def train(config: TrainConfig, *, callback: BaseCallback | None = None) -> TrainResult:
+    """Train one shared policy for ``config.env.n_arms`` agents; write the artifact."""
+    venv, model, demos = build(config)
+    run = build_callbacks(config, venv.num_envs, callback)
+    try:
+        wall = learn(model, config, run)
+        result = summarise(model, run, wall=wall, user=callback, demos=demos)
+        return package(model, config, result)
+    finally:
+        if run.evaluator is not None:
+            run.evaluator.close()
+        venv.close()

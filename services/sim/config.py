@@ -10,8 +10,10 @@ from dataclasses import asdict, dataclass, field, replace
 from typing import Any, Literal
 
 from services.sim.scene import LayoutSpec
+from services.sim.targets import TargetRules
 
 ActionMode = Literal["joint", "task", "cylindrical"]
+TargetDistribution = Literal["spread", "contested"]
 
 
 @dataclass(frozen=True)
@@ -22,8 +24,9 @@ class EnvConfig:
     """Number of UR5 agents ``ur5_0 .. ur5_{N-1}``."""
     layout: LayoutSpec | None = None
     """Base poses, table and obstacles; ``None`` means ``LayoutSpec.compact(n_arms)``."""
-    action_mode: ActionMode = "joint"
-    """``joint``: 6 normalised joint speeds (+-1 = +-180 deg/s). ``task``: 3 normalised
+    action_mode: ActionMode = "task"
+    """``task`` learned fastest (see the README). ``joint``: 6 normalised joint speeds
+    (+-1 = +-180 deg/s). ``task``: 3 normalised
     flange velocities in the arm's base frame, mapped to joint speeds through the
     Jacobian (damped least squares) and clipped to the 180 deg/s joint limit.
     ``cylindrical``: the same, but the 3 flange velocities are radial, azimuthal (as a
@@ -71,8 +74,21 @@ class EnvConfig:
     (the paper's 85 cm observation radius)."""
     n_neighbour_points: int = 16
     """Fixed number of observed neighbour points (padded), so one policy fits any N."""
+    target_distribution: TargetDistribution = "contested"
+    """``contested``: targets in the region shared with another arm, only
+    ``contested_min_separation`` apart, ``crossing_rate`` of the episodes with crossing
+    straight paths. ``spread``: uniform in each arm's shell, ``target_min_separation``
+    apart (arm-arm conflicts are rare)."""
     target_min_separation: float = 0.3
-    """Minimum distance (m) between the targets of different arms."""
+    """``spread``: minimum distance (m) between the targets of different arms."""
+    contested_min_separation: float = 0.12
+    """``contested``: minimum target distance (m), just above what two flanges need."""
+    crossing_rate: float = 0.5
+    """``contested``: share of episodes in which two straight flange-to-target paths
+    cross (the others have none), so one arm must wait or detour."""
+    crossing_distance: float = 0.1
+    """Two straight flange-to-target paths *cross* when they pass closer than this (m);
+    also grades episodes easy / medium / hard."""
     target_min_radius: float = 0.3
     """Minimum target distance from the arm's shoulder (m)."""
     target_max_radius: float = 0.75
@@ -95,6 +111,18 @@ class EnvConfig:
         if layout.n_arms != self.n_arms:
             raise ValueError(f"layout has {layout.n_arms} arms, config says {self.n_arms}")
         return layout
+
+    def target_rules(self) -> TargetRules:
+        contested = self.target_distribution == "contested"
+        return TargetRules(
+            distribution=self.target_distribution,
+            min_radius=self.target_min_radius,
+            max_radius=self.target_max_radius,
+            min_height=self.target_min_height,
+            min_separation=self.contested_min_separation if contested else self.target_min_separation,
+            crossing_rate=self.crossing_rate,
+            crossing_distance=self.crossing_distance,
+        )
 
     def with_(self, **changes: Any) -> EnvConfig:
         return replace(self, **changes)

@@ -19,7 +19,10 @@ from numpy.typing import NDArray
 from pettingzoo import ParallelEnv
 
 from services.sim.config import ActionMode, EnvConfig
+from services.sim.observation import OWN_FIELDS, POSITION_SCALE, obs_size_for
+from services.sim.rewards import reward_terms
 from services.sim.scene import LayoutSpec, build_spec
+from services.sim.targets import Difficulty, difficulty, sample_targets
 from services.sim.ur5 import DH_D, JOINT_NAMES, MAX_JOINT_SPEED
 
 __all__ = ["READY_Q", "EnvConfig", "LayoutSpec", "MultiUR5Env", "obs_size"]
@@ -41,12 +44,11 @@ POINT_GEOMS: tuple[str, ...] = (
 proximity penalty (upper arm, forearm: both ends and centre; wrists: centre)."""
 _CAPSULE_WITH_ENDS = 2  # the first two geoms (upper arm, forearm) also give their ends
 POINTS_PER_ARM = _CAPSULE_WITH_ENDS * 3 + (len(POINT_GEOMS) - _CAPSULE_WITH_ENDS) + 1
-OWN_OBS = 18 + 3 + 3 + 3 + 3 + 3 + 3 + 1 + 1
 
 
 def obs_size(config: EnvConfig) -> int:
     """Observation length: own features plus 4 numbers per neighbour point slot."""
-    return OWN_OBS + 4 * config.n_neighbour_points
+    return obs_size_for(config.n_neighbour_points)
 
 
 def action_size(mode: ActionMode) -> int:
@@ -56,12 +58,10 @@ def action_size(mode: ActionMode) -> int:
 class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[misc]
     """N UR5 arms, agents ``ur5_0 .. ur5_{N-1}``, each reaching target ``target_i``.
 
-    Observation of agent i (all positions in its own base frame, divided by 0.85 m):
-    sin/cos of joint angles, joint speeds / (180 deg/s), flange position, target
-    position, target minus flange (plus 10 cm- and 2 cm-scaled clipped copies for precision, and
-    the same in cylindrical coordinates: radial, azimuth / pi, vertical),
-    distance, time left, then ``n_neighbour_points`` slots ``(x, y, z, valid)`` of the
-    other arms' link points within 85 cm of its shoulder, nearest first, zero padded.
+    Observation of agent i: the fields of ``services.sim.observation.OWN_FIELDS`` in
+    its own base frame, then ``n_neighbour_points`` slots ``(x, y, z, valid)`` of the
+    other arms' link points within ``obs_radius`` of its shoulder, nearest first.
+    Reward: the paper's three terms, ``services.sim.rewards``.
     """
 
     metadata = {"name": "multi_ur5_v0", "render_modes": ["rgb_array"], "is_parallelizable": True}
@@ -80,16 +80,15 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self._substeps = cfg.substeps
         self._index_model()
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(obs_size(cfg),), dtype=np.float32)
-        self._act_space = spaces.Box(
-            -1.0, 1.0, shape=(action_size(cfg.action_mode),), dtype=np.float32
-        )
+        self._act_space = spaces.Box(-1.0, 1.0, shape=(action_size(cfg.action_mode),), dtype=np.float32)
         self._rng = np.random.default_rng(cfg.seed)
         self._jac = np.zeros((3, self.model.nv))
         self._step = 0
         self._hold = 0
         self._prev_dist = np.zeros(self.n)
         self._first_reach = np.full(self.n, -1, dtype=np.int64)
-        self._renderer: Any = None
+        self._rules = cfg.target_rules()
+        self._start_flanges = np.zeros((self.n, 3))
 
     # ----------------------------------------------------------------- spaces
     @functools.cache  # noqa: B019 - spaces must be the same object
@@ -104,15 +103,9 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
     def _index_model(self) -> None:
         m = self.model
         n = self.n
-        self.qadr = np.array(
-            [[m.jnt_qposadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)]
-        )
-        self.dadr = np.array(
-            [[m.jnt_dofadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)]
-        )
-        self.act_ids = np.array(
-            [[m.actuator(f"ur5_{i}/{j}").id for j in JOINT_NAMES] for i in range(n)]
-        )
+        self.qadr = np.array([[m.jnt_qposadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)])
+        self.dadr = np.array([[m.jnt_dofadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)])
+        self.act_ids = np.array([[m.actuator(f"ur5_{i}/{j}").id for j in JOINT_NAMES] for i in range(n)])
         self.flange_ids = np.array([m.site(f"ur5_{i}/flange").id for i in range(n)])
         self.target_ids = np.array([m.site(f"target_{i}").id for i in range(n)])
         self.base_pos = np.array(self.layout.base_positions, dtype=np.float64)
@@ -131,9 +124,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             name = m.geom(g).name
             if name.startswith("ur5_"):
                 self.geom_arm[g] = int(name.split("/")[0][4:])
-        self.point_geoms = np.array(
-            [[m.geom(f"ur5_{i}/{g}").id for g in POINT_GEOMS] for i in range(n)]
-        )
+        self.point_geoms = np.array([[m.geom(f"ur5_{i}/{g}").id for g in POINT_GEOMS] for i in range(n)])
         self.capsule_half = m.geom_size[self.point_geoms[0, :_CAPSULE_WITH_ENDS], 1].copy()
         owner = np.repeat(np.arange(n), POINTS_PER_ARM)
         self._same_arm = owner[:, None] == owner[None, :]
@@ -168,6 +159,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             mujoco.mj_forward(m, d)
             if not self._arm_contacts()[0].any():
                 break
+        self._start_flanges = self.data.site_xpos[self.flange_ids].copy()
         self.targets = self._sample_targets()
         m.site_pos[self.target_ids] = self.targets
         mujoco.mj_kinematics(m, d)
@@ -186,36 +178,20 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self.tolerance = float(tolerance)
 
     def _sample_targets(self) -> FloatArray:
-        """Uniform targets in each arm's reachable shell, overlap region included."""
-        cfg = self.config
-        lo = np.array(self.layout.workspace_low)
-        hi = np.array(self.layout.workspace_high)
-        targets = np.zeros((self.n, 3))
-        for i in range(self.n):
-            best: FloatArray | None = None
-            for _ in range(200):
-                direction = self._rng.normal(size=3)
-                direction /= np.linalg.norm(direction)
-                r = self._rng.uniform(cfg.target_min_radius, cfg.target_max_radius)
-                p = self.shoulder[i] + r * direction
-                if p[2] < self.base_pos[i, 2] + cfg.target_min_height:
-                    continue
-                if np.any(p < lo) or np.any(p > hi):
-                    continue
-                others = np.delete(self.base_pos, i, axis=0)
-                if others.size and np.min(np.linalg.norm(others[:, :2] - p[:2], axis=1)) < 0.2:
-                    continue  # not on top of another arm's pedestal
-                if (
-                    i
-                    and np.min(np.linalg.norm(targets[:i] - p, axis=1)) < cfg.target_min_separation
-                ):
-                    continue
-                best = p
-                break
-            if best is None:  # pragma: no cover - extremely crowded custom layouts
-                best = self.shoulder[i] + np.array([0.0, 0.0, cfg.target_min_radius])
-            targets[i] = best
-        return targets
+        """Targets under the configured distribution (``services.sim.targets``)."""
+        return sample_targets(
+            self._rng,
+            self._rules,
+            shoulders=self.shoulder,
+            base_positions=self.base_pos,
+            flanges=self.data.site_xpos[self.flange_ids].copy(),
+            workspace_low=np.array(self.layout.workspace_low),
+            workspace_high=np.array(self.layout.workspace_high),
+        )
+
+    def difficulty(self) -> Difficulty:
+        """How contested this episode is (from the start flanges and the targets)."""
+        return difficulty(self._start_flanges, self.targets, self.config.crossing_distance)
 
     # ------------------------------------------------------------------- step
     def step(
@@ -250,19 +226,18 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         newly = reached & (self._first_reach < 0)
         self._first_reach[newly] = self._step
 
-        # Individual term: progress toward the own target plus a bonus within tolerance.
-        reward = cfg.w_progress * (self._prev_dist - dist) + cfg.w_reach * reached
-        reward = reward + cfg.w_precision * np.clip(1.0 - dist / self.tolerance, 0.0, 1.0)
-        # Group term: everyone is rewarded when all arms are at their targets.
-        if all_reached:
-            reward = reward + cfg.w_group
-        if success:
-            reward = reward + cfg.w_success
-        # Penalty term: contacts with other arms / table / obstacles, and near misses.
-        reward = reward - cfg.w_collision * collided
-        closeness = np.clip(1.0 - min_clear / cfg.proximity_radius, 0.0, 1.0)
-        reward = reward - cfg.w_proximity * closeness
-        reward = reward - cfg.w_action * np.mean(act**2, axis=1)
+        terms = reward_terms(
+            cfg,
+            tolerance=self.tolerance,
+            prev_dist=self._prev_dist,
+            dist=dist,
+            all_reached=all_reached,
+            success=success,
+            collided=collided,
+            min_clearance=min_clear,
+            action=act,
+        )
+        reward = terms.total()
         self._prev_dist = dist
 
         any_collision = bool(collided.any())
@@ -375,7 +350,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         cfg = self.config
         d = self.data
         n = self.n
-        scale = 1.0 / 0.85
+        scale = 1.0 / POSITION_SCALE
         rot = self.base_rot
         q = d.qpos[self.qadr]
         qd = d.qvel[self.dadr] / MAX_JOINT_SPEED
@@ -402,26 +377,21 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             sel = np.take_along_axis(rel, idx[:, :, None], axis=1)
             neigh[:, :m, :3] = (sel + self._shoulder_up) * scale * valid[:, :, None]
             neigh[:, :m, 3] = valid
-        time_left = np.full((n, 1), 1.0 - self._step / cfg.horizon)
-        obs = np.concatenate(
-            [
-                np.sin(q),
-                np.cos(q),
-                qd,
-                f_local * scale,
-                t_local * scale,
-                delta * scale,
-                np.clip(delta / 0.1, -1.0, 1.0),
-                np.clip(delta / 0.02, -1.0, 1.0),
-                ((t_r - f_r) * scale)[:, None],
-                (dphi / math.pi)[:, None],
-                (delta[:, 2] * scale)[:, None],
-                (dist * scale)[:, None],
-                time_left,
-                neigh.reshape(n, -1),
-            ],
-            axis=1,
-        ).astype(np.float32)
+        own = {
+            "sin_q": np.sin(q),
+            "cos_q": np.cos(q),
+            "qdot": qd,
+            "flange": f_local * scale,
+            "target": t_local * scale,
+            "delta": delta * scale,
+            "delta_10cm": np.clip(delta / 0.1, -1.0, 1.0),
+            "delta_2cm": np.clip(delta / 0.02, -1.0, 1.0),
+            "delta_cyl": np.stack([(t_r - f_r) * scale, dphi / math.pi, delta[:, 2] * scale], 1),
+            "distance": (dist * scale)[:, None],
+            "time_left": np.full((n, 1), 1.0 - self._step / cfg.horizon),
+        }
+        parts = [own[f.name] for f in OWN_FIELDS]
+        obs = np.concatenate([*parts, neigh.reshape(n, -1)], axis=1).astype(np.float32)
         return {agent: obs[i] for i, agent in enumerate(self.possible_agents)}
 
     # ---------------------------------------------------------------- render
@@ -431,7 +401,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         return render_rgb(self.model, self.data)
 
     def close(self) -> None:
-        self._renderer = None
+        return None
 
     def state(self) -> FloatArray:
         return np.concatenate([self.data.qpos, self.data.qvel, self.targets.ravel()])

@@ -1,14 +1,24 @@
-"""Baselines in the evaluation harness: they reach, and the scripted one collides."""
+"""Baselines in the evaluation harness: each reaches on easy targets, each records its
+action mode, the prioritised one yields to higher-priority arms."""
 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
-from services.marl.baselines import ScriptedIKController, TaskSpacePController
+from services.marl.baselines import (
+    BASELINE_MODES,
+    BASELINES,
+    CylindricalPController,
+    PrioritisedController,
+    ScriptedIKController,
+    cylindrical_to_task,
+)
 from services.marl.evaluate import run_episodes
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 from services.sim.ik import solve_position_ik
+from services.sim.observation import OBS
 
 
 def test_ik_solves_reachable_targets() -> None:
@@ -38,8 +48,43 @@ def test_scripted_ik_baseline_reaches_single_arm() -> None:
     assert report.mean_steps_to_reach is not None
 
 
-def test_task_space_baseline_in_compact_layout() -> None:
-    env = MultiUR5Env(EnvConfig(n_arms=4, action_mode="cylindrical"))
-    report = run_episodes(env, TaskSpacePController(env), episodes=10, seed=10_000)
-    assert len(report.per_arm_reach_rate) == 4
-    assert np.mean(report.per_arm_reach_rate) > 0.5
+@pytest.mark.parametrize("kind", sorted(BASELINES))
+def test_every_baseline_reaches_spread_targets_and_records_its_mode(kind: str) -> None:
+    cfg = EnvConfig(n_arms=2, target_distribution="spread", action_mode=BASELINE_MODES[kind])
+    env = MultiUR5Env(cfg)
+    report = run_episodes(env, BASELINES[kind](env), episodes=4, seed=10_000, controller_name=kind)
+    assert report.env_config["action_mode"] == BASELINE_MODES[kind]
+    assert report.env_config["target_distribution"] == "spread"
+    assert report.mean_reach_rate > 0.5
+
+
+def test_baselines_refuse_the_wrong_action_mode() -> None:
+    with pytest.raises(ValueError, match="joint"):
+        ScriptedIKController(MultiUR5Env(EnvConfig(n_arms=1, action_mode="task")))
+    with pytest.raises(ValueError):
+        CylindricalPController(MultiUR5Env(EnvConfig(n_arms=1, action_mode="joint")))
+
+
+def test_prioritised_lower_arm_backs_off_when_too_close() -> None:
+    env = MultiUR5Env(EnvConfig(n_arms=2, action_mode="cylindrical"))
+    obs, _ = env.reset(seed=0)
+    free = CylindricalPController(env)(obs)
+    far = PrioritisedController(env, clearance=0.0)
+    far.reset()
+    assert np.allclose(far(obs)["ur5_1"], free["ur5_1"])  # never blocked
+    near = PrioritisedController(env, clearance=10.0)
+    near.reset()
+    acts = near(obs)
+    assert np.allclose(acts["ur5_0"], free["ur5_0"])  # the first arm never yields
+    assert not np.allclose(acts["ur5_1"], free["ur5_1"])  # the second backs off home
+
+
+def test_cylindrical_command_converts_to_the_same_task_velocity() -> None:
+    env = MultiUR5Env(EnvConfig(n_arms=1, action_mode="task"))
+    obs, _ = env.reset(seed=2)
+    cmd = np.array([0.1, 0.0, -0.2])  # no pan: radial and vertical only
+    act = cylindrical_to_task(env, 0, cmd)
+    flange = np.asarray(obs["ur5_0"][OBS["flange"]], dtype=np.float64)
+    radial = flange[:2] / np.linalg.norm(flange[:2])
+    assert np.allclose(act[:2], 0.1 * radial, atol=1e-6)
+    assert act[2] == pytest.approx(-0.2)

@@ -1,19 +1,26 @@
-"""Tiny-budget training smoke tests: artifact, cancel, flexibility, CLI."""
+"""Tiny-budget training smoke tests: artifact, cancel, callbacks, demonstrations,
+flexibility, CLI, ONNX export."""
 
 from __future__ import annotations
 
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
+from stable_baselines3.common.buffers import ReplayBuffer
 from typer.testing import CliRunner
 
 from services.cli.marl import app
 from services.marl.artifact import load_policy_artifact
-from services.marl.callbacks import EpisodeStats, ProgressCallback
-from services.marl.config import TrainConfig, default_env
+from services.marl.callbacks import ProgressCallback, TeamEpisodeMonitor, ToleranceCurriculum
+from services.marl.config import EvalConfig, TrainConfig, default_env
+from services.marl.demonstrations import add_demonstrations
 from services.marl.evaluate import evaluate
+from services.marl.onnx_export import export_onnx, onnx_actions
 from services.marl.train import TrainResult, train
+from services.sim.config import EnvConfig
+from services.sim.env import MultiUR5Env
 
 
 def tiny(out: Path, **kw: object) -> TrainConfig:
@@ -54,6 +61,10 @@ def test_train_writes_artifact_with_metadata(trained: TrainResult) -> None:
     assert meta["seed"] == 3
     assert meta["observation_space"]["shape"] == list(model.observation_space.shape)
     assert meta["action_space"]["shape"] == [3]
+    assert meta["action_scaling"]["mode"] == "task"
+    assert meta["action_scaling"]["unit_per_1"] == meta["env_config"]["max_flange_speed"]
+    fields = {f["name"]: f for f in meta["observation_layout"]["fields"]}
+    assert fields["neighbours"]["stop"] == meta["observation_space"]["shape"][0]
     assert len(meta["sha256"]) == 64
     assert {"torch", "stable_baselines3", "mujoco"} <= set(meta["versions"])
     assert TrainConfig.from_dict(meta["train_config"]).to_dict() == meta["train_config"]
@@ -99,13 +110,89 @@ def test_progress_callback_cancels_cleanly(tmp_path: Path) -> None:
     assert Path(result.artifact_path).exists()
 
 
-def test_episode_stats_rates() -> None:
-    stats = EpisodeStats(window=4)
-    for ok in (True, False, True, True):
-        stats.record([{"team_success": ok, "team_collision": not ok, "reached": ok}])
-    assert stats.full
-    assert stats.success_rate == pytest.approx(0.75)
-    assert stats.collision_rate == pytest.approx(0.25)
+class _FakeVecEnv:
+    """Just what the monitor and curriculum read: a settable tolerance."""
+
+    def __init__(self) -> None:
+        self.tolerance = 0.1
+
+    def get_attr(self, name: str, indices: object = None) -> list[float]:
+        return [getattr(self, name)]
+
+    def env_method(self, name: str, value: float, indices: object = None) -> list[None]:
+        self.tolerance = value
+        return [None]
+
+
+def test_monitor_feeds_its_curriculum_child_and_windows_per_tolerance() -> None:
+    curriculum = ToleranceCurriculum(start=0.1, final=0.02, factor=0.5, threshold=0.75)
+    monitor = TeamEpisodeMonitor(4, every=1, callback=curriculum)
+    assert curriculum.parent is monitor
+    venv = _FakeVecEnv()
+    quiet = type("L", (), {"record": lambda self, *a, **k: None})()
+    model = type("M", (), {"num_timesteps": 0, "get_env": lambda self: venv, "logger": quiet})()
+    for cb in (monitor, curriculum):
+        cb.model = model  # type: ignore[assignment]
+    curriculum._on_training_start()
+    for ok in (True, False, True):
+        monitor.locals = {"dones": np.array([True]), "infos": [{"team_success": ok, "reached": ok}]}
+        monitor._on_step()
+        assert venv.tolerance == 0.1  # the window is not full before the fourth episode ...
+    monitor.locals = {"dones": np.array([True]), "infos": [{"team_success": True}]}
+    monitor._on_step()  # ... then 3 of the last 4 at 10 cm: shrink to 5 cm
+    assert venv.tolerance == pytest.approx(0.05)
+    assert monitor.success_rate == 0.0 and not monitor.full  # new tolerance, new window
+    assert [t for _, t in curriculum.history] == [0.1, 0.05]
+
+
+def test_demonstrations_fill_the_replay_buffer_with_successful_episodes() -> None:
+    cfg = EnvConfig(n_arms=2, target_distribution="spread")
+    env = MultiUR5Env(cfg)
+    buffer = ReplayBuffer(5_000, env.observation_space("ur5_0"), env.action_space("ur5_0"), n_envs=2)
+    info = add_demonstrations(buffer, cfg, controller="cylindrical", episodes=2, seed=0)
+    assert info["episodes_stored"] == 2
+    assert buffer.size() * 2 == info["transitions"]
+    rewards = buffer.rewards[: buffer.size()]
+    assert rewards.max() > 5.0  # the success bonus is in there
+
+
+def test_onnx_export_matches_torch(trained: TrainResult, tmp_path: Path) -> None:
+    path = export_onnx(trained.artifact_path, tmp_path / "actor.onnx")
+    model, _ = load_policy_artifact(trained.artifact_path)
+    obs = np.random.default_rng(0).normal(size=(1000, model.observation_space.shape[0])).astype(np.float32)
+    torch_actions, _ = model.predict(obs, deterministic=True)
+    assert np.max(np.abs(onnx_actions(path, obs) - torch_actions)) < 1e-5
+
+
+def test_cli_export_onnx(trained: TrainResult, tmp_path: Path) -> None:
+    res = CliRunner().invoke(
+        app, ["export", "--policy", str(trained.artifact_path), "--onnx", str(tmp_path / "a.onnx")]
+    )
+    assert res.exit_code == 0, res.output
+    assert (tmp_path / "a.onnx").stat().st_size > 1000
+
+
+def test_cli_options_come_from_the_dataclasses() -> None:
+    from services.cli.marl import train_config_from
+
+    assert train_config_from({}) == TrainConfig()
+    changed = train_config_from({"n_arms": 3, "batch_size": 64, "target_distribution": "spread"})
+    assert changed.env.n_arms == 3 and changed.batch_size == 64
+    assert changed.env.target_distribution == "spread"
+    res = CliRunner().invoke(app, ["train", "--help"], env={"COLUMNS": "300"})
+    assert f"(default: {TrainConfig().batch_size})" in res.output
+    assert f"(default: {EnvConfig().action_mode})" in res.output
+    res = CliRunner().invoke(app, ["baseline", "--help"], env={"COLUMNS": "300"})
+    assert f"(default: {EvalConfig().seed})" in res.output
+
+
+def test_cli_baseline_records_mode_and_config() -> None:
+    res = CliRunner().invoke(app, ["baseline", "--kind", "cylindrical", "--arms", "2", "--episodes", "2", "--json"])
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.output)
+    assert data["env_config"]["action_mode"] == "cylindrical"
+    assert data["env_config"]["target_distribution"] == EnvConfig().target_distribution
+    assert data["seed"] == EvalConfig().seed
 
 
 def test_cli_eval_json(trained: TrainResult) -> None:
@@ -124,9 +211,7 @@ def test_cli_eval_json(trained: TrainResult) -> None:
     )
     assert res.exit_code == 0, res.output
     data = json.loads(res.output)
-    assert {"success_rate", "collision_rate", "per_arm_reach_rate", "mean_steps_to_reach"} <= set(
-        data
-    )
+    assert {"success_rate", "collision_rate", "per_arm_reach_rate", "mean_steps_to_reach"} <= set(data)
 
 
 def test_cli_train_smoke(tmp_path: Path) -> None:

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from pettingzoo.test import parallel_api_test, parallel_seed_test
 
-from services.marl.baselines import TaskSpacePController
+from services.marl.baselines import CartesianPController, CylindricalPController
 from services.sim.config import EnvConfig
 from services.sim.env import _READY_FLANGE_ANGLE, MultiUR5Env, obs_size
 from services.sim.scene import LayoutSpec
@@ -52,7 +52,7 @@ def test_reset_is_deterministic_and_seeds_differ() -> None:
 
 
 def test_targets_are_reachable_separated_and_overlap() -> None:
-    env = MultiUR5Env(EnvConfig())
+    env = MultiUR5Env(EnvConfig(target_distribution="spread"))
     in_other_reach = 0
     for seed in range(40):
         env.reset(seed=seed)
@@ -81,7 +81,7 @@ def test_progress_term() -> None:
     env = MultiUR5Env(EnvConfig(n_arms=1, action_mode="task", **{**ZERO_W, "w_progress": 10.0}))
     obs, _ = env.reset(seed=1)
     d0 = env._distances()[0]
-    ctrl = TaskSpacePController(env)
+    ctrl = CartesianPController(env)
     _, rew, _, _, info = env.step(ctrl(obs))
     d1 = info["ur5_0"]["distance"]
     assert d1 < d0
@@ -89,7 +89,7 @@ def test_progress_term() -> None:
 
 
 def test_reach_and_group_terms() -> None:
-    cfg = EnvConfig(n_arms=2, **{**ZERO_W, "w_reach": 1.0, "w_group": 3.0}, hold_steps=100)
+    cfg = EnvConfig(n_arms=2, action_mode="joint", **{**ZERO_W, "w_reach": 1.0, "w_group": 3.0}, hold_steps=100)
     env = MultiUR5Env(cfg)
     env.reset(seed=2)
     _put_targets_on_flanges(env, [0])
@@ -105,7 +105,7 @@ def test_reach_and_group_terms() -> None:
 
 
 def test_success_ends_episode_after_hold() -> None:
-    env = MultiUR5Env(EnvConfig(n_arms=2, hold_steps=3, **{**ZERO_W, "w_success": 5.0}))
+    env = MultiUR5Env(EnvConfig(n_arms=2, action_mode="joint", hold_steps=3, **{**ZERO_W, "w_success": 5.0}))
     env.reset(seed=3)
     _put_targets_on_flanges(env, [0, 1])
     zero = {a: np.zeros(6) for a in env.agents}
@@ -119,7 +119,7 @@ def test_success_ends_episode_after_hold() -> None:
 
 
 def test_action_penalty() -> None:
-    env = MultiUR5Env(EnvConfig(n_arms=1, **{**ZERO_W, "w_action": 0.5}))
+    env = MultiUR5Env(EnvConfig(n_arms=1, action_mode="joint", **{**ZERO_W, "w_action": 0.5}))
     env.reset(seed=4)
     a = np.array([0.2, -0.2, 0.1, 0.0, 0.0, 0.1])
     _, rew, _, _, _ = env.step({"ur5_0": a})
@@ -127,12 +127,8 @@ def test_action_penalty() -> None:
 
 
 def _head_on_env(**weights: float) -> MultiUR5Env:
-    layout = LayoutSpec(
-        base_positions=((-0.45, 0.0, 0.0), (0.45, 0.0, 0.0)), base_yaws=(0.0, 3.1416)
-    )
-    cfg = EnvConfig(
-        n_arms=2, layout=layout, action_mode="cylindrical", horizon=60, **{**ZERO_W, **weights}
-    )
+    layout = LayoutSpec(base_positions=((-0.45, 0.0, 0.0), (0.45, 0.0, 0.0)), base_yaws=(0.0, 3.1416))
+    cfg = EnvConfig(n_arms=2, layout=layout, action_mode="cylindrical", horizon=60, **{**ZERO_W, **weights})
     return MultiUR5Env(cfg)
 
 
@@ -145,7 +141,7 @@ def _drive_together(env: MultiUR5Env) -> tuple[list[dict[str, float]], list[dict
     env.targets[:] = meeting  # both arms are sent to the same point
     env.model.site_pos[env.target_ids] = env.targets
     env._prev_dist = env._distances()
-    ctrl = TaskSpacePController(env)
+    ctrl = CylindricalPController(env)
     rewards, terms, infos = [], [], []
     while env.agents:
         obs = env._observe()
@@ -177,7 +173,7 @@ def test_collision_termination_can_be_disabled_and_proximity_penalty() -> None:
 
 
 def test_table_contact_is_a_collision() -> None:
-    env = MultiUR5Env(EnvConfig(n_arms=1, **{**ZERO_W, "w_collision": 2.0}))
+    env = MultiUR5Env(EnvConfig(n_arms=1, action_mode="joint", **{**ZERO_W, "w_collision": 2.0}))
     env.reset(seed=0)
     # Shoulder lift down at full speed: the upper arm swings into the table.
     act = np.array([0.0, 1.0, -1.0, 0.0, 0.0, 0.0])
@@ -191,7 +187,7 @@ def test_table_contact_is_a_collision() -> None:
 
 
 def test_horizon_truncates() -> None:
-    env = MultiUR5Env(EnvConfig(n_arms=2, horizon=5))
+    env = MultiUR5Env(EnvConfig(n_arms=2, action_mode="joint", horizon=5))
     env.reset(seed=0)
     for _k in range(5):
         _, _, term, trunc, _ = env.step({a: np.zeros(6) for a in env.agents})
@@ -202,7 +198,7 @@ def test_horizon_truncates() -> None:
 @pytest.mark.parametrize("mode", ["task", "cylindrical"])
 def test_task_space_modes_reach_with_a_p_controller(mode: str) -> None:
     env = MultiUR5Env(EnvConfig(n_arms=1, action_mode=mode))  # type: ignore[arg-type]
-    ctrl = TaskSpacePController(env)
+    ctrl = CartesianPController(env) if mode == "task" else CylindricalPController(env)
     wins = 0
     for seed in range(10):
         obs, _ = env.reset(seed=seed)
@@ -227,7 +223,7 @@ def test_neighbour_points_are_observed_within_radius() -> None:
 
 
 def test_precision_term_pays_for_converging() -> None:
-    env = MultiUR5Env(EnvConfig(n_arms=1, tolerance=0.02, **{**ZERO_W, "w_precision": 2.0}))
+    env = MultiUR5Env(EnvConfig(n_arms=1, action_mode="joint", tolerance=0.02, **{**ZERO_W, "w_precision": 2.0}))
     env.reset(seed=5)
     flange = env.data.site_xpos[env.flange_ids[0]].copy()
     env.targets[0] = flange + np.array([0.01, 0.0, 0.0])  # 1 cm away: half the tolerance

@@ -39,9 +39,7 @@ def test_render_png(tmp_path: Path) -> None:
         "--height",
         "120",
     ]
-    proc = subprocess.run(
-        cmd, env={**os.environ, "MUJOCO_GL": BACKEND}, capture_output=True, text=True, timeout=120
-    )
+    proc = subprocess.run(cmd, env={**os.environ, "MUJOCO_GL": BACKEND}, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     import matplotlib.image as mpimg
 

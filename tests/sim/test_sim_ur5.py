@@ -25,9 +25,7 @@ def test_flange_equals_dh_forward_kinematics(scene: tuple[mujoco.MjModel, Layout
     rng = np.random.default_rng(0)
     for arm in range(layout.n_arms):
         yaw = layout.base_yaws[arm]
-        rot = np.array(
-            [[math.cos(yaw), -math.sin(yaw), 0], [math.sin(yaw), math.cos(yaw), 0], [0, 0, 1]]
-        )
+        rot = np.array([[math.cos(yaw), -math.sin(yaw), 0], [math.sin(yaw), math.cos(yaw), 0], [0, 0, 1]])
         base = np.array(layout.base_positions[arm])
         qadr = [model.jnt_qposadr[model.joint(f"ur5_{arm}/{j}").id] for j in JOINT_NAMES]
         for _ in range(100):

@@ -1,0 +1,54 @@
+"""Baselines on both target distributions, in the learned policy's evaluation harness.
+
+Each baseline runs in its own action mode (``BASELINE_MODES``) with ``EvalConfig``'s
+episodes and seeds; every row records the whole resolved environment configuration.
+One row is what ``ikg marl baseline --kind K --target-distribution D --json`` prints.
+
+    .venv/bin/python bench/bench_baselines.py --out bench/results/baselines.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from services.marl.baselines import BASELINE_MODES, BASELINES
+from services.marl.config import EvalConfig
+from services.marl.evaluate import run_episodes
+from services.sim.config import EnvConfig
+from services.sim.env import MultiUR5Env
+
+DISTRIBUTIONS = ("contested", "spread")
+
+
+def run(kind: str, distribution: str, ev: EvalConfig, n_arms: int) -> dict[str, Any]:
+    cfg = EnvConfig(n_arms=n_arms, target_distribution=distribution, action_mode=BASELINE_MODES[kind])  # type: ignore[arg-type]
+    env = MultiUR5Env(cfg)
+    report = run_episodes(env, BASELINES[kind](env), episodes=ev.episodes, seed=ev.seed, controller_name=kind)
+    return report.to_dict()
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", type=Path, default=Path("bench/results/baselines.json"))
+    parser.add_argument("--arms", type=int, default=EnvConfig.n_arms)
+    args = parser.parse_args()
+    ev = EvalConfig()
+    rows = []
+    for distribution in DISTRIBUTIONS:
+        for kind in BASELINES:
+            row = run(kind, distribution, ev, args.arms)
+            rows.append(row)
+            print(
+                f"{distribution:>9} {kind:>11}: success {row['success_rate']:.2f}"
+                f" collisions {row['collision_rate']:.2f}",
+                flush=True,
+            )
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps({"benchmark": "baselines", "eval_config": ev.to_dict(), "rows": rows}, indent=2))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,139 @@
+"""CLI options generated from a config dataclass (cleanrl / tyro style).
+
+Each field becomes ``--field-name`` with the field's docstring as help and the
+dataclass default shown, so a default lives in the dataclass and nowhere else. Options
+default to ``None`` (= "not given"): :meth:`OptionGroup.changes` returns only what the
+user set, to apply with ``config.with_(**changes)`` on top of any base config (the
+dataclass defaults, or one built from a spec file).
+"""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+import inspect
+import textwrap
+import types
+import typing
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal, get_args, get_origin
+
+import typer
+
+
+def field_docs(cls: type) -> dict[str, str]:
+    """Field name -> the string literal written under it in the class body."""
+    tree = ast.parse(textwrap.dedent(inspect.getsource(cls)))
+    body = tree.body[0].body  # type: ignore[attr-defined]
+    docs: dict[str, str] = {}
+    for node, nxt in zip(body, body[1:], strict=False):
+        if (
+            isinstance(node, ast.AnnAssign)
+            and isinstance(node.target, ast.Name)
+            and isinstance(nxt, ast.Expr)
+            and isinstance(nxt.value, ast.Constant)
+            and isinstance(nxt.value.value, str)
+        ):
+            docs[node.target.id] = " ".join(nxt.value.value.split())
+    return docs
+
+
+def _strip_optional(tp: Any) -> Any:
+    if get_origin(tp) in (typing.Union, types.UnionType):
+        args = [a for a in get_args(tp) if a is not type(None)]
+        if len(args) == 1:
+            return args[0]
+    return tp
+
+
+def _choice_parser(choices: tuple[str, ...]) -> Callable[[str], str]:
+    def parse(value: str) -> str:
+        if value not in choices:
+            raise typer.BadParameter(f"{value!r} is not one of {', '.join(choices)}")
+        return value
+
+    return parse
+
+
+def _int_tuple(value: str) -> tuple[int, ...]:
+    try:
+        return tuple(int(v) for v in value.split(",") if v.strip())
+    except ValueError as exc:
+        raise typer.BadParameter(f"expected comma-separated integers, got {value!r}") from exc
+
+
+def _cli_type(tp: Any) -> tuple[Any, dict[str, Any]]:
+    """The annotation typer sees, plus extra ``typer.Option`` arguments."""
+    tp = _strip_optional(tp)
+    if get_origin(tp) is Literal:
+        choices = tuple(str(c) for c in get_args(tp))
+        return str, {"parser": _choice_parser(choices), "metavar": "|".join(choices)}
+    if get_origin(tp) is tuple:
+        return str, {"parser": _int_tuple, "metavar": "INT,INT,..."}
+    if tp in (int, float, str, bool, Path):
+        return tp, {}
+    raise TypeError(f"no CLI mapping for {tp!r}")
+
+
+@dataclass(frozen=True)
+class OptionGroup:
+    """The options of one config dataclass."""
+
+    cls: type
+    prefix: str = ""
+    """Prepended to parameter names and flags (e.g. ``env_`` -> ``--env-horizon``)."""
+    skip: frozenset[str] = frozenset()
+    """Fields that get no option (nested configs, free-form dicts, ...)."""
+    flags: Mapping[str, str] = field(default_factory=dict)
+    """Field -> the flag to use instead of the generated one (e.g. ``--arms``)."""
+
+    def _fields(self) -> list[dataclasses.Field[Any]]:
+        return [f for f in dataclasses.fields(self.cls) if f.init and f.name not in self.skip]
+
+    def parameters(self) -> list[inspect.Parameter]:
+        hints = typing.get_type_hints(self.cls)
+        docs = field_docs(self.cls)
+        params = []
+        for f in self._fields():
+            annotation, extra = _cli_type(hints[f.name])
+            default = f.default if f.default is not dataclasses.MISSING else None
+            shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
+            flag = self.flags.get(f.name, "--" + (self.prefix + f.name).replace("_", "-"))
+            decls = [flag] if annotation is not bool else [f"{flag}/--no-{flag[2:]}"]
+            option = typer.Option(None, *decls, help=f"{docs.get(f.name, '')} (default: {shown})", **extra)
+            params.append(
+                inspect.Parameter(
+                    self.prefix + f.name,
+                    inspect.Parameter.KEYWORD_ONLY,
+                    default=option,
+                    annotation=annotation | None,
+                )
+            )
+        return params
+
+    def changes(self, values: Mapping[str, Any]) -> dict[str, Any]:
+        """The fields the user set, by field name."""
+        out = {}
+        for f in self._fields():
+            value = values.get(self.prefix + f.name)
+            if value is not None:
+                out[f.name] = value
+        return out
+
+
+def with_options(
+    *groups: OptionGroup, extra: list[inspect.Parameter] | None = None
+) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
+    """Give ``fn(**kwargs)`` a signature with ``extra`` parameters then every group's
+    options, so typer generates them (``fn`` reads them from ``kwargs``)."""
+
+    def decorate(fn: Callable[..., Any]) -> Callable[..., Any]:
+        params = list(extra or [])
+        for g in groups:
+            params += g.parameters()
+        fn.__signature__ = inspect.Signature(params)  # type: ignore[attr-defined]
+        return fn
+
+    return decorate

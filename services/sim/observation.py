@@ -1,0 +1,75 @@
+"""The named layout of one agent's observation vector (paper section 3.2.1, o_i).
+
+One table of fields, in order, that the environment concatenates, the baselines read
+(``OBS["delta"]`` instead of ``x[24:27]``), the policy artifact records and the README
+documents. Positions are in the agent's own base frame, divided by ``POSITION_SCALE``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+POSITION_SCALE = 0.85
+"""Metres per observation unit: the UR5's 850 mm reach."""
+
+
+@dataclass(frozen=True)
+class ObsField:
+    name: str
+    width: int
+    doc: str
+
+
+OWN_FIELDS: tuple[ObsField, ...] = (
+    ObsField("sin_q", 6, "sin of the 6 joint angles"),
+    ObsField("cos_q", 6, "cos of the 6 joint angles"),
+    ObsField("qdot", 6, "joint speeds / (180 deg/s)"),
+    ObsField("flange", 3, "flange position"),
+    ObsField("target", 3, "target position"),
+    ObsField("delta", 3, "target minus flange"),
+    ObsField("delta_10cm", 3, "target minus flange / 10 cm, clipped to +-1"),
+    ObsField("delta_2cm", 3, "target minus flange / 2 cm, clipped to +-1"),
+    ObsField("delta_cyl", 3, "radial offset, azimuth offset / pi, vertical offset"),
+    ObsField("distance", 1, "flange-to-target distance"),
+    ObsField("time_left", 1, "1 - step / horizon"),
+)
+"""The agent's own features, in order."""
+
+NEIGHBOUR_WIDTH = 4
+"""Each neighbour slot is ``(x, y, z, valid)`` of another arm's link point."""
+
+
+def _slices() -> dict[str, slice]:
+    out: dict[str, slice] = {}
+    start = 0
+    for f in OWN_FIELDS:
+        out[f.name] = slice(start, start + f.width)
+        start += f.width
+    return out
+
+
+OBS: dict[str, slice] = _slices()
+"""Field name -> slice of the observation vector."""
+OWN_OBS = sum(f.width for f in OWN_FIELDS)
+
+
+def obs_size_for(n_neighbour_points: int) -> int:
+    """Observation length: own features plus 4 numbers per neighbour point slot."""
+    return OWN_OBS + NEIGHBOUR_WIDTH * n_neighbour_points
+
+
+def layout_table(n_neighbour_points: int) -> list[dict[str, object]]:
+    """The layout as JSON rows (name, start, stop, doc), neighbours last."""
+    rows: list[dict[str, object]] = [
+        {"name": f.name, "start": OBS[f.name].start, "stop": OBS[f.name].stop, "doc": f.doc} for f in OWN_FIELDS
+    ]
+    rows.append(
+        {
+            "name": "neighbours",
+            "start": OWN_OBS,
+            "stop": obs_size_for(n_neighbour_points),
+            "doc": f"{n_neighbour_points} slots (x, y, z, valid) of other arms' link points "
+            "within the observation radius of the shoulder, nearest first, zero padded",
+        }
+    )
+    return rows
