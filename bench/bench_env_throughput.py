@@ -61,11 +61,7 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=Path("bench/results/env_throughput.json"))
     args = parser.parse_args()
-    rows = [
-        measure(n, mode, args.steps, args.seed)
-        for n in (1, 2, 4)
-        for mode in ("joint", "cylindrical")
-    ]
+    rows = [measure(n, mode, args.steps, args.seed) for n in (1, 2, 4) for mode in ("joint", "cylindrical")]
     for r in rows:
         print(
             f"N={r['n_arms']} {r['action_mode']:>11}: env {r['env_agent_steps_per_s']:8.0f} "

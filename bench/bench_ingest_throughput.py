@@ -104,8 +104,12 @@ def _cell(c: int, rng: random.Random) -> Cell:
         name = f"{part} {tag}" if k % 2 == 0 else f"{part} link {tag}"
         comps.append(
             _node(
-                n, f"component:{tag}:{k:02d}", "Component", name=name,
-                kind="joint" if k % 2 == 0 else "link", joint_index=k // 2,
+                n,
+                f"component:{tag}:{k:02d}",
+                "Component",
+                name=name,
+                kind="joint" if k % 2 == 0 else "link",
+                joint_index=k // 2,
                 mass_kg=round(rng.uniform(0.2, 4.0), 3),
             )  # fmt: skip
         )
@@ -115,8 +119,13 @@ def _cell(c: int, rng: random.Random) -> Cell:
         verb = VERBS[rng.randrange(len(VERBS))]
         tasks.append(
             _node(
-                n, f"task:{tag}:{t:02d}", "Task", name=f"{verb} {tag} {t}", kind=verb,
-                level="task" if top else "subtask", n_agents=rng.randint(1, 4),
+                n,
+                f"task:{tag}:{t:02d}",
+                "Task",
+                name=f"{verb} {tag} {t}",
+                kind=verb,
+                level="task" if top else "subtask",
+                n_agents=rng.randint(1, 4),
             )  # fmt: skip
         )
     funcs = [
@@ -124,7 +133,11 @@ def _cell(c: int, rng: random.Random) -> Cell:
     ]
     objs = [
         _node(
-            n, f"object:{tag}:{o}", "ObjectEntity", name=f"workpiece {tag} {o}", kind=SHAPES[o % len(SHAPES)],
+            n,
+            f"object:{tag}:{o}",
+            "ObjectEntity",
+            name=f"workpiece {tag} {o}",
+            kind=SHAPES[o % len(SHAPES)],
             mass_kg=round(rng.uniform(0.05, 3.0), 3),
         )  # fmt: skip
         for o in range(7)
@@ -136,15 +149,26 @@ def _cell(c: int, rng: random.Random) -> Cell:
     ]  # fmt: skip
     spaces = [
         _node(
-            n, f"space:{tag}:{s}", "TaskSpace", name=f"workspace {tag} {s}", bounds_min_m=[-0.8, -0.8, 0.0],
-            bounds_max_m=[0.8, 0.8, 1.2], radius_m=round(rng.uniform(0.5, 1.0), 3), compact=bool(s),
+            n,
+            f"space:{tag}:{s}",
+            "TaskSpace",
+            name=f"workspace {tag} {s}",
+            bounds_min_m=[-0.8, -0.8, 0.0],
+            bounds_max_m=[0.8, 0.8, 1.2],
+            radius_m=round(rng.uniform(0.5, 1.0), 3),
+            compact=bool(s),
         )  # fmt: skip
         for s in range(2)
     ]
     templates = [
         _node(
-            n, f"template:{tag}:{p}", "ObjectTemplate", name=f"template {tag} {p}", shape=SHAPES[p],
-            size_mm=[round(rng.uniform(10, 300), 1) for _ in range(3)], mass_kg=round(rng.uniform(0.05, 3.0), 3),
+            n,
+            f"template:{tag}:{p}",
+            "ObjectTemplate",
+            name=f"template {tag} {p}",
+            shape=SHAPES[p],
+            size_mm=[round(rng.uniform(10, 300), 1) for _ in range(3)],
+            mass_kg=round(rng.uniform(0.05, 3.0), 3),
         )  # fmt: skip
         for p in range(2)
     ]
@@ -413,10 +437,18 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
         "versions": {"neo4j_server": server, **package_versions("neo4j", "neo4j-rust-ext", "pydantic")},
         "neo4j": neo4j_how,
         "parameters": {
-            "cells": args.cells, "seed": args.seed, "nodes": n_nodes, "edges": n_edges,
-            "batch_items": args.batch_items, "ingest_calls": len(batches), "unwind_batch_size": args.batch_size,
-            "sample_cells": args.sample_cells, "sample_nodes": len(sample.nodes), "sample_edges": len(sample.edges),
-            "repeats": args.repeats, "warmup_repeats": args.warmup_repeats,
+            "cells": args.cells,
+            "seed": args.seed,
+            "nodes": n_nodes,
+            "edges": n_edges,
+            "batch_items": args.batch_items,
+            "ingest_calls": len(batches),
+            "unwind_batch_size": args.batch_size,
+            "sample_cells": args.sample_cells,
+            "sample_nodes": len(sample.nodes),
+            "sample_edges": len(sample.edges),
+            "repeats": args.repeats,
+            "warmup_repeats": args.warmup_repeats,
             "baseline_time_cap_s": args.baseline_time_cap_s,
         },  # fmt: skip
         "untimed_prep_s": {"generate": round(t_gen, 2), "pydantic_models": round(t_parse, 2)},

@@ -4,7 +4,8 @@
 [256, 256] networks, one update per transition, torch's default thread count).
 "Ours" is the shared-parameter setting of ``TrainConfig``: 4 agent slots per vector step,
 one batched update (batch 512) per vector step, [128, 128] networks, 1 torch thread.
-Both run in the same process, one after the other, for the same number of transitions.
+Both run in the same process, one after the other, for the same number of agent
+transitions (``--transitions``); gradient steps are counted by ``UpdateCounter``.
 
     .venv/bin/python bench/bench_training_throughput.py --out bench/results/training_throughput.json
 """
@@ -21,7 +22,8 @@ from typing import Any
 import torch
 from stable_baselines3 import SAC
 
-from services.marl.config import TrainConfig, default_env
+from services.marl.callbacks import UpdateCounter
+from services.marl.config import TrainConfig
 from services.marl.train import make_model
 from services.marl.vec_env import AgentSlotVecEnv
 from services.sim.env import MultiUR5Env
@@ -30,22 +32,26 @@ from services.sim.single_arm import SingleUR5Env
 
 def timed_learn(model: SAC, transitions: int, warmup: int) -> dict[str, float]:
     model.learn(total_timesteps=warmup)  # fills learning_starts, JIT-free warm-up
-    n0, u0 = model.num_timesteps, model._n_updates
-    t0 = time.perf_counter()
-    model.learn(total_timesteps=transitions, reset_num_timesteps=False)
-    wall = time.perf_counter() - t0
+    counter = UpdateCounter(learning_starts=0, gradient_steps=int(model.gradient_steps))
+    n0 = model.num_timesteps
+    t0, c0 = time.perf_counter(), time.process_time()
+    model.learn(total_timesteps=transitions, reset_num_timesteps=False, callback=counter)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    done = model.num_timesteps - n0
     return {
-        "transitions": float(model.num_timesteps - n0),
-        "updates": float(model._n_updates - u0),
+        "transitions": float(done),
+        "updates": float(counter.updates),
         "wall_s": wall,
-        "transitions_per_s": (model.num_timesteps - n0) / wall,
-        "updates_per_s": (model._n_updates - u0) / wall,
+        "cpu_s": cpu,
+        "transitions_per_s": done / wall,
+        "updates_per_s": counter.updates / wall,
+        "transitions_per_cpu_s": done / cpu,
     }
 
 
 def sb3_defaults(transitions: int, seed: int) -> dict[str, Any]:
     torch.set_num_threads(os.cpu_count() or 1)
-    env = SingleUR5Env(default_env().with_(n_arms=1, action_mode="joint"))
+    env = SingleUR5Env(TrainConfig().env.with_(n_arms=1))
     model = SAC("MlpPolicy", env, seed=seed, verbose=0, device="cpu")
     row = timed_learn(model, transitions, warmup=200)
     row.update(
@@ -83,7 +89,7 @@ def main() -> None:
     parser.add_argument("--variants", action="store_true", help="also threads/batch variants")
     parser.add_argument("--out", type=Path, default=Path("bench/results/training_throughput.json"))
     args = parser.parse_args()
-    base = sb3_defaults(args.transitions // 4, args.seed)
+    base = sb3_defaults(args.transitions, args.seed)
     rows = [base, ours(args.transitions, args.seed)]
     if args.variants:
         rows.append(ours(args.transitions, args.seed, torch_threads=2))
@@ -92,13 +98,21 @@ def main() -> None:
         rows.append(ours(args.transitions, args.seed, train_freq=2, batch_size=1024))
     for r in rows:
         r["speedup_vs_defaults"] = r["transitions_per_s"] / base["transitions_per_s"]
+        r["cpu_speedup_vs_defaults"] = r["transitions_per_cpu_s"] / base["transitions_per_cpu_s"]
         print(
             f"{r['name']:>24} thr={r['threads']} batch={r['batch_size']} net={r['net_arch']}"
             f" tf={r.get('train_freq', 1)}: {r['transitions_per_s']:7.1f} tr/s,"
-            f" {r['updates_per_s']:6.1f} upd/s, x{r['speedup_vs_defaults']:.2f}"
+            f" {r['updates_per_s']:6.1f} upd/s, x{r['speedup_vs_defaults']:.2f} wall,"
+            f" x{r['cpu_speedup_vs_defaults']:.2f} per CPU-s"
         )
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"benchmark": "training_throughput", "rows": rows}, indent=2))
+    payload = {
+        "benchmark": "training_throughput",
+        "transitions": args.transitions,
+        "train_config": TrainConfig(seed=args.seed).to_dict(),
+        "rows": rows,
+    }
+    args.out.write_text(json.dumps(payload, indent=2))
 
 
 if __name__ == "__main__":

@@ -106,7 +106,7 @@ class CartesianPController:
 def cylindrical_command(x: NDArray[Any], gain: float, pan_gain: float) -> FloatArray:
     """Radial, pan-rate and vertical command from one observation (cylindrical mode)."""
     cyl = np.asarray(x[OBS["delta_cyl"]], dtype=np.float64)
-    return np.clip(cyl * np.array([gain, pan_gain, gain]), -1.0, 1.0)
+    return np.asarray(np.clip(cyl * np.array([gain, pan_gain, gain]), -1.0, 1.0))
 
 
 def cylindrical_to_task(env: MultiUR5Env, arm: int, cmd: FloatArray) -> FloatArray:
@@ -119,7 +119,7 @@ def cylindrical_to_task(env: MultiUR5Env, arm: int, cmd: FloatArray) -> FloatArr
     radial, tang = cmd[0] * vmax, cmd[1] * MAX_JOINT_SPEED * rad
     v = np.array([radial * cos - tang * sin, radial * sin + tang * cos, cmd[2] * vmax]) / vmax
     peak = float(np.max(np.abs(v)))
-    return v / peak if peak > 1.0 else v
+    return np.asarray(v / peak if peak > 1.0 else v)
 
 
 class CylindricalPController:

@@ -40,7 +40,7 @@ def add_demonstrations(
     stored = attempts = transitions = 0
     cpu0, wall0 = time.process_time(), time.perf_counter()
     try:
-        obs = venv.reset()
+        obs = np.asarray(venv.reset())
         while stored < episodes and attempts < episodes * max_attempts_factor:
             attempts += 1
             ctrl.reset()
@@ -49,7 +49,8 @@ def add_demonstrations(
             while not done:
                 acts = ctrl({a: obs[i] for i, a in enumerate(venv.agent_ids)})
                 action = np.stack([acts[a] for a in venv.agent_ids]).astype(np.float32)
-                next_obs, rewards, dones, infos = venv.step(action)
+                stepped, rewards, dones, infos = venv.step(action)
+                next_obs = np.asarray(stepped)
                 done = bool(dones[0])
                 real_next = next_obs.copy()
                 if done:

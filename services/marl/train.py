@@ -120,7 +120,7 @@ def build(config: TrainConfig) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | N
         init, _ = load_policy_artifact(config.init_policy, device=config.device)
         model.policy.load_state_dict(init.policy.state_dict())
     demos = None
-    if config.demo_episodes > 0:
+    if config.demo_episodes > 0 and model.replay_buffer is not None:
         demos = add_demonstrations(
             model.replay_buffer,
             config.env,

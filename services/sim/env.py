@@ -226,7 +226,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         newly = reached & (self._first_reach < 0)
         self._first_reach[newly] = self._step
 
-        terms = reward_terms(
+        parts = reward_terms(
             cfg,
             tolerance=self.tolerance,
             prev_dist=self._prev_dist,
@@ -237,7 +237,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             min_clearance=min_clear,
             action=act,
         )
-        reward = terms.total()
+        reward = parts.total()
         self._prev_dist = dist
 
         any_collision = bool(collided.any())
