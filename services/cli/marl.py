@@ -30,7 +30,12 @@ ENV_OPTIONS = OptionGroup(
 TRAIN_OPTIONS = OptionGroup(
     TrainConfig,
     skip=frozenset({"env"}),
-    flags={"out_dir": "--out", "total_timesteps": "--timesteps", "torch_threads": "--threads"},
+    flags={
+        "out_dir": "--out",
+        "total_timesteps": "--timesteps",
+        "torch_threads": "--threads",
+        "target_success_rate": "--target-success",
+    },
 )
 EVAL_OPTIONS = OptionGroup(EvalConfig)
 
@@ -50,8 +55,23 @@ def _echo_json(data: dict[str, Any], as_json: bool) -> None:
     typer.echo(json.dumps(data, default=str) if as_json else json.dumps(data, indent=2, default=str))
 
 
+_TRAIN_EXTRA = [
+    _param(
+        "spec",
+        typer.Option(
+            None,
+            "--spec",
+            help="A marl_spec (or a whole /v1/configure answer) as JSON; it sets the arms, layout, "
+            "targets, rewards, observation radius, action mode and limits, horizon, seed and budget. "
+            "Options given as well override it.",
+        ),
+        Path | None,
+    ),
+]
+
+
 @app.command("train")
-@with_options(TRAIN_OPTIONS, ENV_OPTIONS)
+@with_options(TRAIN_OPTIONS, ENV_OPTIONS, extra=_TRAIN_EXTRA)
 def train_cmd(**values: Any) -> None:
     """Train one SAC on all agents' transitions; write the artifact under --out."""
     from tqdm import tqdm
@@ -59,7 +79,12 @@ def train_cmd(**values: Any) -> None:
     from services.marl.callbacks import ProgressCallback
     from services.marl.train import train
 
-    cfg = train_config_from(values)
+    base = None
+    if values["spec"] is not None:
+        from services.decomposition.marl_spec import build_train_config, load_spec
+
+        base = build_train_config(load_spec(values["spec"]), out_dir=TrainConfig().out_dir)
+    cfg = train_config_from(values, base)
     bar = tqdm(total=cfg.total_timesteps, unit="tr", dynamic_ncols=True)
 
     def report(p: dict[str, Any]) -> bool:
