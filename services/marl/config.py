@@ -9,11 +9,6 @@ from typing import Any
 from services.sim.config import EnvConfig
 
 
-def default_env() -> EnvConfig:
-    """``EnvConfig()``: the environment defaults live there and nowhere else."""
-    return EnvConfig()
-
-
 @dataclass(frozen=True)
 class EvalConfig:
     """The final, deterministic evaluation of a policy or a baseline."""
@@ -32,8 +27,9 @@ class EvalConfig:
 class TrainConfig:
     """Hyper-parameters of shared-parameter SAC training (Algorithm 2)."""
 
-    env: EnvConfig = field(default_factory=default_env)
-    """Environment configuration; ``env.n_arms`` is the number of agent slots."""
+    env: EnvConfig = field(default_factory=EnvConfig)
+    """Environment configuration (its defaults live in ``EnvConfig``); ``env.n_arms`` is
+    the number of agent slots."""
     total_timesteps: int = 400_000
     """Budget in agent transitions (SB3 counts one per agent per vector step)."""
     seed: int = 0
@@ -77,7 +73,8 @@ class TrainConfig:
     success_window: int = 50
     """Team episodes in the rolling success / collision statistics."""
     target_success_rate: float | None = 0.97
-    """Stop early when the rolling success at the final tolerance reaches this rate."""
+    """Stop early once a periodic evaluation reaches this success rate (with collisions at
+    most ``max_collision_rate``); ``None`` or above 1: never."""
     eval_every: int = 20_000
     """Transitions between deterministic evaluations at the final tolerance (0: off)."""
     eval_episodes: int = 20

@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 from services.cli.marl import app
 from services.marl.artifact import load_policy_artifact
 from services.marl.callbacks import ProgressCallback, TeamEpisodeMonitor, ToleranceCurriculum
-from services.marl.config import EvalConfig, TrainConfig, default_env
+from services.marl.config import EvalConfig, TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.evaluate import evaluate
 from services.marl.onnx_export import export_onnx, onnx_actions
@@ -25,7 +25,7 @@ from services.sim.env import MultiUR5Env
 
 def tiny(out: Path, **kw: object) -> TrainConfig:
     base = TrainConfig(
-        env=default_env().with_(n_arms=2, horizon=20),
+        env=EnvConfig().with_(n_arms=2, horizon=20),
         total_timesteps=400,
         seed=3,
         out_dir=out,

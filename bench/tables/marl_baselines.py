@@ -1,0 +1,47 @@
+"""README table: the four baselines on both target distributions (``baselines.json``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
+    from tables.common import load, table
+    from tables.marl_common import num, pct
+except ImportError:
+    from bench.tables.common import load, table
+    from bench.tables.marl_common import num, pct
+
+
+def render(results_dir: Path) -> str:
+    data = load(results_dir, "baselines")
+    rows = []
+    for r in data["rows"]:
+        env = r["env_config"]
+        rows.append(
+            [
+                env["target_distribution"],
+                r["controller"],
+                env["action_mode"],
+                pct(r["success_rate"]),
+                pct(r["collision_rate"]),
+                pct(r["mean_reach_rate"]),
+                num(r["mean_time_to_reach_s"]),
+                num(r["mean_success_time_s"]),
+            ]
+        )
+    ev = data["eval_config"]
+    header = [
+        "targets",
+        "baseline",
+        "action mode",
+        "success",
+        "collision episodes",
+        "arms reached",
+        "time to reach (s)",
+        "time to success (s)",
+    ]
+    return (
+        table(header, rows) + f"\n{ev['episodes']} episodes each, seeds {ev['seed']}+, 4 arms. Reproduce: "
+        "`python bench/bench_baselines.py` (all rows) or one row with "
+        "`ikg marl baseline --kind KIND --target-distribution TARGETS --json`.\n"
+    )

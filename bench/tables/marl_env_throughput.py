@@ -1,0 +1,27 @@
+"""README table: environment step throughput against raw ``mj_step`` (``env_throughput.json``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
+    from tables.common import load, table
+except ImportError:
+    from bench.tables.common import load, table
+
+
+def render(results_dir: Path) -> str:
+    data = load(results_dir, "env_throughput")
+    rows = [
+        [
+            str(r["n_arms"]),
+            r["action_mode"],
+            f"{r['env_agent_steps_per_s']:.0f}",
+            f"{r['raw_mj_step_agent_steps_per_s']:.0f}",
+            f"{r['overhead_ratio']:.2f}x",
+        ]
+        for r in data["rows"]
+    ]
+    header = ["arms", "action mode", "env agent-steps/s", "raw `mj_step` agent-steps/s", "overhead (raw/env)"]
+    steps = data["rows"][0]["control_steps"]
+    return table(header, rows) + f"\nReproduce: `python bench/bench_env_throughput.py --steps {steps}`.\n"
