@@ -15,7 +15,7 @@ def test_slots_shapes_and_episode_end() -> None:
     obs = venv.reset()
     assert obs.shape == (3, venv.observation_space.shape[0])
     for _step in range(4):
-        obs, rew, dones, infos = venv.step(np.zeros((3, 6), dtype=np.float32))
+        obs, rew, dones, infos = venv.step(np.zeros((3, *venv.action_space.shape), dtype=np.float32))
         assert rew.shape == (3,)
     assert dones.all()
     for info in infos:
