@@ -15,6 +15,9 @@ def _register() -> None:
     app.add_typer(neo4j.app, name="neo4j", help="Run the local (embedded) Neo4j 5.26.")
     serve.register(app)
     graph_commands.register(app)
+    from services.cli import extraction
+
+    extraction.register(app)
     from services.cli import decompose
 
     app.add_typer(decompose.app, name="decompose", help="Task decomposition and configuration search (Algorithm 1).")
@@ -24,6 +27,9 @@ def _register() -> None:
         app.add_typer(sim.app, name="sim", help="MuJoCo multi-UR5 scene tools.")
     except ImportError:  # pragma: no cover - sim lands in its own issue
         pass
+    from services.cli import embed
+
+    app.add_typer(embed.app, name="embed", help="GCN + TransE graph embeddings: train, status, refresh, eval.")
     try:
         from services.cli import marl
 

@@ -53,6 +53,42 @@ class Settings(BaseSettings):
     retry_after_s: int = 5
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
+    # --- Knowledge extraction, entity resolution and quality (section 3.1.1) ---------
+    extraction_spacy_model: str = ""
+    """An installed spaCy pipeline (e.g. ``en_core_web_sm``) to tokenise and parse with;
+    empty = spaCy's blank English plus rules (no model download, ever)."""
+    extraction_max_documents: int = Field(default=100, ge=1)
+    """Documents accepted by one ``POST /v1/ingest/text``; more gives 413."""
+    extraction_max_document_chars: int = Field(default=100_000, ge=1)
+    """Characters per document; a longer one is a 422 naming its path."""
+    extraction_max_known_entities: int = Field(default=200_000, ge=1)
+    """Graph nodes loaded into the term corpus and the resolution index."""
+    extraction_merge_threshold: float = Field(default=0.9, ge=0.0, le=1.0)
+    """Resolution score at or above which an extracted entity becomes the existing node."""
+    extraction_proposal_threshold: float = Field(default=0.75, ge=0.0, le=1.0)
+    """Score at or above which a merge is proposed (listed by ``GET /v1/quality``) but not applied."""
+    extraction_conflict_policy: Literal["flag", "refuse"] = "flag"
+    """New data contradicting a stored value: ``refuse`` the request (422), or ``flag`` it
+    (kept as a separate node that ``GET /v1/quality`` reports as a conflict)."""
+    extraction_embedding_property: str = "embedding"
+    """Node property holding an embedding vector; used for resolution when both sides have one."""
+    quality_max_items: int = Field(default=500_000, ge=1)
+    """Nodes (and, separately, relationships) read by one quality check."""
+
+    # --- embedding (GCN + TransE, Eq. 1-3; hyper-parameters live in EmbeddingConfig) ---
+    embedding_page_size: int = Field(default=2_000, ge=1)
+    """Nodes per page when the training graph is streamed from Neo4j, and rows per write-back batch."""
+    embedding_threshold: float = Field(default=0.8, ge=0.0, le=1.0)
+    """Default lambda of Find_maxprob_task: a cosine match counts when its score (1 + cos) / 2 reaches it."""
+    embedding_max_top_k: int = Field(default=100, ge=1)
+    """Largest top_k a semantic query may ask for."""
+    embedding_max_text_length: int = Field(default=2_000, ge=1)
+    """Longest bare text a semantic query may embed."""
+    embedding_torch_threads: int = Field(default=1, ge=1)
+    """torch threads for embedding training and inference (the machine is shared)."""
+    embedding_holdout_fraction: float = Field(default=0.1, ge=0.0, lt=1.0)
+    """Edges held out to measure link prediction when the IKG model is trained with evaluation."""
+
     # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
     decomposition_lambda: float = Field(default=0.5, ge=-1.0, le=1.0)
     """lambda of Find_maxprob_task: the best cosine (Eq. 3) must reach it to be kept."""
@@ -93,6 +129,11 @@ class Settings(BaseSettings):
     @property
     def neo4j_dir(self) -> Path:
         return self.var_dir / "neo4j"
+
+    @property
+    def embedding_dir(self) -> Path:
+        """Encoder weights of each EmbeddingModel version."""
+        return self.var_dir / "embeddings"
 
 
 def parse_api_keys(value: str) -> dict[str, Scope]:
