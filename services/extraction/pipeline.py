@@ -10,9 +10,13 @@ and then relations also come from its dependency parse.
 
 from __future__ import annotations
 
+import hashlib
+import json
+import threading
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any
 
 import spacy
 from spacy.language import Language
@@ -24,7 +28,8 @@ from services.extraction.attributes import extract_attributes
 from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import DocumentExtraction, Mention, TextDocument
 from services.extraction.relations import extract_relations
-from services.extraction.terms import TermCorpus, TermSense
+from services.extraction.terms import TermCorpus, TermSense, build_corpus
+from services.ontology import Ontology
 
 EXTRACTOR = "spacy-rules/1"
 CONTEXT_WINDOW = 12
@@ -67,6 +72,35 @@ class TermMatcher:
     def spans(self, doc: Doc) -> list[Span]:
         found = [Span(doc, start, end, label=key) for key, start, end in self.matcher(doc)]
         return filter_spans(found)
+
+
+_MATCHERS: dict[tuple[int, str], TermMatcher] = {}
+_MATCHERS_LOCK = threading.Lock()
+MATCHER_CACHE_SIZE = 4
+
+
+def matcher_for(nlp: Language, ontology: Ontology, graph_rows: list[dict[str, Any]]) -> TermMatcher:
+    """The term matcher for this pipeline and these graph names, reused while the graph's
+    names, aliases and descriptions are unchanged (building one for 100k names takes
+    seconds; hashing them takes milliseconds)."""
+    digest = hashlib.sha256(
+        json.dumps(
+            [[r["id"], r["label"], r.get("name"), r.get("aliases"), r.get("description")] for r in graph_rows],
+            sort_keys=True,
+            default=str,
+        ).encode()
+    ).hexdigest()
+    key = (id(nlp), digest)
+    with _MATCHERS_LOCK:
+        cached = _MATCHERS.get(key)
+    if cached is not None:
+        return cached
+    matcher = TermMatcher.build(nlp, build_corpus(ontology, graph_rows))
+    with _MATCHERS_LOCK:
+        if len(_MATCHERS) >= MATCHER_CACHE_SIZE:
+            _MATCHERS.pop(next(iter(_MATCHERS)))
+        _MATCHERS[key] = matcher
+    return matcher
 
 
 def choose_sense(senses: list[TermSense], span: Span) -> tuple[TermSense | None, float]:

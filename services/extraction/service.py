@@ -9,7 +9,6 @@ from typing import Any
 from services.core.settings import Settings
 from services.extraction.builder import Plan, plan_batch
 from services.extraction.models import Conflict, TextDocument, TextIngestRequest, TextIngestResponse
-from services.extraction.terms import build_corpus
 from services.graph.client import GraphClient
 from services.ingest import writer
 from services.ingest.validation import validate_batch
@@ -57,14 +56,14 @@ def plan_documents(
     documents: list[TextDocument], known_rows: list[dict[str, Any]], settings: Settings, ontology: Ontology
 ) -> tuple[Plan, list[Any]]:
     """CPU part (spaCy + resolution); runs in a worker thread from the API."""
-    from services.extraction.pipeline import EXTRACTOR, TermMatcher, extract_documents, load_nlp
+    from services.extraction.pipeline import EXTRACTOR, extract_documents, load_nlp, matcher_for
 
     nlp = load_nlp(settings.extraction_spacy_model)
     graph_rows = [
         {"id": r["id"], "label": r["label"], **{k: r["properties"].get(k) for k in ("name", "aliases", "description")}}
         for r in known_rows
     ]
-    matcher = TermMatcher.build(nlp, build_corpus(ontology, graph_rows))
+    matcher = matcher_for(nlp, ontology, graph_rows)
     extractions = list(extract_documents(documents, nlp, matcher))
     plan = plan_batch(
         documents,

@@ -114,3 +114,11 @@ def test_seed_graph_has_no_errors(api: TestClient) -> None:
     errors = [i for i in response["issues"] if i["severity"] == "error"]
     assert errors == [], errors
     assert response["text"].startswith("IKG quality:")
+
+
+def test_issue_list_can_be_narrowed(api: TestClient) -> None:
+    ingest(api, [{"id": f"t:{i}", "label": "Task", "properties": {"name": f"Alone {i}"}} for i in range(3)])
+    body = api.get("/v1/quality", params={"check": "orphan", "limit": 2}).json()
+    assert body["summary"]["orphan"] == 3 and len(body["issues"]) == 2
+    bad = api.get("/v1/quality", params={"check": "beauty"})
+    assert bad.status_code == 422 and bad.json()["violations"][0]["path"].startswith("query.check")

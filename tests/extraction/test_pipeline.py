@@ -122,3 +122,14 @@ def test_graph_names_join_the_term_corpus() -> None:
     m = TermMatcher.build(nlp, build_corpus(get_ontology(), rows))
     ex = extract_doc(nlp("The rb-7 lifts the cover."), "d", m)
     assert [(x.label, x.node_id) for x in ex.mentions if x.text == "rb-7"] == [("Resource", "resource:rb7")]
+
+
+def test_the_term_matcher_is_reused_while_graph_names_are_unchanged() -> None:
+    from services.extraction.pipeline import matcher_for
+
+    nlp = load_nlp("")
+    rows = [{"id": "resource:rb7", "label": "Resource", "name": "Robo Seven", "aliases": ["RB-7"], "description": ""}]
+    first = matcher_for(nlp, get_ontology(), rows)
+    assert matcher_for(nlp, get_ontology(), [dict(r) for r in rows]) is first
+    renamed = [{**rows[0], "aliases": ["RB-7", "R7"]}]
+    assert matcher_for(nlp, get_ontology(), renamed) is not first
