@@ -1,13 +1,19 @@
-"""`ikg extract eval` prints both corpus halves and resolution accuracy, and writes JSON."""
+"""`ikg extract eval|text` and `ikg quality` from the command line."""
 
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
+import neo4j
 from typer.testing import CliRunner
 
 from services.cli.main import app
+from services.core.settings import Settings
+from tests.conftest import count_graph
 
 
 def test_extract_eval_reports_both_halves(tmp_path: Path) -> None:
@@ -20,3 +26,27 @@ def test_extract_eval_reports_both_halves(tmp_path: Path) -> None:
     held = data["halves"]["heldout"]
     assert held["entities"]["f1"] >= 0.85 and held["relations"]["f1"] >= 0.7
     assert set(data["halves"]) == {"dev", "heldout"} and data["resolution"]["variants"] >= 50
+
+
+def _run(args: list[str], settings: Settings) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "IKG_NEO4J_URI": settings.neo4j_uri, "OMP_NUM_THREADS": "1"}
+    return subprocess.run([sys.executable, "-m", "services.cli.main", *args], env=env, capture_output=True, text=True,
+                          timeout=300)  # fmt: skip
+
+
+def test_extract_text_dry_run_and_quality_from_the_cli(
+    tmp_path: Path, neo4j_settings: Settings, clean_graph: neo4j.Driver
+) -> None:
+    note = tmp_path / "note-1.md"
+    note.write_text("The gripper picks the battery module. The UR5 has a payload of 5 kg.", encoding="utf-8")
+    dry = _run(["extract", "text", str(note), "--dry-run"], neo4j_settings)
+    assert dry.returncode == 0, dry.stderr
+    body = json.loads(dry.stdout)
+    assert body["dry_run"] is True and {n["id"] for n in body["batch"]["nodes"]} >= {"resource:ur5", "task:pick"}
+    assert count_graph(clean_graph) == (0, 0)
+    wrote = _run(["extract", "text", str(note), "--write"], neo4j_settings)
+    assert wrote.returncode == 0, wrote.stderr
+    assert count_graph(clean_graph)[0] == len(body["batch"]["nodes"])
+    report = _run(["quality", "--json"], neo4j_settings)
+    assert report.returncode == 0, report.stderr
+    assert json.loads(report.stdout)["nodes"] == len(body["batch"]["nodes"])
