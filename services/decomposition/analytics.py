@@ -149,8 +149,8 @@ def structural_distance(d: float, scale: float) -> float:
 
 async def load_graph(client: GraphClient) -> EdgeList:
     """The whole IKG as an undirected weighted edge list."""
-    nodes = await client.read("decomposition/analytics_nodes")
-    edges = await client.read("decomposition/analytics_edges")
+    nodes = await client.read_named("decomposition/analytics_nodes")
+    edges = await client.read_named("decomposition/analytics_edges")
     return EdgeList.from_rows(edges, [str(r["id"]) for r in nodes])
 
 

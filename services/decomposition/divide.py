@@ -95,7 +95,7 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
         (i, *resolve_resource(lexicon, r.name)) for i, r in enumerate(task.resources)
     ]
     ids = sorted({ref.id for _, ref, _ in resolved if ref is not None})
-    specs = {str(row["id"]): row for row in await client.read("decomposition/resources", ids=ids)} if ids else {}
+    specs = {str(row["id"]): row for row in await client.read_named("decomposition/resources", ids=ids)} if ids else {}
     said = count_in_text(task.description)
     resources = [
         ResolvedResource(
@@ -135,7 +135,7 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
 async def _resource_components(client: GraphClient, resource_ids: list[str]) -> list[Component]:
     if not resource_ids:
         return []
-    rows = await client.read(
+    rows = await client.read_named(
         "decomposition/resource_components",
         ids=resource_ids,
         limit=MAX_COMPONENTS_PER_RESOURCE * len(resource_ids),
@@ -201,7 +201,9 @@ async def task_context(
         anchors[m.entry.id] = max(anchors.get(m.entry.id, 0.0), m.score)
     if not anchors:
         return []
-    rows = await client.read("decomposition/task_context", anchors=[{"id": k, "weight": v} for k, v in anchors.items()])
+    rows = await client.read_named(
+        "decomposition/task_context", anchors=[{"id": k, "weight": v} for k, v in anchors.items()]
+    )
     scores: dict[str, dict[str, float]] = defaultdict(dict)
     names: dict[str, str] = {}
     evidence: dict[str, set[str]] = defaultdict(set)

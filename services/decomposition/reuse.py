@@ -43,7 +43,7 @@ async def find_reusable_policy(
     min_success: float,
 ) -> ReuseDecision:
     """The best stored Policy that solves an equivalent configuration, or none."""
-    rows = await client.read("decomposition/reusable_policies", min_success=min_success, limit=MAX_POLICIES)
+    rows = await client.read_named("decomposition/reusable_policies", min_success=min_success, limit=MAX_POLICIES)
     wanted = config_hash(spec)
     best: tuple[float, str, dict[str, object]] | None = None
     for row in rows:

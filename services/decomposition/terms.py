@@ -162,7 +162,7 @@ class LexiconCache:
         self._rebuild: asyncio.Task[None] | None = None
 
     async def _build(self, client: GraphClient) -> None:
-        rows = await client.read("decomposition/lexicon")
+        rows = await client.read_named("decomposition/lexicon")
         self._lexicon = Lexicon.from_rows(rows)
 
     async def get(self, client: GraphClient, ttl_s: float) -> Lexicon:

@@ -29,10 +29,10 @@ from services.extraction import units
 from services.extraction.builder import ID_PREFIX, known_entity, slug
 from services.extraction.resolution import ResolutionIndex
 from services.graph.client import GraphClient
-from services.ingest.csv_reader import CsvRejected
 from services.ingest.models import NODE_ID_PATTERN, IngestBatch, NodeIn
 from services.ontology import Ontology, PropertySpec
 from services.ontology.validation import Violation
+from services.ontology.violations import ViolationError
 
 EXTRACTOR = "spec-sheet/1"
 FILE = "spec_sheet.csv"
@@ -57,7 +57,7 @@ def parse_mapping(text: str, ontology: Ontology) -> SpecSheetMapping:
         data = yaml.safe_load(text)
         mapping = SpecSheetMapping.model_validate(data)
     except (yaml.YAMLError, ValidationError) as exc:
-        raise CsvRejected([Violation("mapping", f"not a spec-sheet mapping: {exc}", "bad_mapping")]) from exc
+        raise ViolationError([Violation("mapping", f"not a spec-sheet mapping: {exc}", "bad_mapping")]) from exc
     spec = ontology.labels.get(mapping.label)
     if spec is None:
         violations.append(Violation("mapping.label", f"unknown label {mapping.label!r}", "unknown_label"))
@@ -70,7 +70,7 @@ def parse_mapping(text: str, ontology: Ontology) -> SpecSheetMapping:
                     )
                 )
     if violations:
-        raise CsvRejected(violations)
+        raise ViolationError(violations)
     return mapping
 
 
@@ -128,7 +128,7 @@ def parse_spec_sheet(
     merge_threshold: float = 0.9,
     conflict_policy: str = "flag",
 ) -> IngestBatch:
-    """One node per row; raise :class:`CsvRejected` with ``spec_sheet.csv[row].header`` paths."""
+    """One node per row; raise :class:`ViolationError` with ``spec_sheet.csv[row].header`` paths."""
     spec = ontology.label(mapping.label)
     reader = csv.DictReader(io.StringIO(text))
     headers = reader.fieldnames or []
@@ -138,7 +138,7 @@ def parse_spec_sheet(
         if h not in headers
     ]
     if violations:
-        raise CsvRejected(violations)
+        raise ViolationError(violations)
     index = ResolutionIndex.build(
         e for r in known_rows or [] if r.get("label") == mapping.label and (e := known_entity(r, "embedding"))
     )
@@ -193,7 +193,7 @@ def parse_spec_sheet(
             continue
         nodes.append(NodeIn(id=node_id, label=mapping.label, properties=props))
     if violations:
-        raise CsvRejected(violations)
+        raise ViolationError(violations)
     return IngestBatch(nodes=nodes)
 
 
@@ -218,10 +218,10 @@ async def spec_sheet_batch(client: GraphClient, sheet_text: str, mapping_text: s
     """The ``spec_sheet`` + ``mapping`` parts of ``POST /v1/ingest/csv`` as an ingest batch."""
     ontology = client.queries.ontology
     if mapping_text is None:
-        raise CsvRejected([Violation("mapping", "a spec_sheet upload needs a mapping file", "missing_mapping")])
+        raise ViolationError([Violation("mapping", "a spec_sheet upload needs a mapping file", "missing_mapping")])
     mapping = parse_mapping(mapping_text, ontology)
     settings = client.settings
-    known = await client.read("extraction/known_entities", limit=settings.extraction_max_known_entities)
+    known = await client.read_named("extraction/known_entities", limit=settings.extraction_max_known_entities)
     return parse_spec_sheet(
         sheet_text,
         mapping,
