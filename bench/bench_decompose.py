@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import asyncio
 import contextlib
+import os
 import random
 import shutil
 import statistics
@@ -86,24 +87,32 @@ def percentile(values: list[float], q: float) -> float:
 
 
 def latency(base: str, requests: int, warmup: int) -> dict[str, Any]:
-    out: dict[str, Any] = {}
+    """Round-robin over the two endpoints and a one-read baseline (``GET /v1/nodes/{id}``), so
+    the machine's load at any moment weighs on all three alike."""
+    calls = {
+        "/v1/decompose": lambda http, i: http.post("/v1/decompose", json=BODIES[i % 2]),
+        "/v1/configure": lambda http, i: http.post("/v1/configure", json=BODIES[i % 2]),
+        "GET /v1/nodes/{id} (baseline)": lambda http, i: http.get("/v1/nodes/resource:ur5"),
+    }
+    times: dict[str, list[float]] = {name: [] for name in calls}
     with httpx.Client(base_url=base, headers={"X-API-Key": API_KEY}, timeout=30) as http:
-        for endpoint in ("/v1/decompose", "/v1/configure"):
-            for i in range(warmup):
-                http.post(endpoint, json=BODIES[i % 2]).raise_for_status()
-            times = []
-            for i in range(requests):
+        for i in range(warmup + requests):
+            for name, call in calls.items():
                 t0 = time.perf_counter()
-                r = http.post(endpoint, json=BODIES[i % 2])
-                times.append((time.perf_counter() - t0) * 1000)
+                r = call(http, i)
+                elapsed = (time.perf_counter() - t0) * 1000
                 r.raise_for_status()
-            out[endpoint] = {
-                "requests": requests,
-                "p50_ms": round(percentile(times, 0.5), 2),
-                "p99_ms": round(percentile(times, 0.99), 2),
-                "mean_ms": round(statistics.fmean(times), 2),
-            }
-            print(f"  {endpoint}: p50 {out[endpoint]['p50_ms']} ms, p99 {out[endpoint]['p99_ms']} ms", flush=True)
+                if i >= warmup:
+                    times[name].append(elapsed)
+    out: dict[str, Any] = {}
+    for name, values in times.items():
+        out[name] = {
+            "requests": len(values),
+            "p50_ms": round(percentile(values, 0.5), 2),
+            "p99_ms": round(percentile(values, 0.99), 2),
+            "mean_ms": round(statistics.fmean(values), 2),
+        }
+        print(f"  {name}: p50 {out[name]['p50_ms']} ms, p99 {out[name]['p99_ms']} ms", flush=True)
     return out
 
 
@@ -181,8 +190,10 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
             print(f"  refresh {info['refresh']}", flush=True)
             if name == "100k":
                 entry["analytics"] = compare_analytics(info["graph"], info["config_ids"], info["local"])
+            entry["loadavg_before"] = [round(x, 2) for x in os.getloadavg()]
             with api_server(settings, API_PORT, BENCH_VAR / "decompose-uvicorn.log") as base:
                 entry["latency"] = latency(base, args.requests, args.warmup)
+            entry["loadavg_after"] = [round(x, 2) for x in os.getloadavg()]
             results["graphs"][name] = entry
     return results
 

@@ -17,15 +17,18 @@ def _latency_rows(data: dict) -> list[list[str]]:  # type: ignore[type-arg]
     command = f"`.venv/bin/python {data['command'].removeprefix('python ')}`"
     for name, graph in data["graphs"].items():
         size = f"{graph['nodes']:,} nodes, {graph['edges']:,} edges"
+        base = graph["latency"].get("GET /v1/nodes/{id} (baseline)", {}).get("p50_ms")
         for endpoint, lat in graph["latency"].items():
             target = ""
-            if name == "100k":
+            if base and "baseline" not in endpoint:
+                target = f"{lat['p50_ms'] / base:.1f}x the baseline's p50"
+            if name == "100k" and "baseline" not in endpoint:
                 met = "met" if lat["p50_ms"] <= TARGET_P50_MS else "**missed**"
-                target = f"p50 ≤ {TARGET_P50_MS:.0f} ms: {met}"
-            rows.append(
-                [f"`POST {endpoint}`, {name} IKG ({size})", f"p50 **{lat['p50_ms']} ms**, p99 {lat['p99_ms']} ms",
-                 target, command if not rows else "same run"]
-            )  # fmt: skip
+                target = f"p50 ≤ {TARGET_P50_MS:.0f} ms: {met}; " + target
+            label = endpoint if endpoint.startswith("GET") else f"POST {endpoint}"
+            where = f"`{label}`, {name} IKG ({size}), load avg {graph['loadavg_before'][0]}"
+            measured = f"p50 **{lat['p50_ms']} ms**, p99 {lat['p99_ms']} ms"
+            rows.append([where, measured, target, command if not rows else "same run"])
     return rows
 
 

@@ -15,8 +15,9 @@ ontology, schema, and systematic structure" (section 3.1.2). Here:
 
 from __future__ import annotations
 
-from collections import defaultdict
+import asyncio
 from dataclasses import dataclass, field
+from typing import Any
 
 from services.decomposition.models import (
     Component,
@@ -48,6 +49,8 @@ class Division:
     context: list[KnownTask]
     mentions: list[Mention]
     unresolved_resources: list[str] = field(default_factory=list)
+    context_subtasks: frozenset[str] | None = None
+    """Sub-tasks of the context tasks (None: no context, any Task is admitted)."""
 
     @property
     def context_ids(self) -> list[str]:
@@ -95,7 +98,11 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
         (i, *resolve_resource(lexicon, r.name)) for i, r in enumerate(task.resources)
     ]
     ids = sorted({ref.id for _, ref, _ in resolved if ref is not None})
-    specs = {str(row["id"]): row for row in await client.read("decomposition/resources", ids=ids)} if ids else {}
+    mentions = lexicon.mentions(f"{task.name}. {task.description}", MENTION_LABELS)
+    # Both queries only need what the lexicon resolved: they run concurrently.
+    (specs, components), (context, subtasks) = await asyncio.gather(
+        _resources(client, ids), task_context(client, ids, mentions)
+    )
     said = count_in_text(task.description)
     resources = [
         ResolvedResource(
@@ -107,8 +114,6 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
         )
         for i, ref, match in resolved
     ]
-    components = await _resource_components(client, ids)
-    mentions = lexicon.mentions(f"{task.name}. {task.description}", MENTION_LABELS)
     components += _object_components(task, lexicon, mentions)
     components += [
         Component(
@@ -121,7 +126,6 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
         for m in mentions
         if m.entry.label == "Task" and m.score >= TASK_MENTION_MIN and m.entry.level != "task"
     ]
-    context = await task_context(client, resources, mentions)
     return Division(
         resources=resources,
         resource_specs=specs,
@@ -129,27 +133,28 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
         context=context,
         mentions=mentions,
         unresolved_resources=[r.name for r in resources if r.node is None],
+        context_subtasks=subtasks,
     )
 
 
-async def _resource_components(client: GraphClient, resource_ids: list[str]) -> list[Component]:
+async def _resources(client: GraphClient, resource_ids: list[str]) -> tuple[dict[str, dict[str, Any]], list[Component]]:
+    """The resources' specifications and their components, in one query."""
     if not resource_ids:
-        return []
-    rows = await client.read(
-        "decomposition/resource_components",
-        ids=resource_ids,
-        limit=MAX_COMPONENTS_PER_RESOURCE * len(resource_ids),
-    )
-    return [
+        return {}, []
+    rows = await client.read("decomposition/resource_components", ids=resource_ids, limit=MAX_COMPONENTS_PER_RESOURCE)
+    specs = {str(row["id"]): {k: v for k, v in row.items() if k != "components"} for row in rows}
+    components = [
         Component(
-            key=str(row["id"]),
+            key=str(c["id"]),
             kind="resource_component",
-            text=str(row["name"]),
-            node=GraphRef(id=str(row["id"]), label="Component", name=str(row["name"])),
-            source=str(row["resource"]),
+            text=str(c["name"]),
+            node=GraphRef(id=str(c["id"]), label="Component", name=str(c["name"])),
+            source=str(row["id"]),
         )
         for row in rows
+        for c in sorted(row["components"], key=lambda c: str(c["id"]))
     ]
+    return specs, components
 
 
 def _object_components(task: TaskRequest, lexicon: Lexicon, mentions: list[Mention]) -> list[Component]:
@@ -190,34 +195,28 @@ def _dedupe(components: list[Component]) -> list[Component]:
 
 
 async def task_context(
-    client: GraphClient, resources: list[ResolvedResource], mentions: list[Mention]
-) -> list[KnownTask]:
-    """Top-level Tasks pointing at what the request names, best first (ties kept)."""
-    anchors: dict[str, float] = {}
-    for r in resources:
-        if r.node is not None:
-            anchors[r.node.id] = 1.0
+    client: GraphClient, resource_ids: list[str], mentions: list[Mention]
+) -> tuple[list[KnownTask], frozenset[str] | None]:
+    """Top-level Tasks pointing at what the request names, best first (ties kept), and
+    the union of their sub-tasks (None when there is no context)."""
+    anchors: dict[str, float] = dict.fromkeys(resource_ids, 1.0)
     for m in mentions:
         anchors[m.entry.id] = max(anchors.get(m.entry.id, 0.0), m.score)
     if not anchors:
-        return []
+        return [], None
     rows = await client.read("decomposition/task_context", anchors=[{"id": k, "weight": v} for k, v in anchors.items()])
-    scores: dict[str, dict[str, float]] = defaultdict(dict)
-    names: dict[str, str] = {}
-    evidence: dict[str, set[str]] = defaultdict(set)
+    ranked = []
     for row in rows:
-        tid, anchor = str(row["id"]), str(row["anchor"])
-        names[tid] = str(row["name"])
-        scores[tid][anchor] = float(row["weight"])
-        evidence[tid].add(f"{row['rel']} {anchor}")
-    ranked = sorted(((sum(s.values()), tid) for tid, s in scores.items()), key=lambda x: (-x[0], x[1]))
+        weights = {str(e["anchor"]): float(e["weight"]) for e in row["evidence"]}
+        evidence = sorted(f"{e['rel']} {e['anchor']}" for e in row["evidence"])
+        ranked.append((round(sum(weights.values()), 3), str(row["id"]), str(row["name"]), evidence, row["subtasks"]))
+    ranked.sort(key=lambda x: (-x[0], x[1]))
     if not ranked:
-        return []
+        return [], None
     top = ranked[0][0]
-    return [
-        KnownTask(
-            node=GraphRef(id=tid, label="Task", name=names[tid]), score=round(score, 3), evidence=sorted(evidence[tid])
-        )
-        for score, tid in ranked
-        if score >= CONTEXT_SHARE * top
+    chosen = [r for r in ranked if r[0] >= CONTEXT_SHARE * top]
+    context = [
+        KnownTask(node=GraphRef(id=tid, label="Task", name=name), score=score, evidence=evidence)
+        for score, tid, name, evidence, _ in chosen
     ]
+    return context, frozenset(str(s) for r in chosen for s in r[4])

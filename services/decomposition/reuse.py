@@ -43,7 +43,24 @@ async def find_reusable_policy(
     min_success: float,
 ) -> ReuseDecision:
     """The best stored Policy that solves an equivalent configuration, or none."""
-    rows = await client.read("decomposition/reusable_policies", min_success=min_success, limit=MAX_POLICIES)
+    rows = await stored_policies(client, min_success=min_success)
+    return await choose_policy(rows, spec, index=index, config_id=config_id, min_similarity=min_similarity)
+
+
+async def stored_policies(client: GraphClient, *, min_success: float) -> list[dict[str, object]]:
+    """Policies with a recorded success rate of at least ``min_success``, best first."""
+    return await client.read("decomposition/reusable_policies", min_success=min_success, limit=MAX_POLICIES)
+
+
+async def choose_policy(
+    rows: list[dict[str, object]],
+    spec: MarlSpec,
+    *,
+    index: SemanticIndex,
+    config_id: str | None,
+    min_similarity: float,
+) -> ReuseDecision:
+    """The most similar of the stored policies, if at least ``min_similarity``."""
     wanted = config_hash(spec)
     best: tuple[float, str, dict[str, object]] | None = None
     for row in rows:

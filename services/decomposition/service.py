@@ -27,7 +27,7 @@ from services.decomposition.models import (
     TaskRequest,
     Unresolved,
 )
-from services.decomposition.reuse import find_reusable_policy
+from services.decomposition.reuse import choose_policy, stored_policies
 from services.decomposition.rule_search import RuleScope, task_search_rule
 from services.decomposition.semantic import SemanticIndex, find_maxprob_task, task_search_semantic
 from services.decomposition.spec_builder import build_spec
@@ -74,11 +74,7 @@ async def decompose_division(
     th = ResolvedThresholds.resolve(settings, task.thresholds)
     lexicon = await lexicon_cache(client).get(client, settings.decomposition_cache_ttl_s)
     division = await divide_component(client, task, lexicon)
-    allowed = None
-    if division.context:
-        rows = await client.read("decomposition/context_subtasks", ids=division.context_ids)
-        allowed = frozenset(str(r["id"]) for r in rows)
-    scope = RuleScope(allowed)
+    scope = RuleScope(division.context_subtasks)
     searches = [_search(client, index, c, scope, lexicon, th) for c in division.components]
     results, semantic_available = await asyncio.gather(asyncio.gather(*searches), index.available())
     subtasks: list[SubTask] = []
@@ -147,8 +143,10 @@ async def configure(
         raise NothingToSimulate(_missing(result), result)
     task_ids = list(dict.fromkeys(s.task.id for s in result.subtasks))
     path_ids = division.context_ids + task_ids
-    rows, path = await asyncio.gather(
-        candidate_configurations(client, task_ids, division.context_ids), pathway(client, path_ids)
+    rows, path, policies = await asyncio.gather(
+        candidate_configurations(client, task_ids, division.context_ids),
+        pathway(client, path_ids),
+        stored_policies(client, min_success=th.reuse_min_success),
     )
     found = [
         c
@@ -165,13 +163,12 @@ async def configure(
         path=path,
     )
     base = max(cfgs, key=lambda c: (c.fit, c.node.id)) if cfgs else None
-    reuse = await find_reusable_policy(
-        client,
+    reuse = await choose_policy(
+        policies,
         spec,
         index=index,
         config_id=base.node.id if base else None,
         min_similarity=th.reuse_min_similarity,
-        min_success=th.reuse_min_success,
     )
     return ConfigureResult(
         decomposition=result,
