@@ -14,6 +14,7 @@ the corresponding tasks based on the Has_property edge" (section 3.1.2).
 
 from __future__ import annotations
 
+import asyncio
 from dataclasses import dataclass
 
 from services.decomposition.models import Component, GraphRef, PathStep, SubTask
@@ -91,3 +92,54 @@ def _best_per_task(found: list[SubTask]) -> list[SubTask]:
         if s.task.id not in best or s.score > best[s.task.id].score:
             best[s.task.id] = s
     return sorted(best.values(), key=lambda s: (-s.score, s.task.id))
+
+
+def resource_rule_query(resource_id: str, depth: int) -> RuleQuery:
+    """(resource {id}) -HAS_COMPONENT|CAN_USE-> (:Component) [-HAS_COMPONENT-> (:Component)]
+    -HAS_PROPERTY-> (:Task): the same rule for every component of a resource at once."""
+    hops = [Hop(types=["HAS_COMPONENT", "CAN_USE"], direction="out", node=NodePattern(label="Component"))]
+    if depth == 2:
+        hops.append(Hop(types=["HAS_COMPONENT"], direction="out", node=NodePattern(label="Component")))
+    hops.append(Hop(types=["HAS_PROPERTY"], direction="out", node=NodePattern(label="Task")))
+    return RuleQuery(start=NodePattern(id=resource_id), hops=hops, limit=MAX_BATCH_ROWS)
+
+
+MAX_BATCH_ROWS = 1000
+
+
+async def task_search_rule_resources(
+    client: GraphClient, components: list[Component], scope: RuleScope
+) -> dict[str, list[SubTask]]:
+    """Task_search_rule for every resource component in a few queries instead of one each.
+
+    Gives exactly what :func:`task_search_rule` gives per component (same rule, same
+    paths); components of a resource whose answer hit the row limit are left out, so the
+    caller asks for them one by one."""
+    wanted: dict[str, dict[str, Component]] = {}
+    for c in components:
+        if c.kind == "resource_component" and c.node is not None:
+            wanted.setdefault(c.source, {})[c.node.id] = c
+    jobs = [(r, d) for r in sorted(wanted) for d in (1, 2)]
+    results = await asyncio.gather(*(run_rule_query(client, resource_rule_query(r, d)) for r, d in jobs))
+    found: dict[str, list[SubTask]] = {}
+    truncated: set[str] = set()
+    for (resource, _), result in zip(jobs, results, strict=True):
+        if result.count >= MAX_BATCH_ROWS:
+            truncated.add(resource)
+        for comp in wanted[resource].values():
+            found.setdefault(comp.key, [])
+        for match in result.matches:
+            comp_node, task = match.nodes[-2], match.nodes[-1]
+            component = wanted[resource].get(comp_node.id)
+            if component is None or component.node is None:
+                continue
+            ref = GraphRef(id=task.id, label="Task", name=str(task.properties.get("name", task.id)))
+            path = [PathStep(node=component.node), PathStep(node=ref, via="HAS_PROPERTY")]
+            found[component.key].append(SubTask(component=component.key, task=ref, method="rule", score=1.0, path=path))
+    out = {}
+    for resource, comps in wanted.items():
+        if resource in truncated:
+            continue
+        for comp in comps.values():
+            out[comp.key] = _best_per_task([s for s in found[comp.key] if scope.admits(s.task.id)])
+    return out

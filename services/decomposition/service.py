@@ -28,7 +28,7 @@ from services.decomposition.models import (
     Unresolved,
 )
 from services.decomposition.reuse import choose_policy, stored_policies
-from services.decomposition.rule_search import RuleScope, task_search_rule
+from services.decomposition.rule_search import RuleScope, task_search_rule, task_search_rule_resources
 from services.decomposition.semantic import SemanticIndex, find_maxprob_task, task_search_semantic
 from services.decomposition.spec_builder import build_spec
 from services.decomposition.terms import Lexicon, lexicon_cache
@@ -55,9 +55,11 @@ async def _search(
     scope: RuleScope,
     lexicon: Lexicon,
     th: ResolvedThresholds,
+    precomputed: list[SubTask] | None = None,
 ) -> tuple[list[SubTask], Unresolved | None]:
-    """Lines 5-24 for one component: rule, else semantic, else max-probability."""
-    found = await task_search_rule(client, component, scope, lexicon)
+    """Lines 5-24 for one component: rule (``precomputed`` if the batch gave it), else
+    semantic, else max-probability."""
+    found = precomputed if precomputed is not None else await task_search_rule(client, component, scope, lexicon)
     if found:
         return found, None
     candidates = None if scope.allowed is None else sorted(scope.allowed)
@@ -75,8 +77,19 @@ async def decompose_division(
     lexicon = await lexicon_cache(client).get(client, settings.decomposition_cache_ttl_s)
     division = await divide_component(client, task, lexicon)
     scope = RuleScope(division.context_subtasks)
-    searches = [_search(client, index, c, scope, lexicon, th) for c in division.components]
-    results, semantic_available = await asyncio.gather(asyncio.gather(*searches), index.available())
+    # The resource components' rules run as one batch, concurrently with the other components.
+    batched = [c for c in division.components if c.kind == "resource_component"]
+    others = [c for c in division.components if c.kind != "resource_component"]
+    batch, other_results, semantic_available = await asyncio.gather(
+        task_search_rule_resources(client, batched, scope),
+        asyncio.gather(*(_search(client, index, c, scope, lexicon, th) for c in others)),
+        index.available(),
+    )
+    batched_results = await asyncio.gather(
+        *(_search(client, index, c, scope, lexicon, th, batch.get(c.key)) for c in batched)
+    )
+    by_key = dict(zip([c.key for c in batched + others], list(batched_results) + list(other_results), strict=True))
+    results = [by_key[c.key] for c in division.components]
     subtasks: list[SubTask] = []
     unresolved: list[Unresolved] = []
     for found, why in results:
