@@ -95,7 +95,10 @@ def latency(base: str, requests: int, warmup: int) -> dict[str, Any]:
         "GET /v1/nodes/{id} (baseline)": lambda http, i: http.get("/v1/nodes/resource:ur5"),
     }
     times: dict[str, list[float]] = {name: [] for name in calls}
-    with httpx.Client(base_url=base, headers={"X-API-Key": API_KEY}, timeout=30) as http:
+    with httpx.Client(base_url=base, headers={"X-API-Key": API_KEY}, timeout=600) as http:
+        t0 = time.perf_counter()  # the first request builds the term lexicon of the graph
+        http.post("/v1/decompose", json=BODIES[0]).raise_for_status()
+        print(f"  first request (lexicon build) {time.perf_counter() - t0:.1f}s", flush=True)
         for i in range(warmup + requests):
             for name, call in calls.items():
                 t0 = time.perf_counter()
@@ -195,6 +198,7 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                 entry["latency"] = latency(base, args.requests, args.warmup)
             entry["loadavg_after"] = [round(x, 2) for x in os.getloadavg()]
             results["graphs"][name] = entry
+            write_json(BENCH_VAR / "decompose.partial.json", results)
     return results
 
 
