@@ -70,7 +70,9 @@ def run_cmd(
 @app.command("eval")
 def eval_cmd(
     cases: Path = typer.Option(DEFAULT_CASES, help="Task cases with expected answers (YAML)."),
-    seed: bool = typer.Option(True, help="Load schema/seed/ first (idempotent) and refresh the analytics."),
+    seed: bool = typer.Option(
+        True, help="Load schema/seed/ first (idempotent), train the embeddings if stale, refresh the analytics."
+    ),
     out: Path | None = typer.Option(DEFAULT_EVAL_OUT, help="Write the report JSON here."),
     verbose: bool = typer.Option(False, "--verbose", "-v", help="One line per case."),
 ) -> None:
@@ -79,7 +81,7 @@ def eval_cmd(
     from services.core.settings import get_settings
     from services.decomposition import analytics
     from services.decomposition.evaluation import evaluate, load_cases
-    from services.decomposition.semantic_index import cli_semantic_index
+    from services.decomposition.semantic_index import cli_semantic_index, ensure_embeddings
     from services.graph.client import GraphClient
     from services.seed.loader import seed_files
 
@@ -92,6 +94,7 @@ def eval_cmd(
         client = GraphClient(settings)
         try:
             if seed:
+                await ensure_embeddings(client, settings)
                 await analytics.refresh(client, damping=settings.decomposition_damping)
             index = await cli_semantic_index(client)
             report = await evaluate(client, loaded, settings, index)

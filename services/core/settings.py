@@ -68,12 +68,16 @@ class Settings(BaseSettings):
     """Edges held out to measure link prediction when the IKG model is trained with evaluation."""
 
     # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
-    decomposition_lambda: float = Field(default=0.5, ge=-1.0, le=1.0)
-    """lambda of Find_maxprob_task: the best cosine (Eq. 3) must reach it to be kept."""
-    decomposition_semantic_max_distance: float = Field(default=1.0, ge=0.0)
-    """Task_search_semantic: largest ||h + e - t|| (Eq. 2) accepted as a translation hit."""
-    decomposition_rho: float = Field(default=0.5, ge=-2.0, le=2.0)
-    """rho of Conflict: phi = STR_D - SEM_D (Eq. 4) above it means two configurations conflict."""
+    decomposition_lambda: float = Field(default=0.2, ge=-1.0, le=1.0)
+    """lambda of Find_maxprob_task: the best cosine (Eq. 3) must reach it to be kept. The
+    seed's embeddings put true component-task pairs at cosines of about 0.2-0.5."""
+    decomposition_semantic_max_distance: float = Field(default=0.8, ge=0.0)
+    """Task_search_semantic: largest ||h + e - t|| (Eq. 2) accepted as a translation hit. On the
+    seed graph the HAS_PROPERTY edges the model learned lie at 0.36-0.71."""
+    decomposition_rho: float = Field(default=0.2, ge=-2.0, le=2.0)
+    """rho of Conflict: phi = STR_D - SEM_D (Eq. 4) above it means two configurations conflict.
+    On the seed graph, configurations of one kind of set-up have phi < 0 and different
+    kinds 0.07-0.59."""
     decomposition_damping: float = Field(default=0.85, gt=0.0, lt=1.0)
     """d of PageRank (Eq. 5) in Fusion."""
     decomposition_str_d_scale: float = Field(default=2.0, gt=0.0)

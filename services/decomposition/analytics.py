@@ -62,6 +62,20 @@ class EdgeList:
             graph.add(str(row["s"]), str(row["t"]), float(row.get("w") or 1.0))  # type: ignore[arg-type]
         return graph
 
+    def degree_weighted(self) -> EdgeList:
+        """The same graph with each cost multiplied by ln(1 + the larger end degree): a path
+        through a hub (the resource every configuration uses) is long, a path through a
+        shared, specific node (a constraint two configurations have) is short."""
+        degree = [0] * len(self.ids)
+        for a, b in self.edges:
+            degree[a] += 1
+            degree[b] += 1
+        out = EdgeList(ids=list(self.ids), index=dict(self.index), edges=list(self.edges))
+        out.weights = [
+            w * math.log1p(max(degree[a], degree[b])) for (a, b), w in zip(self.edges, self.weights, strict=True)
+        ]
+        return out
+
     def to_igraph(self) -> ig.Graph:
         g = ig.Graph(n=len(self.ids), edges=self.edges, directed=False)
         g.es["weight"] = self.weights

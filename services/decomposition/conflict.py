@@ -3,9 +3,10 @@
 Eq. 4: phi = STR_D(cfg, cfgs) - SEM_D(cfg, cfgs); phi > rho means a conflict.
 
 - STR_D is the weighted Dijkstra distance d between the two Configuration nodes in the
-  IKG (edge ``weight``, default 1; CONFLICTS_WITH edges are not walked), on the bounded
-  two-hop neighbourhood of the candidates, mapped to [0, 1) as d / (d + scale) and 1 when
-  they are not connected there;
+  IKG, on the bounded two-hop neighbourhood of the candidates: edge ``weight`` (default 1)
+  times ln(1 + the larger end degree), so that going through a hub such as the resource
+  every configuration uses counts as far; CONFLICTS_WITH edges are not walked. It is
+  mapped to [0, 1) as d / (d + scale), and is 1 when they are not connected there;
 - SEM_D is the cosine of their embeddings (Eq. 3).
 
 So two configurations conflict when they are structurally apart and semantically unlike:

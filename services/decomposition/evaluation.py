@@ -28,7 +28,9 @@ class Expected(BaseModel):
 
     status: Literal[200, 422] = 200
     subtasks: list[str] = Field(default_factory=list)
-    methods: dict[str, str] = Field(default_factory=dict, description="task id -> rule | semantic | maxprob")
+    methods: dict[str, str] = Field(
+        default_factory=dict, description="component key -> the method that must find a sub-task for it"
+    )
     unresolved: list[str] = Field(default_factory=list, description="component keys that must stay unresolved")
     unresolved_resources: list[str] = Field(default_factory=list)
     config: dict[str, Any] = Field(default_factory=dict, description="marl_spec dotted path -> value")
@@ -93,10 +95,12 @@ def score_case(case: Case, dec: DecomposeResult, conf: ConfigureResult | None, s
     failed: list[str] = []
     if status != case.expect.status:
         failed.append(f"status {status} != {case.expect.status}")
-    methods = {s.task.id: s.method for s in dec.subtasks}
-    for task_id, method in case.expect.methods.items():
-        if methods.get(task_id) != method:
-            failed.append(f"{task_id} found by {methods.get(task_id)}, expected {method}")
+    found_by: dict[str, set[str]] = {}
+    for s in dec.subtasks:
+        found_by.setdefault(s.component, set()).add(s.method)
+    for key, method in case.expect.methods.items():
+        if method not in found_by.get(key, set()):
+            failed.append(f"{key} found by {sorted(found_by.get(key, set()))}, expected {method}")
     unresolved = {u.component for u in dec.unresolved}
     failed += [f"{key} should be unresolved" for key in case.expect.unresolved if key not in unresolved]
     if sorted(dec.unresolved_resources) != sorted(case.expect.unresolved_resources):
@@ -126,7 +130,7 @@ def score_case(case: Case, dec: DecomposeResult, conf: ConfigureResult | None, s
         config_exact=exact,
         config_mismatches=mismatches,
         checks_failed=failed,
-        methods=sorted(set(methods.values())),
+        methods=sorted({s.method for s in dec.subtasks}),
     )
 
 

@@ -1,22 +1,39 @@
-"""Which :class:`SemanticIndex` the service uses: the graph embeddings when present."""
+"""Which :class:`SemanticIndex` the service uses: the graph embeddings of
+:mod:`services.embedding` (one index per app, kept on ``app.state``)."""
 
 from __future__ import annotations
 
 from typing import Any
 
-from services.decomposition.semantic import NoEmbeddings, SemanticIndex
+from services.core.settings import Settings
+from services.decomposition.embedding_index import GraphEmbeddingIndex
+from services.decomposition.semantic import SemanticIndex
 from services.graph.client import GraphClient
 
 
 def semantic_index(app: Any, client: GraphClient) -> SemanticIndex:
-    """The index kept on the app (built once), or one that finds nothing."""
+    """The app's index over the graph embeddings (it finds nothing while no model exists)."""
     index = getattr(app.state, "semantic_index", None)
     if index is None:
-        index = NoEmbeddings()
+        index = GraphEmbeddingIndex(client)
         app.state.semantic_index = index
     return index  # type: ignore[no-any-return]
 
 
 async def cli_semantic_index(client: GraphClient) -> SemanticIndex:
     """The index for command-line runs (no app)."""
-    return NoEmbeddings()
+    return GraphEmbeddingIndex(client)
+
+
+async def ensure_embeddings(client: GraphClient, settings: Settings) -> int:
+    """Train the embedding model (seeded, default hyper-parameters) unless a current one
+    covers every node; returns the model version."""
+    from services.embedding import NoEmbeddingModel, status, train_model
+
+    try:
+        st = await status(client)
+        if st.stale_nodes == 0:
+            return int(st.model.version)
+    except NoEmbeddingModel:
+        pass
+    return int((await train_model(client, settings)).version)

@@ -78,8 +78,12 @@ async def decompose_division(
     division = await divide_component(client, task, lexicon)
     scope = RuleScope(division.context_subtasks)
     # The resource components' rules run as one batch, concurrently with the other components.
-    batched = [c for c in division.components if c.kind == "resource_component"]
-    others = [c for c in division.components if c.kind != "resource_component"]
+    # A Task the description names outside the context is not part of this task: dropped.
+    components = [
+        c for c in division.components if not (c.kind == "mention" and c.node and not scope.admits(c.node.id))
+    ]
+    batched = [c for c in components if c.kind == "resource_component"]
+    others = [c for c in components if c.kind != "resource_component"]
     batch, other_results, semantic_available = await asyncio.gather(
         task_search_rule_resources(client, batched, scope),
         asyncio.gather(*(_search(client, index, c, scope, lexicon, th) for c in others)),
@@ -89,7 +93,7 @@ async def decompose_division(
         *(_search(client, index, c, scope, lexicon, th, batch.get(c.key)) for c in batched)
     )
     by_key = dict(zip([c.key for c in batched + others], list(batched_results) + list(other_results), strict=True))
-    results = [by_key[c.key] for c in division.components]
+    results = [by_key[c.key] for c in components]
     subtasks: list[SubTask] = []
     unresolved: list[Unresolved] = []
     for found, why in results:
@@ -101,7 +105,7 @@ async def decompose_division(
         thresholds=th,
         resources=division.resources,
         context=division.context,
-        components=division.components,
+        components=components,
         subtasks=subtasks,
         unresolved=unresolved,
         unresolved_resources=division.unresolved_resources,
@@ -219,7 +223,7 @@ async def _integrate(
         _neighbourhood(client, ids), client.read("decomposition/recorded_conflicts", ids=ids)
     )
     recorded = {frozenset((str(r["a"]), str(r["b"]))) for r in recorded_rows}
-    ctx = ConflictContext(graph, recorded, index, th.rho, th.str_d_scale)
+    ctx = ConflictContext(graph.degree_weighted(), recorded, index, th.rho, th.str_d_scale)
     ranking = rank(candidates, graph, damping=th.damping, default_damping=settings.decomposition_damping)
     cfgs: list[CandidateConfig] = []
     reports: list[ConflictReport] = []

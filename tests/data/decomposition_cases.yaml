@@ -22,8 +22,8 @@ cases:
     - task:hold
     - task:avoid_collision
     methods:
-      task:rotate: rule
-      task:reach: rule
+      component:ur5:wrist_1: rule
+      component:ur5:gripper: rule
     config:
       n_agents: 4
       action.dof: 6
@@ -186,6 +186,8 @@ cases:
 - name: battery disassembly (discussion)
   covers:
   - rule
+  - maxprob
+  - nothing_found
   - battery
   request:
     name: EV battery disassembly
@@ -215,6 +217,9 @@ cases:
     unresolved:
     - component:ur5:base
     - component:ur5:elbow
+    methods:
+      object:battery_pack: maxprob
+      component:vision:camera: rule
 - name: battery modules pick and place
   covers:
   - rule
@@ -287,6 +292,7 @@ cases:
       observation.radius_m: 0.85
 - name: 'spray painting: fallback to the UR5 specifications'
   covers:
+  - semantic
   - fallback
   request:
     name: Paint a door
@@ -308,6 +314,8 @@ cases:
       reward.group: 1.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    methods:
+      component:ur5:elbow: semantic
 - name: 'hold and weld: its own case and configuration'
   covers:
   - rule
@@ -387,9 +395,9 @@ cases:
     status: 422
     subtasks:
     - task:reach
-- name: new part to pick (maxprob candidate)
+- name: 'new part nobody handled: stays unresolved'
   covers:
-  - maxprob
+  - nothing_found
   request:
     name: Pick a new part
     description: two UR5 robots pick a new part they have never handled and reach their targets
@@ -409,9 +417,11 @@ cases:
       reward.group: 1.0
       reward.individual: 1.0
       reward.penalty: 10.0
-- name: unseen object words (semantic candidate)
+    unresolved:
+    - request.objects[0]
+- name: 'unseen object words: stay unresolved'
   covers:
-  - semantic
+  - nothing_found
   request:
     name: Grab a gear
     description: a UR5 grabs a gear wheel and puts it down on the conveyor
@@ -428,6 +438,8 @@ cases:
       action.joint_range_deg: 360.0
       action.max_speed_deg_s: 180.0
       observation.radius_m: 0.85
+    unresolved:
+    - request.objects[0]
 - name: explicit layout and targets from the request
   covers:
   - rule
@@ -506,3 +518,59 @@ cases:
       reward.group: 2.0
       reward.individual: 1.0
       reward.penalty: 10.0
+- name: screws named in other words (semantic)
+  covers:
+  - semantic
+  - battery
+  request:
+    name: Remove screws
+    description: two UR5 robots take the screws out of the battery pack lid
+    resources:
+    - name: UR5
+      count: 2
+    objects:
+    - screws
+  expect:
+    subtasks:
+    - task:unscrew
+    - task:remove_cover
+    - task:locate_parts
+    methods:
+      request.objects[0]: semantic
+    config:
+      n_agents: 2
+      action.dof: 6
+      observation.radius_m: 0.85
+- name: 'battery and reaching configurations: unfusable conflict'
+  covers:
+  - rule
+  - conflict_unfusable
+  request:
+    name: Battery disassembly and multi-robot reaching
+    description: three UR5 robots do battery disassembly of an EV battery pack guided by the vision system, and multi-robot
+      reaching of their target poses
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    conflicts:
+    - unfusable
+    - unfusable
+    config:
+      n_agents: 3
+      action.dof: 6
+      observation.radius_m: 0.85
+      reward.group: 3.0
+      reward.penalty: 20.0

@@ -15,6 +15,7 @@ from fastapi.testclient import TestClient
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.decomposition import analytics
+from services.decomposition.semantic_index import ensure_embeddings
 from services.graph.client import GraphClient
 from services.seed.loader import seed_files
 from tests.conftest import WRITE_KEY, wipe
@@ -30,6 +31,7 @@ async def _seed(settings: Settings) -> None:
     await seed_files(default_seed_files(), settings=settings)
     client = GraphClient(settings)
     try:
+        await ensure_embeddings(client, settings)
         await analytics.refresh(client, damping=settings.decomposition_damping)
     finally:
         await client.close()

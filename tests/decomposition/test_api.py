@@ -92,7 +92,7 @@ def test_bounds_are_checked_before_any_work(dec_api: TestClient) -> None:
 
 def test_thresholds_default_from_settings_and_override_per_request(dec_api: TestClient) -> None:
     base = dec_api.post("/v1/decompose", json=PAPER_EXAMPLE).json()["thresholds"]
-    assert base["lambda_maxprob"] == 0.5 and base["damping"] == 0.85
+    assert base["lambda_maxprob"] == 0.2 and base["damping"] == 0.85
     over = {**PAPER_EXAMPLE, "thresholds": {"lambda_maxprob": 0.7, "rho": 0.2, "damping": 0.6}}
     body = dec_api.post("/v1/configure", json=over).json()
     th = body["decomposition"]["thresholds"]

@@ -15,7 +15,8 @@ def test_cases_cover_every_required_path() -> None:
     cases = load_cases(DEFAULT_CASES)
     assert len(cases) >= 20
     covered = {c for case in cases for c in case.covers}
-    assert {"rule", "semantic", "maxprob", "nothing_found", "conflict_fused", "all_unknown", "fallback"} <= covered
+    required = {"rule", "semantic", "maxprob", "nothing_found", "conflict_fused", "conflict_unfusable", "all_unknown"}
+    assert required | {"fallback"} <= covered
 
 
 def test_evaluation_on_the_seed(seeded: Settings) -> None:
@@ -31,4 +32,8 @@ def test_evaluation_on_the_seed(seeded: Settings) -> None:
     paper = by_name["paper example (section 4)"]
     assert paper.config_exact and not paper.checks_failed and paper.false_negatives == 0
     assert report.status_accuracy == 1.0  # type: ignore[attr-defined]
+    assert set(report.methods_seen) == {"rule", "semantic", "maxprob"}  # type: ignore[attr-defined]
+    fused = by_name["pick and place at the same tray: fused conflict"]
+    unfusable = by_name["battery and reaching configurations: unfusable conflict"]
+    assert not fused.checks_failed and not unfusable.checks_failed
     assert report.precision >= 0.9 and report.recall >= 0.9  # type: ignore[attr-defined]
