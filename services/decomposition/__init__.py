@@ -12,6 +12,10 @@ One module per named step, each a plain function:
 
 :mod:`services.decomposition.service` runs them in the order of Algorithm 1 behind
 ``POST /v1/decompose`` and ``POST /v1/configure``; :mod:`services.decomposition.marl_spec`
-is the contract with the trainer; :mod:`services.decomposition.reuse` decides whether a
-stored Policy can be reused.
+is the contract with the trainer (``MarlSpec``, ``build_env_config``, ``build_train_config``,
+``config_hash``); :mod:`services.decomposition.reuse` decides whether a stored Policy can be
+reused: ``await find_reusable_policy(client, spec, index=..., config_id=..., min_similarity=...,
+min_success=...)`` returns a ``ReuseDecision`` (``policy`` is None when training is needed).
+A Policy written back with ``config_hash = config_hash(spec)`` (or ``TRAINED_WITH`` a
+Configuration whose ``spec_json`` is the spec) is found again by the next equivalent task.
 """
