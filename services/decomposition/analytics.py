@@ -14,12 +14,13 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Literal
-
-import igraph as ig
-import networkx as nx
+from typing import TYPE_CHECKING, Literal
 
 from services.graph.client import GraphClient
+
+if TYPE_CHECKING:  # imported where used: the API should not pay for them at start-up
+    import igraph as ig
+    import networkx as nx
 
 Backend = Literal["igraph", "networkx"]
 DEFAULT_BACKEND: Backend = "igraph"
@@ -77,6 +78,8 @@ class EdgeList:
         return out
 
     def to_igraph(self) -> ig.Graph:
+        import igraph as ig
+
         g = ig.Graph(n=len(self.ids), edges=self.edges, directed=False)
         g.es["weight"] = self.weights
         g.es["strength"] = [1.0 / w for w in self.weights]
@@ -84,6 +87,8 @@ class EdgeList:
 
     def to_networkx(self) -> nx.Graph:
         """Parallel edges collapse: the cheapest cost, and strengths added up."""
+        import networkx as nx
+
         g = nx.Graph()
         g.add_nodes_from(range(len(self.ids)))
         for (a, b), w in zip(self.edges, self.weights, strict=True):
@@ -106,6 +111,8 @@ def pagerank(graph: EdgeList, damping: float, backend: Backend = DEFAULT_BACKEND
     if backend == "igraph":
         scores = graph.to_igraph().pagerank(damping=damping, directed=False)
     else:
+        import networkx as nx
+
         ranks = nx.pagerank(graph.to_networkx(), alpha=damping, weight=None, tol=1e-10)
         scores = [ranks[i] for i in range(len(graph.ids))]
     return {node_id: float(s) for node_id, s in zip(graph.ids, scores, strict=True)}
@@ -121,10 +128,14 @@ def louvain(graph: EdgeList, backend: Backend = DEFAULT_BACKEND) -> dict[str, in
     if backend == "igraph":
         import random
 
+        import igraph as ig
+
         random.seed(LOUVAIN_SEED)  # igraph draws from Python's RNG
         ig.set_random_number_generator(random)
         membership = graph.to_igraph().community_multilevel(weights="strength").membership
     else:
+        import networkx as nx
+
         communities = nx.community.louvain_communities(graph.to_networkx(), weight="strength", seed=LOUVAIN_SEED)
         membership = [0] * len(graph.ids)
         for c, members in enumerate(communities):
@@ -148,6 +159,8 @@ def dijkstra(
             for j, t in enumerate(dst):
                 out[(graph.ids[s], graph.ids[t])] = float(matrix[i][j])
     else:
+        import networkx as nx
+
         g = graph.to_networkx()
         for s in src:
             lengths = nx.single_source_dijkstra_path_length(g, s, weight="weight")
