@@ -14,7 +14,12 @@ TARGET_P50_MS = 50.0
 
 def _latency_rows(data: dict) -> list[list[str]]:  # type: ignore[type-arg]
     rows = []
-    command = f"`.venv/bin/python {data['command'].removeprefix('python ')}`"
+    p = data["parameters"]
+    command = (
+        f"`.venv/bin/python bench/bench_decompose.py --requests {p['requests']} --warmup {p['warmup']}"
+        + (f" --cells {p['cells']}" if p["cells"] != 2000 else "")
+        + "`"
+    )
     for name, graph in data["graphs"].items():
         size = f"{graph['nodes']:,} nodes, {graph['edges']:,} edges"
         base = graph["latency"].get("GET /v1/nodes/{id} (baseline)", {}).get("p50_ms")
@@ -44,9 +49,13 @@ def _analytics_rows(data: dict) -> list[list[str]]:  # type: ignore[type-arg]
         ("pagerank_local_s", "PageRank with a per-request d on that neighbourhood"),
         ("build_graph_s", "building the library's graph from the edge list"),
     ):
-        ratio = nx[key] / ig[key] if ig[key] > 0 else float("inf")
-        rows.append([label, f"{ig[key] * 1000:.1f} ms", f"{nx[key] * 1000:.1f} ms", f"{ratio:.1f}x"])
+        ratio = f"{nx[key] / ig[key]:.1f}x" if ig[key] > 0 else "n/a (igraph under the 0.1 ms resolution)"
+        rows.append([label, _ms(ig[key]), _ms(nx[key]), ratio])
     return rows
+
+
+def _ms(seconds: float) -> str:
+    return "< 0.1 ms" if seconds <= 0 else f"{seconds * 1000:.1f} ms"
 
 
 def render(results_dir: Path) -> str:
