@@ -146,8 +146,12 @@ def eval_files(
 ) -> None:
     """Train on --train and report filtered link prediction (both directions, realistic
     ties) on --test: MRR and Hits@1/3/10. Valid and test triples are filtered too."""
+    import torch
+
+    from services.core.settings import get_settings
     from services.embedding.triples import evaluate_triple_files
 
+    torch.set_num_threads(get_settings().embedding_torch_threads)
     config = build_config(seed, epochs, dim, overrides)
     bar = None if as_json else _bar(config.epochs, "training")
 
@@ -176,6 +180,8 @@ def eval_ikg(
 ) -> None:
     """Hold out a share of the IKG's edges (IKG_EMBEDDING_HOLDOUT_FRACTION), train on the
     rest from Neo4j and rank the held-out ones. Writes nothing to the graph."""
+    import torch
+
     from services.core.settings import get_settings
     from services.embedding import store
     from services.embedding.service import evaluate_holdout
@@ -183,6 +189,7 @@ def eval_ikg(
 
     config = build_config(seed, epochs, dim, overrides)
     settings = get_settings()
+    torch.set_num_threads(settings.embedding_torch_threads)
 
     async def pull() -> Any:
         client = GraphClient(settings)

@@ -31,14 +31,19 @@ class EmbeddingConfig:
     id_dropout: float = 0.3
     """Probability of hiding a node's free vector in a training step, so the encoder also
     learns to embed a node from features and neighbours alone (the inductive case)."""
+    inductive_weight: float = 1.0
+    """Weight of the inductive consistency loss 1 - cos(alone_i, z_i): the encoder's output
+    for a node seen alone (features only, no neighbours, no free vector) is pulled towards
+    its full embedding, so a bare text or a new object lands where its kind lives."""
     epochs: int = 150
     """Passes over the training triples."""
-    batch_size: int = 16384
-    """Triples per optimisation step; every step re-encodes the whole graph."""
+    batch_size: int = 131072
+    """Triples per optimisation step; every step re-encodes the whole graph, so up to
+    this many edges an epoch is one full-batch step (as GCNs are usually trained)."""
     lr: float = 0.01
     """Adam learning rate."""
     weight_decay: float = 0.0
-    margin: float = 0.5
+    margin: float = 1.0
     """TransE margin gamma of the ranking loss max(0, gamma + d(h,r,t) - d(h',r,t'))."""
     negatives: int = 4
     """Corrupted triples per positive (head or tail replaced uniformly at random)."""

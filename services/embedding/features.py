@@ -20,6 +20,7 @@ import math
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
@@ -31,6 +32,7 @@ _OWN_PREFIX = "embedding"
 """Properties this service writes itself (embedding, embedding_version) are not features."""
 
 
+@lru_cache(maxsize=1 << 18)
 def _bucket(token: str, buckets: int) -> tuple[int, float]:
     """A stable (process- and platform-independent) hash: index and sign."""
     digest = hashlib.blake2b(token.encode("utf-8"), digest_size=8).digest()

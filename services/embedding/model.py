@@ -36,7 +36,9 @@ class GCNTransE(nn.Module):
             nn.init.normal_(self.node_vectors.weight, std=0.1)
         widths = [config.hidden] * config.layers + [config.dim]
         self.convs = nn.ModuleList(
-            GCNConv(widths[i], widths[i + 1], add_self_loops=True, normalize=True, cached=False)
+            # Normalisation D~^-1/2 A~ D~^-1/2 is computed once per graph (propagation()),
+            # not once per layer and step.
+            GCNConv(widths[i], widths[i + 1], add_self_loops=False, normalize=False)
             for i in range(config.layers)
         )
         self.skip = nn.Linear(config.hidden, config.dim, bias=False) if config.residual else None
@@ -50,12 +52,16 @@ class GCNTransE(nn.Module):
         node_index: torch.Tensor | None = None,
         id_dropout: float = 0.0,
         edge_weight: torch.Tensor | None = None,
+        propagation: tuple[torch.Tensor, torch.Tensor] | None = None,
     ) -> torch.Tensor:
         """Unit-norm entity embeddings for the nodes of ``x``.
 
         ``node_index[i]`` is the training index of row ``i`` (its free vector), or -1 for
         a node the model never saw (features and neighbours only). ``edge_weight`` (1 per
-        edge by default) lets a subgraph carry each boundary node's true degree."""
+        edge by default) lets a subgraph carry each boundary node's true degree.
+        ``propagation`` is a precomputed :func:`propagation` of the same graph."""
+        if propagation is None:
+            propagation = normalised_adjacency(edge_index, edge_weight, x.shape[0])
         h = self.project(x)
         if self.node_vectors is not None and node_index is not None:
             known = node_index >= 0
@@ -65,7 +71,7 @@ class GCNTransE(nn.Module):
             h = h + self.node_vectors(ids) * known.unsqueeze(1).to(h.dtype)
         h0 = h
         for i, conv in enumerate(self.convs):
-            h = conv(h, edge_index, edge_weight)
+            h = conv(h, propagation[0], propagation[1])
             if i < len(self.convs) - 1:
                 h = F.relu(h)
         if self.skip is not None:
@@ -83,3 +89,15 @@ class GCNTransE(nn.Module):
 def undirected(edge_index: torch.Tensor) -> torch.Tensor:
     """Both directions of every edge: GCN propagation ignores edge direction (Eq. 1's A)."""
     return torch.cat([edge_index, edge_index.flip(0)], dim=1)
+
+
+def normalised_adjacency(
+    edge_index: torch.Tensor, edge_weight: torch.Tensor | None, num_nodes: int
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Edges and weights of D~^-1/2 (A + I) D~^-1/2 (Eq. 1): PyG's ``gcn_norm``, which
+    keeps an existing self-loop's weight (how a cut subgraph carries true degrees)."""
+    from torch_geometric.nn.conv.gcn_conv import gcn_norm
+
+    index, weight = gcn_norm(edge_index, edge_weight, num_nodes, add_self_loops=True)
+    assert weight is not None
+    return index, weight

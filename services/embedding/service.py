@@ -170,7 +170,7 @@ def load_trained(model: ModelInfo) -> TrainedEmbedding:
     return _LOADED[key]
 
 
-def _split(data: GraphData, fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+def holdout_split(data: GraphData, fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """Hold out ``fraction`` of the edges whose endpoints keep another edge (so every
     test entity is still in the training graph)."""
     rng = np.random.default_rng(seed)
@@ -196,7 +196,7 @@ def evaluate_holdout(
 ) -> dict[str, float]:
     """Train on all but ``fraction`` of the edges and rank the held-out ones (filtered
     MRR, Hits@1/3/10 over heads and tails)."""
-    train_triples, test_triples = _split(data, fraction, config.seed)
+    train_triples, test_triples = holdout_split(data, fraction, config.seed)
     trained = train(data.with_triples(train_triples), config, label_vocabulary=label_vocabulary)
     metrics = link_prediction(
         trained.embeddings, trained.relation_vectors, test_triples, data.triples, p_norm=config.p_norm
@@ -262,7 +262,9 @@ async def train_model(
     await store.write_embeddings(
         client, ids=data.node_ids, vectors=trained.embeddings, version=version, page_size=settings.embedding_page_size
     )
-    await store.ensure_vector_indexes(client, labels=[lb for lb in data.labels if lb], dim=config.dim)
+    # Every label gets its index, even one with no node yet: a search on it finds nothing
+    # instead of failing, and nodes of that label ingested later are indexed on refresh.
+    await store.ensure_vector_indexes(client, labels=vocabulary, dim=config.dim)
     await store.mark_ready(client, model_id=model_id)
     return ModelInfo.from_props({**props, "id": model_id, "status": "ready"})
 

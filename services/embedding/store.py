@@ -52,6 +52,26 @@ def _clean(properties: dict[str, Any]) -> dict[str, Any]:
     return {k: v for k, v in properties.items() if v is not None}
 
 
+def graph_from_rows(nodes: Sequence[NodeRow], edges: Sequence[tuple[str, str, str]]) -> GraphData:
+    """Index nodes and typed edges ``(source, type, target)`` into a :class:`GraphData`
+    (edges to unknown nodes are dropped). The same for Neo4j pulls and batch files."""
+    index = {node.id: i for i, node in enumerate(nodes)}
+    relations = sorted({rel for _, rel, _ in edges})
+    rel_index = {rel: i for i, rel in enumerate(relations)}
+    triples = np.array(
+        [(index[s], rel_index[r], index[t]) for s, r, t in edges if s in index and t in index],
+        dtype=np.int64,
+    ).reshape(-1, 3)
+    return GraphData(
+        node_ids=[n.id for n in nodes],
+        labels=[n.label for n in nodes],
+        texts=[n.text for n in nodes],
+        numerics=[n.numeric for n in nodes],
+        relations=relations,
+        triples=triples,
+    )
+
+
 async def pull_graph(client: GraphClient, *, page_size: int) -> tuple[GraphData, str]:
     """The whole IKG (minus the embedding models), streamed page by page, and the
     sha256 of what was read (the graph snapshot hash recorded with the model)."""
@@ -76,22 +96,7 @@ async def pull_graph(client: GraphClient, *, page_size: int) -> tuple[GraphData,
         after = page[-1].id
         if len(rows) < page_size:
             break
-    index = {node.id: i for i, node in enumerate(nodes)}
-    relations = sorted({rel for _, rel, _ in raw_edges})
-    rel_index = {rel: i for i, rel in enumerate(relations)}
-    triples = np.array(
-        [(index[s], rel_index[r], index[t]) for s, r, t in raw_edges if s in index and t in index],
-        dtype=np.int64,
-    ).reshape(-1, 3)
-    data = GraphData(
-        node_ids=[n.id for n in nodes],
-        labels=[n.label for n in nodes],
-        texts=[n.text for n in nodes],
-        numerics=[n.numeric for n in nodes],
-        relations=relations,
-        triples=triples,
-    )
-    return data, digest.hexdigest()
+    return graph_from_rows(nodes, raw_edges), digest.hexdigest()
 
 
 async def write_embeddings(

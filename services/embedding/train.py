@@ -16,7 +16,7 @@ import torch
 
 from services.embedding.config import EmbeddingConfig
 from services.embedding.features import FeatureSpace
-from services.embedding.model import GCNTransE, undirected
+from services.embedding.model import GCNTransE, normalised_adjacency, undirected
 
 Progress = Callable[[int, float], None]
 """Called after every epoch with (epoch, mean loss)."""
@@ -55,6 +55,9 @@ class TrainedEmbedding:
     """(n, dim) unit-norm entity embeddings of the training nodes, row i = node_ids[i]."""
     train_seconds: float
     epoch_seconds: list[float] = field(default_factory=list)
+    """Wall-clock seconds of each epoch."""
+    epoch_cpu_seconds: list[float] = field(default_factory=list)
+    """CPU seconds of each epoch (this process): robust to a busy shared machine."""
     losses: list[float] = field(default_factory=list)
 
     @property
@@ -140,13 +143,17 @@ def train(
     x = features.transform(data.labels, data.texts, data.numerics)
     triples = torch.as_tensor(data.triples, dtype=torch.long).reshape(-1, 3)
     edge_index = undirected(triples[:, [0, 2]].t().contiguous())
+    propagation = normalised_adjacency(edge_index, None, data.num_nodes)
+    loops = torch.arange(data.num_nodes)
+    alone_propagation = (torch.stack([loops, loops]), torch.ones(data.num_nodes))
     node_index = torch.arange(data.num_nodes)
     model = GCNTransE(features.dim, data.num_nodes, len(data.relations), config)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     epoch_seconds: list[float] = []
+    epoch_cpu_seconds: list[float] = []
     losses: list[float] = []
     for epoch in range(config.epochs):
-        tick = time.perf_counter()
+        tick, cpu_tick = time.perf_counter(), time.process_time()
         model.train()
         order = torch.randperm(triples.shape[0], generator=generator)
         total, steps = 0.0, 0
@@ -154,21 +161,26 @@ def train(
             batch = triples[order[start : start + config.batch_size]]
             negative = corrupt(batch, data.num_nodes, config.negatives, generator)
             optimiser.zero_grad()
-            z = model.encode(x, edge_index, node_index, id_dropout=config.id_dropout)
+            z = model.encode(x, edge_index, node_index, id_dropout=config.id_dropout, propagation=propagation)
             positive_d = model.distance(z[batch[:, 0]], batch[:, 1], z[batch[:, 2]])
             negative_d = model.distance(z[negative[:, 0]], negative[:, 1], z[negative[:, 2]])
             loss = torch.relu(config.margin + positive_d.repeat(config.negatives) - negative_d).mean()
+            if config.inductive_weight > 0.0:
+                alone = model.encode(x, edge_index, None, propagation=alone_propagation)
+                consistency = (1.0 - (alone * z.detach()).sum(dim=-1)).mean()
+                loss = loss + config.inductive_weight * consistency
             loss.backward()  # type: ignore[no-untyped-call]
             optimiser.step()
             total += float(loss.detach())
             steps += 1
         epoch_seconds.append(time.perf_counter() - tick)
+        epoch_cpu_seconds.append(time.process_time() - cpu_tick)
         losses.append(total / max(steps, 1))
         if progress is not None:
             progress(epoch + 1, losses[-1])
     model.eval()
     with torch.no_grad():
-        embeddings = model.encode(x, edge_index, node_index).numpy().copy()
+        embeddings = model.encode(x, edge_index, node_index, propagation=propagation).numpy().copy()
     return TrainedEmbedding(
         config=config,
         features=features,
@@ -178,6 +190,7 @@ def train(
         embeddings=embeddings,
         train_seconds=time.perf_counter() - started,
         epoch_seconds=epoch_seconds,
+        epoch_cpu_seconds=epoch_cpu_seconds,
         losses=losses,
     )
 

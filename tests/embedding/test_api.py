@@ -45,6 +45,8 @@ def test_cosine_search_from_text_with_threshold(trained_api: TestClient) -> None
     data = trained_api.post("/v1/query/semantic", json={**body, "threshold": 0.0}).json()
     assert data["method"] == "cosine" and data["matched"] is True and data["source_inductive"] is True
     assert data["results"][0]["id"] == "object:battery_module" and data["results"][0]["distance"] is None
+    empty = trained_api.post("/v1/query/semantic", json={**body, "target_label": "Job"})
+    assert empty.status_code == 200 and empty.json()["results"] == []  # a label with no nodes yet
     strict = trained_api.post("/v1/query/semantic", json={**body, "threshold": 1.0}).json()
     assert strict["matched"] is False and strict["threshold"] == 1.0
 

@@ -1,0 +1,33 @@
+"""README table: embedding training cost against graph size."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
+    from tables.common import load, table
+except ImportError:
+    from bench.tables.common import load, table
+
+
+def render(results_dir: Path) -> str:
+    data = load(results_dir, "embedding_scale")
+    rows = []
+    for r in data["rows"]:
+        base = r["pyg_transe"]
+        rows.append([
+            f"{r['edges']:,} edges, {r['nodes']:,} nodes", f"{r['seconds_per_epoch']:.2f}",
+            f"{r['cpu_seconds_per_epoch']:.2f}",
+            f"{r['steps_per_epoch']}", f"{r['peak_rss_mb']:,.0f}", f"{base['seconds_per_epoch']:.2f}",
+            f"{r['seconds_per_epoch'] / base['seconds_per_epoch']:.2f}",
+        ])  # fmt: skip
+    target = data["target"]
+    verdict = "met" if target["met_wall"] else ("met in CPU time only" if target["met_cpu"] else "**missed**")
+    header = ["generated IKG", "s/epoch (wall)", "s/epoch (CPU)", "steps/epoch", "peak RSS (MB)",
+              "PyG TransE s/epoch (wall)", "ours / PyG TransE"]  # fmt: skip
+    return (
+        table(header, rows)
+        + f"\nTarget ≤ {target['seconds_per_epoch_at_100k']:.0f} s per epoch at 100k edges: {verdict}. "
+        + "1 torch thread; curve in [bench/results/embedding_scale.png](bench/results/embedding_scale.png). "
+        + f"Reproduce: `.venv/bin/python {data['command'].removeprefix('python ').strip()}`\n"
+    )
