@@ -157,7 +157,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--epochs", type=int, default=defaults.epochs)
     parser.add_argument("--dim", type=int, default=defaults.dim)
     parser.add_argument(
-        "--baseline-batch-size", type=int, default=1000, help="PyG TransE loader batch (its example's)."
+        "--batch-size", type=int, default=1000, help="Triples per step, both models (PyG TransE example: 1000)."
     )
     parser.add_argument("--cells", type=int, default=40, help="Robot cells of the generated IKG (150 edges each).")
     parser.add_argument("--datasets", nargs="+", default=["nations", "ikg_seed", "ikg_generated"])
@@ -174,11 +174,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                 data, test, known = ikg_split(load_seed_ikg(), seed)
             else:
                 data, test, known = ikg_split(load_generated_ikg(args.cells), seed)
-            config = EmbeddingConfig(seed=seed, epochs=args.epochs, dim=args.dim)
+            config = EmbeddingConfig(seed=seed, epochs=args.epochs, dim=args.dim, batch_size=args.batch_size)
             ours.append(run_ours(data, test, known, config))
             base.append(
                 run_pyg_transe(
-                    data, test, known, dim=args.dim, epochs=args.epochs, seed=seed, batch_size=args.baseline_batch_size
+                    data, test, known, dim=args.dim, epochs=args.epochs, seed=seed, batch_size=args.batch_size
                 )
             )
             print(
@@ -195,13 +195,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     payload = {
         "benchmark": "embedding_quality",
         "command": "python bench/bench_embedding_quality.py " + " ".join(argv or sys.argv[1:]),
-        "config": {**EmbeddingConfig(epochs=args.epochs, dim=args.dim).to_dict(), "seeds": args.seeds},
+        "config": {
+            **EmbeddingConfig(epochs=args.epochs, dim=args.dim, batch_size=args.batch_size).to_dict(),
+            "seeds": args.seeds,
+        },
         "baseline": {
             "model": "torch_geometric.nn.kge.TransE",
             "margin": 1.0,
             "p_norm": 1.0,
             "lr": 0.01,
-            "batch_size": args.baseline_batch_size,
+            "batch_size": args.batch_size,
         },
         "metric": "filtered, both directions, realistic tie rank; mean over seeds",
         "machine": {"python": platform.python_version(), "torch": torch.__version__, "threads": 1},
