@@ -9,7 +9,18 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 
 from services.api.problems import install_problem_handlers
-from services.api.routes import decomposition, embeddings, health, ingest, nodes, ontology, query, semantic
+from services.api.routes import (
+    decomposition,
+    embeddings,
+    extraction,
+    health,
+    ingest,
+    nodes,
+    ontology,
+    quality,
+    query,
+    semantic,
+)
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.ontology import get_ontology
@@ -62,6 +73,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 "description": "Task decomposition and configuration searching (Algorithm 1, section 3.1.2).",
             },
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
+            {"name": "quality", "description": "Quality check: uniqueness, validity, consistency, dangling, orphan."},
             {"name": "health", "description": "Liveness and readiness."},
         ],
     )
@@ -75,4 +87,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(embeddings.router)
     app.include_router(decomposition.router)
     app.include_router(ontology.router)
+    app.include_router(extraction.router)
+    app.include_router(quality.router)
     return app
