@@ -199,8 +199,9 @@ def _attribute(
     )
 
 
-def _environment(doc_id: str, owner: tuple[int, Mention], q: _Quantity, before: list[str]) -> list[Attribute]:
+def _environment(owner: tuple[int, Mention], q: _Quantity, before: list[str]) -> list[Attribute]:
     index, mention = owner
+    doc_id = mention.document_id
     expected = ENV_UNITS.get(mention.kind or "")
     if expected is None or not units.same_dimension(q.unit, expected):
         return []
@@ -224,8 +225,8 @@ def extract_attributes(doc: Doc, mentions: list[Mention]) -> list[Attribute]:
             q.end += sentence.start_char
             before, after = _window_words(doc, sentence, q)
             env = _nearest(inside, q, {"EnvironmentFactor"})
-            if env is not None and (env_attrs := _environment(doc.user_data.get("id", ""), env, q, before)):
-                out.extend(a.model_copy(update={"document_id": env[1].document_id}) for a in env_attrs)
+            if env is not None and (env_attrs := _environment(env, q, before)):
+                out.extend(env_attrs)
                 continue
             owned = [
                 (found, label, prop)

@@ -185,7 +185,7 @@ def extract_doc(doc: Doc, document_id: str, matcher: TermMatcher) -> DocumentExt
     return DocumentExtraction(
         document_id=document_id,
         mentions=mentions,
-        relations=extract_relations(doc, mentions, matcher.corpus),
+        relations=extract_relations(doc, mentions),
         attributes=extract_attributes(doc, mentions),
         tokens=len(doc),
     )

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from spacy.tokens import Doc, Span
 
 from services.extraction.models import Mention, Relation
-from services.extraction.terms import TermCorpus
 from services.ontology import get_ontology
 
 EXTRACTOR_SURFACE = "surface-patterns/1"
@@ -371,9 +370,8 @@ def _dependency_relations(doc: Doc, slots: list[_Slot], sentence: Span) -> list[
     return out
 
 
-def extract_relations(doc: Doc, mentions: list[Mention], corpus: TermCorpus | None = None) -> list[Relation]:
+def extract_relations(doc: Doc, mentions: list[Mention]) -> list[Relation]:
     """Typed relations, sentence by sentence; dependency edges first when a parser ran."""
-    del corpus  # reserved: relation cues per term
     slots = []
     for i, m in enumerate(mentions):
         span = doc.char_span(m.start, m.end, alignment_mode="expand")
