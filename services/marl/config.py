@@ -9,17 +9,27 @@ from typing import Any
 from services.sim.config import EnvConfig
 
 
-def default_env() -> EnvConfig:
-    """The environment settings chosen by measurement (see the README, "Self-optimisation")."""
-    return EnvConfig(n_arms=4, action_mode="task")
+@dataclass(frozen=True)
+class EvalConfig:
+    """The final, deterministic evaluation of a policy or a baseline."""
+
+    episodes: int = 100
+    """Seeded episodes per evaluation."""
+    seed: int = 10_000
+    """First evaluation seed (episodes use ``seed, seed + 1, ...``); far from the
+    training stream and from the periodic evaluation's ``TrainConfig.eval_seed``."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
 
 
 @dataclass(frozen=True)
 class TrainConfig:
     """Hyper-parameters of shared-parameter SAC training (Algorithm 2)."""
 
-    env: EnvConfig = field(default_factory=default_env)
-    """Environment configuration; ``env.n_arms`` is the number of agent slots."""
+    env: EnvConfig = field(default_factory=EnvConfig)
+    """Environment configuration (its defaults live in ``EnvConfig``); ``env.n_arms`` is
+    the number of agent slots."""
     total_timesteps: int = 400_000
     """Budget in agent transitions (SB3 counts one per agent per vector step)."""
     seed: int = 0
@@ -63,13 +73,14 @@ class TrainConfig:
     success_window: int = 50
     """Team episodes in the rolling success / collision statistics."""
     target_success_rate: float | None = 0.97
-    """Stop early when the rolling success at the final tolerance reaches this rate."""
+    """Stop early once a periodic evaluation reaches this success rate (with collisions at
+    most ``max_collision_rate``); ``None`` or above 1: never."""
     eval_every: int = 20_000
     """Transitions between deterministic evaluations at the final tolerance (0: off)."""
     eval_episodes: int = 20
     """Episodes per periodic evaluation (fixed seeds from ``eval_seed``)."""
     eval_seed: int = 20_000
-    """First seed of the periodic evaluation; the final evaluation uses 10_000+."""
+    """First seed of the periodic evaluation (the final one uses ``EvalConfig.seed``)."""
     max_collision_rate: float = 0.05
     """Early stop also requires the periodic evaluation's collision rate at most this."""
     checkpoint_every: int = 100_000
@@ -80,6 +91,10 @@ class TrainConfig:
     """Transitions between progress reports."""
     init_policy: Path | None = None
     """Optional artifact to fine-tune from (e.g. train on 2 arms, continue on 4)."""
+    demo_episodes: int = 0
+    """Successful baseline episodes put in the replay buffer before learning (0: off)."""
+    demo_controller: str = "prioritised"
+    """Baseline that produces the demonstrations (one of ``services.marl.baselines``)."""
 
     @property
     def n_arms(self) -> int:
