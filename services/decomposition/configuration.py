@@ -65,7 +65,7 @@ async def candidate_configurations(
     """All candidate rows per sub-task id (one query for the whole sub-task set)."""
     if not task_ids:
         return {}
-    rows = await client.read(
+    rows = await client.read_named(
         "decomposition/find_configuration", task_ids=task_ids, context_ids=context_ids, limit=MAX_CANDIDATES
     )
     out: dict[str, list[dict[str, Any]]] = defaultdict(list)
@@ -107,7 +107,7 @@ async def pathway(client: GraphClient, ids: list[str]) -> Pathway:
     out = Pathway()
     if not ids:
         return out
-    rows = await client.read("decomposition/pathway", ids=ids)
+    rows = await client.read_named("decomposition/pathway", ids=ids)
     rank = {tid: i for i, tid in enumerate(ids)}
     rows.sort(key=lambda r: (rank.get(str(r["source"]), len(ids)), str(r["id"])))
     for row in rows:

@@ -10,8 +10,8 @@ from services.quality.checks import QualityReport, run_checks
 
 async def quality_report(client: GraphClient) -> QualityReport:
     settings = client.settings
-    nodes = await client.read("quality/nodes", limit=settings.quality_max_items)
-    edges = await client.read("quality/edges", limit=settings.quality_max_items)
+    nodes = await client.read_named("quality/nodes", limit=settings.quality_max_items)
+    edges = await client.read_named("quality/edges", limit=settings.quality_max_items)
     return await asyncio.to_thread(
         run_checks,
         nodes,
