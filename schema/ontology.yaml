@@ -93,6 +93,7 @@ labels:
       objective: {type: string, enum: [success, time, cost, energy], description: "What the shaped reward favours (section 4 discussion)."}
       spec_json: {type: string, description: "The full environment configuration as JSON."}
       config_hash: {type: string, description: "sha256 of the canonical configuration; equal hashes are equivalent tasks."}
+      fused_into: {type: string, description: "Eq. 13 fusion: id of the better-performing configuration this one was fused into."}
   Constraint:
     description: "A restriction between entities, e.g. a model conflict or a workspace overlap."
     properties:
@@ -116,6 +117,18 @@ labels:
       n_agents: {type: integer}
       trained_steps: {type: integer}
       config_hash: {type: string}
+      # Written by the worker at write-back (section 3.3, Step 4 packaging).
+      wall_time_s: {type: float, description: "Training wall-clock time in seconds."}
+      seed: {type: integer, description: "Training seed."}
+      eval_episodes: {type: integer, description: "Deterministic evaluation episodes behind success_rate."}
+      train_success_rate: {type: float, description: "Rolling training success at the end of training."}
+      action_mode: {type: string, description: "joint, task or cylindrical action space of the policy."}
+      versions_json: {type: string, description: "Library versions the policy was trained with, as JSON."}
+      curve_json: {type: string, description: "Learning curve points (timesteps, success, collision) as JSON."}
+      curve_sha256: {type: string, description: "sha256 of the learning-curve PNG in the artifact store."}
+      job_id: {type: string, description: "The training job that produced the policy."}
+      created_at: {type: string, description: "ISO 8601 time of the write-back."}
+      fused_into: {type: string, description: "Eq. 13 fusion: id of the better policy this one was fused into."}
   Job:
     description: "A queued or running training job."
     properties:
@@ -124,6 +137,35 @@ labels:
       created_at: {type: string}
       config_hash: {type: string}
       error: {type: string}
+      # Lifecycle and progress, written by the API (create, cancel), the worker and the reconciler.
+      kind: {type: string, enum: [training, noop], description: "training runs Algorithm 2; noop only exercises the queue."}
+      spec_json: {type: string, description: "The validated training spec (environment and training overrides) as JSON."}
+      budget_json: {type: string, description: "The training budget (timesteps, wall_clock_s) as JSON."}
+      seed: {type: integer}
+      configuration_id: {type: string, description: "The Configuration the job trains for, if any."}
+      task_id: {type: string, description: "The Task the job trains for, if any."}
+      resource_ids: {type: string_list, description: "Resources (agents) the trained policy is linked to with SOLVED_BY."}
+      created_ts: {type: float, description: "Unix time of creation."}
+      enqueued_ts: {type: float, description: "Unix time of the latest enqueue."}
+      started_ts: {type: float, description: "Unix time the latest attempt started."}
+      finished_ts: {type: float, description: "Unix time the job reached a final state."}
+      heartbeat_ts: {type: float, description: "Unix time of the running worker's latest heartbeat."}
+      attempts: {type: integer, description: "Deliveries that started the job."}
+      worker: {type: string, description: "Host and pid of the worker running the job."}
+      claim: {type: string, description: "Token of the attempt that owns the job; stale attempts cannot write."}
+      cancel_requested: {type: boolean}
+      timesteps: {type: integer}
+      total_timesteps: {type: integer}
+      success_rate: {type: float}
+      collision_rate: {type: float}
+      eta_s: {type: float}
+      curve_point_json: {type: string, description: "The latest learning-curve point as JSON."}
+      policy_id: {type: string, description: "The Policy the job produced."}
+      checkpoint_path: {type: string, description: "Run directory holding the (partial) checkpoint of the latest attempt."}
+      queue_wait_s: {type: float}
+      train_s: {type: float}
+      eval_s: {type: float}
+      writeback_s: {type: float}
 
 relationships:
   # --- Table 1 -------------------------------------------------------------
@@ -195,8 +237,8 @@ relationships:
     from: [Configuration, Task, Resource, Component, Constraint]
     to: [Configuration, Task, Resource, Component, Constraint]
   SOLVED_BY:
-    description: "A task, case or configuration is solved by a configuration or policy."
-    from: [Task, Case, Configuration]
+    description: "A task, case, configuration or the resources it used are solved by a configuration or policy."
+    from: [Task, Case, Configuration, Resource]
     to: [Configuration, Policy]
   SIMILAR_TO:
     description: "Semantic similarity found by embedding or entity resolution (Eq. 3, Eq. 13)."
@@ -204,6 +246,7 @@ relationships:
     to: [Task, Configuration, ObjectEntity, Component, Policy]
     properties:
       similarity: {type: float}
+      fused: {type: boolean, description: "Eq. 13 complement fused the two ends (the target is the better performer)."}
   TRAINED_WITH:
     description: "A policy was trained with a configuration."
     from: [Policy]

@@ -6,14 +6,16 @@ import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
+from celery import Celery
 from fastapi import FastAPI
 
 from services.api.problems import install_problem_handlers
-from services.api.routes import health, ingest, nodes, ontology, query
+from services.api.routes import health, ingest, jobs, nodes, ontology, policies, query
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
+from services.policies.store import ArtifactStore
 
 log = logging.getLogger(__name__)
 
@@ -54,14 +56,27 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "nodes", "description": "Look-ups, fuzzy search and neighbourhoods."},
             {"name": "query", "description": "Rule-based search (Task_search_rule)."},
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
+            {"name": "jobs", "description": "Training jobs on the Celery worker pool (queued -> running -> final)."},
+            {"name": "policies", "description": "Trained policies, their artifacts and learning curves."},
             {"name": "health", "description": "Liveness and readiness."},
         ],
     )
     app.state.settings = settings
+    app.state.celery = _make_celery(settings)
+    app.state.artifacts = ArtifactStore(settings.artifact_store_dir)
     install_problem_handlers(app, retry_after_s=settings.retry_after_s)
     app.include_router(health.router)
     app.include_router(ingest.router)
     app.include_router(nodes.router)
     app.include_router(query.router)
     app.include_router(ontology.router)
+    app.include_router(jobs.router)
+    app.include_router(policies.router)
     return app
+
+
+def _make_celery(settings: Settings) -> Celery:
+    """The API only publishes; the app connects to Redis on first use, not at start-up."""
+    from workers.app import make_celery
+
+    return make_celery(settings)

@@ -15,6 +15,9 @@ def _register() -> None:
     app.add_typer(neo4j.app, name="neo4j", help="Run the local (embedded) Neo4j 5.26.")
     serve.register(app)
     graph_commands.register(app)
+    from services.cli import worker
+
+    worker.register(app)
     try:
         from services.cli import sim
 

@@ -53,6 +53,42 @@ class Settings(BaseSettings):
     retry_after_s: int = 5
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
+    # --- workers: Celery on Redis, jobs, policy store, reuse (section 3.3, Step 4) ---
+    worker_concurrency: int = Field(default=1, ge=1)
+    """Training processes per ``ikg worker``; each trains one job at a time (prefetch 1)."""
+    worker_torch_threads: int = Field(default=1, ge=1)
+    """``torch.set_num_threads`` in each worker process, so N workers do not oversubscribe the cores."""
+    training_soft_time_limit_s: int = Field(default=6 * 3600, ge=1)
+    """A training task past this raises inside the task; the job is recorded as failed."""
+    training_time_limit_s: int = Field(default=6 * 3600 + 300, ge=1)
+    """Hard limit: the worker child running the task is killed past this."""
+    broker_visibility_timeout_s: int = Field(default=3600, ge=1)
+    """Redis re-delivers an unacknowledged task after this (a lost worker's task comes back)."""
+    job_heartbeat_s: float = Field(default=5.0, gt=0)
+    """A running job's worker writes a heartbeat (and reads a cancel request) this often."""
+    job_stale_after_s: float = Field(default=60.0, gt=0)
+    """The reconciler re-queues a running job whose heartbeat is older than this."""
+    job_requeue_after_s: float = Field(default=30.0, ge=0)
+    """The reconciler re-enqueues a queued job missing from Redis for this long (Redis lost it)."""
+    job_max_attempts: int = Field(default=3, ge=1)
+    """Deliveries of a job before the reconciler records it as failed."""
+    reconcile_every_s: float = Field(default=15.0, gt=0)
+    """How often each worker runs the reconciler."""
+    job_max_timesteps: int = Field(default=5_000_000, ge=1)
+    """Largest ``budget.timesteps`` a job may ask for; a larger one is a 422."""
+    job_max_wall_clock_s: float = Field(default=24 * 3600, gt=0)
+    """Largest ``budget.wall_clock_s`` a job may ask for."""
+    artifact_dir: Path | None = None
+    """Policy artifact store (content addressed by sha256); default ``<var_dir>/artifacts``.
+    Point every host's workers and API at one shared path to scale across machines."""
+    runs_dir: Path | None = None
+    """Per-job run directories (checkpoints, logs, curves); default ``<var_dir>/runs``."""
+    reuse_min_success_rate: float = Field(default=0.8, ge=0.0, le=1.0)
+    """Lowest recorded success rate of a stored policy that a configure request reuses."""
+    fusion_similarity_threshold: float = Field(default=0.95, ge=-1.0, le=1.0)
+    """Eq. 13 complement: cosine of the concatenated vectors at or above which two
+    configurations are fused (the better performer is kept)."""
+
     @field_validator("api_keys")
     @classmethod
     def _check_keys(cls, value: str) -> str:
@@ -75,6 +111,14 @@ class Settings(BaseSettings):
     @property
     def neo4j_dir(self) -> Path:
         return self.var_dir / "neo4j"
+
+    @property
+    def artifact_store_dir(self) -> Path:
+        return self.artifact_dir if self.artifact_dir is not None else self.var_dir / "artifacts"
+
+    @property
+    def job_runs_dir(self) -> Path:
+        return self.runs_dir if self.runs_dir is not None else self.var_dir / "runs"
 
 
 def parse_api_keys(value: str) -> dict[str, Scope]:

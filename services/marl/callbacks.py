@@ -79,9 +79,7 @@ class StatsCallback(BaseCallback):
 class CurriculumCallback(BaseCallback):
     """Shrinks the reach tolerance (e.g. 10 cm -> 2 cm) once the team succeeds often."""
 
-    def __init__(
-        self, stats: EpisodeStats, *, start: float, final: float, factor: float, threshold: float
-    ) -> None:
+    def __init__(self, stats: EpisodeStats, *, start: float, final: float, factor: float, threshold: float) -> None:
         super().__init__()
         self.stats = stats
         self.final = final
@@ -145,9 +143,7 @@ class EarlyStopCallback(BaseCallback):
                 self.reached_at = self.num_timesteps
                 return False
             return True
-        at_final = self.stats.tolerance <= self.final_tolerance * 1.0001 or np.isnan(
-            self.stats.tolerance
-        )
+        at_final = self.stats.tolerance <= self.final_tolerance * 1.0001 or np.isnan(self.stats.tolerance)
         if at_final and self.stats.full and self.stats.success_rate >= self.target:
             self.reached_at = self.num_timesteps
             return False

@@ -11,9 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 
-def plot_learning_curves(
-    curves: Mapping[str, Sequence[Mapping[str, float]]], path: Path, *, title: str = ""
-) -> Path:
+def plot_learning_curves(curves: Mapping[str, Sequence[Mapping[str, float]]], path: Path, *, title: str = "") -> Path:
     """One line per run: rolling training success (at the curriculum tolerance)."""
     fig, axes = plt.subplots(1, 3, figsize=(15, 4))
     for label, rows in curves.items():

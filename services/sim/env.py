@@ -80,9 +80,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self._substeps = cfg.substeps
         self._index_model()
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(obs_size(cfg),), dtype=np.float32)
-        self._act_space = spaces.Box(
-            -1.0, 1.0, shape=(action_size(cfg.action_mode),), dtype=np.float32
-        )
+        self._act_space = spaces.Box(-1.0, 1.0, shape=(action_size(cfg.action_mode),), dtype=np.float32)
         self._rng = np.random.default_rng(cfg.seed)
         self._jac = np.zeros((3, self.model.nv))
         self._step = 0
@@ -104,15 +102,9 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
     def _index_model(self) -> None:
         m = self.model
         n = self.n
-        self.qadr = np.array(
-            [[m.jnt_qposadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)]
-        )
-        self.dadr = np.array(
-            [[m.jnt_dofadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)]
-        )
-        self.act_ids = np.array(
-            [[m.actuator(f"ur5_{i}/{j}").id for j in JOINT_NAMES] for i in range(n)]
-        )
+        self.qadr = np.array([[m.jnt_qposadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)])
+        self.dadr = np.array([[m.jnt_dofadr[m.joint(f"ur5_{i}/{j}").id] for j in JOINT_NAMES] for i in range(n)])
+        self.act_ids = np.array([[m.actuator(f"ur5_{i}/{j}").id for j in JOINT_NAMES] for i in range(n)])
         self.flange_ids = np.array([m.site(f"ur5_{i}/flange").id for i in range(n)])
         self.target_ids = np.array([m.site(f"target_{i}").id for i in range(n)])
         self.base_pos = np.array(self.layout.base_positions, dtype=np.float64)
@@ -131,9 +123,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             name = m.geom(g).name
             if name.startswith("ur5_"):
                 self.geom_arm[g] = int(name.split("/")[0][4:])
-        self.point_geoms = np.array(
-            [[m.geom(f"ur5_{i}/{g}").id for g in POINT_GEOMS] for i in range(n)]
-        )
+        self.point_geoms = np.array([[m.geom(f"ur5_{i}/{g}").id for g in POINT_GEOMS] for i in range(n)])
         self.capsule_half = m.geom_size[self.point_geoms[0, :_CAPSULE_WITH_ENDS], 1].copy()
         owner = np.repeat(np.arange(n), POINTS_PER_ARM)
         self._same_arm = owner[:, None] == owner[None, :]
@@ -205,10 +195,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
                 others = np.delete(self.base_pos, i, axis=0)
                 if others.size and np.min(np.linalg.norm(others[:, :2] - p[:2], axis=1)) < 0.2:
                     continue  # not on top of another arm's pedestal
-                if (
-                    i
-                    and np.min(np.linalg.norm(targets[:i] - p, axis=1)) < cfg.target_min_separation
-                ):
+                if i and np.min(np.linalg.norm(targets[:i] - p, axis=1)) < cfg.target_min_separation:
                     continue
                 best = p
                 break

@@ -70,9 +70,7 @@ def gl_available(backend: str | None = None) -> bool:
     env = dict(os.environ)
     env["MUJOCO_GL"] = backend or os.environ.get("MUJOCO_GL", "egl")
     try:
-        proc = subprocess.run(
-            [sys.executable, "-c", _PROBE], env=env, capture_output=True, timeout=60
-        )
+        proc = subprocess.run([sys.executable, "-c", _PROBE], env=env, capture_output=True, timeout=60)
     except (OSError, subprocess.TimeoutExpired):
         return False
     return proc.returncode == 0

@@ -106,13 +106,10 @@ class LayoutSpec:
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> LayoutSpec:
         obstacles = tuple(
-            Obstacle(pos=tuple(o["pos"]), half_size=tuple(o["half_size"]))
-            for o in data.get("obstacles", ())
+            Obstacle(pos=tuple(o["pos"]), half_size=tuple(o["half_size"])) for o in data.get("obstacles", ())
         )
         return cls(
-            base_positions=tuple(
-                (float(p[0]), float(p[1]), float(p[2])) for p in data["base_positions"]
-            ),
+            base_positions=tuple((float(p[0]), float(p[1]), float(p[2])) for p in data["base_positions"]),
             base_yaws=tuple(float(y) for y in data["base_yaws"]),
             workspace_low=tuple(data.get("workspace_low", (-1.5, -1.5, 0.0))),
             workspace_high=tuple(data.get("workspace_high", (1.5, 1.5, 1.0))),

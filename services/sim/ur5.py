@@ -190,9 +190,7 @@ def add_ur5(
             damping=0.0,
         )
         _add_link_geoms(body, i, prefix, masks, blue if i in (1, 2) else grey)
-        act = spec.add_actuator(
-            name=prefix + jname, target=prefix + jname, trntype=mujoco.mjtTrn.mjTRN_JOINT
-        )
+        act = spec.add_actuator(name=prefix + jname, target=prefix + jname, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         act.set_to_velocity(kv=SERVO_KV[i])
         act.ctrlrange = [-MAX_JOINT_SPEED, MAX_JOINT_SPEED]
         act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
@@ -202,9 +200,7 @@ def add_ur5(
         quat = _quat_x(DH_ALPHA[i])
         parent = body
     # Flange: DH frame 6 = last body's frame moved by Trans_z(d6) (a6 = alpha6 = 0).
-    parent.add_site(
-        name=prefix + "flange", pos=list(pos), size=[0.012, 0.0, 0.0], rgba=[0.9, 0.5, 0.1, 1.0]
-    )
+    parent.add_site(name=prefix + "flange", pos=list(pos), size=[0.012, 0.0, 0.0], rgba=[0.9, 0.5, 0.1, 1.0])
 
 
 def _add_link_geoms(

@@ -1,0 +1,113 @@
+"""``POST /v1/jobs``, ``GET /v1/jobs``, ``GET /v1/jobs/{id}``, ``DELETE /v1/jobs/{id}``."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from celery import Celery
+from fastapi import APIRouter, Depends, Path, Query, Request, Response
+from fastapi.responses import JSONResponse
+
+from services.api.deps import ClientDep, ReadScope, SettingsDep, WriteScope
+from services.api.problems import problem
+from services.core.settings import Settings
+from services.ingest.models import NODE_ID_PATTERN
+from services.jobs import service
+from services.jobs.models import JobCreate, JobOut, JobPage, JobState
+
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+JobId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["job:3f2a9c"])]
+_ERRORS: dict[int | str, dict[str, str]] = {
+    401: {"description": "No or unknown API key"},
+    404: {"description": "No such job"},
+    422: {"description": "Invalid request; `violations` lists every problem"},
+    503: {"description": "Neo4j is unavailable; see Retry-After"},
+}
+
+
+async def get_celery(request: Request) -> Celery:
+    celery: Celery = request.app.state.celery
+    return celery
+
+
+CeleryDep = Annotated[Celery, Depends(get_celery)]
+
+
+def budget_violations(body: JobCreate, settings: Settings) -> list[dict[str, str]]:
+    """Limits checked before any work: the budget may not exceed the configured maxima."""
+    out = []
+    if body.budget.timesteps is not None and body.budget.timesteps > settings.job_max_timesteps:
+        out.append(
+            {
+                "path": "body.budget.timesteps",
+                "message": f"at most {settings.job_max_timesteps} timesteps",
+                "type": "less_than_equal",
+            }
+        )
+    if body.budget.wall_clock_s is not None and body.budget.wall_clock_s > settings.job_max_wall_clock_s:
+        out.append(
+            {
+                "path": "body.budget.wall_clock_s",
+                "message": f"at most {settings.job_max_wall_clock_s} s",
+                "type": "less_than_equal",
+            }
+        )
+    return out
+
+
+@router.post(
+    "",
+    response_model=JobOut,
+    status_code=202,
+    responses=_ERRORS,
+    dependencies=[WriteScope],
+    summary="Queue a training job (Algorithm 2 on a worker)",
+)
+async def create_job(
+    body: JobCreate, client: ClientDep, celery: CeleryDep, settings: SettingsDep, response: Response
+) -> JobOut | JSONResponse:
+    violations = budget_violations(body, settings)
+    if violations:
+        return problem(422, "Invalid request", f"{len(violations)} violation(s)", violations=violations)
+    job, created = await service.create(client, celery, body=body)
+    response.status_code = 202 if created else 200
+    response.headers["Location"] = f"/v1/jobs/{job.id}"
+    return job
+
+
+@router.get("", response_model=JobPage, responses=_ERRORS, dependencies=[ReadScope], summary="List jobs, newest first")
+async def list_jobs(
+    client: ClientDep,
+    state: Annotated[JobState | None, Query(description="Only jobs in this state.")] = None,
+    limit: Annotated[int, Query(ge=1, le=200)] = 20,
+    cursor: Annotated[str | None, Query(max_length=500, description="`next_cursor` of the previous page.")] = None,
+) -> JobPage | JSONResponse:
+    try:
+        return await service.list_jobs(client, state=state, limit=limit, cursor=cursor)
+    except service.BadJobCursor as exc:
+        violation = {"path": "query.cursor", "message": str(exc), "type": "bad_cursor"}
+        return problem(422, "Invalid request", str(exc), violations=[violation])
+
+
+@router.get("/{job_id}", response_model=JobOut, responses=_ERRORS, dependencies=[ReadScope], summary="One job")
+async def get_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
+    try:
+        return await service.get(client, job_id=job_id)
+    except service.JobNotFound as exc:
+        return problem(404, "Job not found", str(exc))
+
+
+@router.delete(
+    "/{job_id}",
+    response_model=JobOut,
+    responses={**_ERRORS, 409: {"description": "The job already succeeded or failed"}},
+    dependencies=[WriteScope],
+    summary="Cancel a job (a running one stops cleanly and keeps its partial checkpoint)",
+)
+async def cancel_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
+    try:
+        return await service.cancel(client, job_id=job_id)
+    except service.JobNotFound as exc:
+        return problem(404, "Job not found", str(exc))
+    except service.JobFinished as exc:
+        return problem(409, "Job already finished", str(exc))

@@ -1,0 +1,53 @@
+"""``ikg worker`` (a Celery worker on Redis) and ``ikg jobs reconcile``."""
+
+from __future__ import annotations
+
+import json
+
+import typer
+
+jobs_app = typer.Typer(help="Training jobs (the Celery worker pool).", no_args_is_help=True)
+
+
+def register(app: typer.Typer) -> None:
+    app.add_typer(jobs_app, name="jobs")
+
+    @app.command()
+    def worker(
+        queues: str = typer.Option("training,default", help="Comma-separated queues to consume."),
+        concurrency: int = typer.Option(None, help="Pool processes; default IKG_WORKER_CONCURRENCY."),
+        loglevel: str = typer.Option("INFO", help="Celery log level."),
+        hostname: str = typer.Option("ikg@%h", help="Worker node name (unique per worker on a host)."),
+        pool: str = typer.Option("prefork", help="prefork (default; a killed child is detected) or solo."),
+    ) -> None:
+        """Start a worker: trains queued jobs, writes policies back, runs the reconciler."""
+        from services.core.settings import get_settings
+        from workers.app import app as celery_app
+
+        settings = get_settings()
+        argv = [
+            "worker",
+            f"--queues={queues}",
+            f"--concurrency={concurrency or settings.worker_concurrency}",
+            f"--loglevel={loglevel}",
+            f"--hostname={hostname}",
+            f"--pool={pool}",
+            "--prefetch-multiplier=1",
+        ]
+        celery_app.worker_main(argv)
+
+    @jobs_app.command("reconcile")
+    def reconcile() -> None:
+        """Re-queue jobs whose worker died and re-enqueue queued jobs Redis lost (one round)."""
+        from workers.tasks import reconcile_once
+
+        report = reconcile_once()
+        typer.echo(
+            json.dumps(
+                {
+                    "requeued_stale": report.requeued_stale,
+                    "failed_stale": report.failed_stale,
+                    "reenqueued_lost": report.reenqueued_lost,
+                }
+            )
+        )

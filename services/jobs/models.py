@@ -1,0 +1,130 @@
+"""Public schemas of the job endpoints (create / public separation)."""
+
+from __future__ import annotations
+
+import json
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from services.ingest.models import NODE_ID_PATTERN
+from services.jobs.spec import Budget, TrainingSpec
+
+JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+JobKind = Literal["training", "noop"]
+JOB_ID_PATTERN = r"^job:[A-Za-z0-9_\-]{1,100}$"
+MAX_RESOURCES = 64
+
+
+class JobCreate(BaseModel):
+    """A training job. ``kind: noop`` only exercises the queue (API -> Redis -> worker)."""
+
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {
+                    "spec": {"env": {"n_arms": 4, "action_mode": "task"}},
+                    "budget": {"timesteps": 500},
+                    "task_id": "task:multi_robot_reaching",
+                    "resource_ids": ["resource:ur5"],
+                }
+            ]
+        },
+    )
+
+    id: str | None = Field(
+        default=None, pattern=JOB_ID_PATTERN, description="Optional id; posting the same id again is a no-op."
+    )
+    kind: JobKind = "training"
+    spec: TrainingSpec = Field(default_factory=TrainingSpec)
+    budget: Budget = Field(default_factory=Budget)
+    seed: int = Field(default=0, ge=0, le=2**31 - 1)
+    task_id: str | None = Field(default=None, pattern=NODE_ID_PATTERN, description="Task the policy will solve.")
+    configuration_id: str | None = Field(
+        default=None, pattern=NODE_ID_PATTERN, description="Configuration (from /v1/configure) the job trains."
+    )
+    resource_ids: list[str] = Field(
+        default_factory=list,
+        max_length=MAX_RESOURCES,
+        description="Resources (agents) the policy is linked to.",
+    )
+
+
+class JobProgress(BaseModel):
+    timesteps: int = 0
+    total_timesteps: int | None = None
+    fraction: float = 0.0
+    success_rate: float | None = None
+    collision_rate: float | None = None
+    eta_s: float | None = None
+    curve_point: dict[str, Any] | None = Field(default=None, description="The latest learning-curve point.")
+
+
+class JobPhases(BaseModel):
+    """Seconds spent in each phase of the latest attempt."""
+
+    queue_wait_s: float | None = None
+    train_s: float | None = None
+    eval_s: float | None = None
+    writeback_s: float | None = None
+
+
+class JobOut(BaseModel):
+    id: str
+    kind: JobKind
+    state: JobState
+    policy_id: str | None = Field(default=None, description="Set once the job has succeeded.")
+    error: str | None = None
+    progress: JobProgress
+    phases: JobPhases
+    attempts: int = 0
+    cancel_requested: bool = False
+    checkpoint_path: str | None = Field(default=None, description="Run directory of the latest attempt.")
+    config_hash: str | None = None
+    task_id: str | None = None
+    configuration_id: str | None = None
+    budget: Budget
+    created_ts: float
+    started_ts: float | None = None
+    finished_ts: float | None = None
+    heartbeat_ts: float | None = None
+    worker: str | None = None
+
+    @classmethod
+    def from_props(cls, props: dict[str, Any]) -> JobOut:
+        point = props.get("curve_point_json")
+        return cls(
+            id=props["id"],
+            kind=props.get("kind", "training"),
+            state=props["status"],
+            policy_id=props.get("policy_id"),
+            error=props.get("error"),
+            progress=JobProgress(
+                timesteps=int(props.get("timesteps") or 0),
+                total_timesteps=props.get("total_timesteps"),
+                fraction=float(props.get("progress") or 0.0),
+                success_rate=props.get("success_rate"),
+                collision_rate=props.get("collision_rate"),
+                eta_s=props.get("eta_s"),
+                curve_point=json.loads(point) if point else None,
+            ),
+            phases=JobPhases(**{k: props.get(k) for k in JobPhases.model_fields}),
+            attempts=int(props.get("attempts") or 0),
+            cancel_requested=bool(props.get("cancel_requested") or False),
+            checkpoint_path=props.get("checkpoint_path"),
+            config_hash=props.get("config_hash"),
+            task_id=props.get("task_id"),
+            configuration_id=props.get("configuration_id"),
+            budget=Budget.model_validate_json(props.get("budget_json") or "{}"),
+            created_ts=float(props.get("created_ts") or 0.0),
+            started_ts=props.get("started_ts"),
+            finished_ts=props.get("finished_ts"),
+            heartbeat_ts=props.get("heartbeat_ts"),
+            worker=props.get("worker"),
+        )
+
+
+class JobPage(BaseModel):
+    items: list[JobOut]
+    next_cursor: str | None = Field(description="Pass as `cursor` for the next page; null on the last page.")

@@ -1,0 +1,80 @@
+"""The reconciler: Neo4j holds the truth about jobs, Redis only carries them.
+
+Run periodically by every worker (and by ``ikg jobs reconcile``). Two repairs, both
+idempotent, so any number of reconcilers may run at once:
+
+* a ``running`` job whose heartbeat is older than ``job_stale_after_s`` lost its worker
+  (SIGKILL, host down): it goes back to ``queued`` and is enqueued again, or becomes
+  ``failed`` after ``job_max_attempts`` deliveries. It is never left running forever;
+* a ``queued`` job that Redis no longer holds (a Redis restart without persistence, a
+  publish that failed while Redis was down) is enqueued again.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import redis
+
+from services.core.settings import Settings
+from services.jobs.sync_graph import SyncGraph
+
+log = logging.getLogger(__name__)
+Enqueue = Callable[[str], None]
+
+
+@dataclass
+class ReconcileReport:
+    requeued_stale: list[str] = field(default_factory=list)
+    failed_stale: list[str] = field(default_factory=list)
+    reenqueued_lost: list[str] = field(default_factory=list)
+
+    @property
+    def changed(self) -> bool:
+        return bool(self.requeued_stale or self.failed_stale or self.reenqueued_lost)
+
+
+def reconcile(
+    *,
+    graph: SyncGraph,
+    redis_client: redis.Redis,
+    enqueue: Enqueue,
+    settings: Settings,
+    queue: str,
+    now: float | None = None,
+) -> ReconcileReport:
+    from services.jobs.queue import job_ids_in_redis
+
+    now = time.time() if now is None else now
+    report = ReconcileReport()
+    stale_before = now - settings.job_stale_after_s
+    for row in graph.read("jobs/stale_running", stale_before=stale_before):
+        done = graph.write(
+            "jobs/requeue_stale",
+            id=row["id"],
+            stale_before=stale_before,
+            max_attempts=settings.job_max_attempts,
+            error=f"worker lost: no heartbeat for {settings.job_stale_after_s:.0f} s, "
+            f"{settings.job_max_attempts} attempt(s) used",
+            now=now,
+        )
+        if not done:
+            continue
+        if done[0]["status"] == "queued":
+            enqueue(row["id"])
+            report.requeued_stale.append(row["id"])
+        else:
+            report.failed_stale.append(row["id"])
+    held = job_ids_in_redis(redis_client, queue)
+    for row in graph.read("jobs/queued_jobs", before=now - settings.job_requeue_after_s):
+        if row["id"] in held or row["id"] in report.requeued_stale:
+            continue
+        enqueue(row["id"])
+        graph.write("jobs/mark_enqueued", id=row["id"], now=now)
+        report.reenqueued_lost.append(row["id"])
+    if report.changed:
+        log.warning("reconciler: %s", report)
+    return report

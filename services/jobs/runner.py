@@ -1,0 +1,296 @@
+"""One attempt at a job, on a worker: claim, train, evaluate, write back (Algorithm 2, Step 4).
+
+Every step is guarded by the claim token written when the attempt took the job, so a
+duplicate delivery does nothing and an attempt that lost the job (its heartbeat went
+stale and the reconciler handed the job to another worker) cannot write a result.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import os
+import socket
+import threading
+import time
+import uuid
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from services.core.settings import Settings
+from services.jobs.spec import Budget, TrainingSpec
+from services.jobs.sync_graph import SyncGraph
+from services.policies.packaging import (
+    PolicyMetrics,
+    configuration_id_for,
+    configuration_properties,
+    policy_id_for_job,
+    policy_properties,
+)
+from services.policies.store import ArtifactStore
+
+log = logging.getLogger(__name__)
+MAX_ERROR_CHARS = 2_000
+
+
+@dataclass
+class AttemptState:
+    """Shared between the training callback and the heartbeat thread."""
+
+    started: float = field(default_factory=time.monotonic)
+    wall_clock_s: float | None = None
+    stop_reason: str | None = None
+    """``cancelled`` (DELETE), ``lost_claim`` (re-queued elsewhere) or ``budget`` (wall clock)."""
+    progress: dict[str, Any] = field(default_factory=dict)
+    curve: list[dict[str, float]] = field(default_factory=list)
+    curve_every: int = 1
+    _last_curve: int = -1
+
+    def report(self, progress: dict[str, Any]) -> bool:
+        """The ProgressCallback hook: remember progress, say whether to go on."""
+        self.progress = progress
+        steps = int(progress["timesteps"])
+        if self._last_curve < 0 or steps - self._last_curve >= self.curve_every:
+            self._last_curve = steps
+            self.curve.append(_curve_point(progress))
+        if self.wall_clock_s is not None and time.monotonic() - self.started >= self.wall_clock_s:
+            self.stop_reason = self.stop_reason or "budget"
+        return self.stop_reason is None
+
+
+def _curve_point(progress: dict[str, Any]) -> dict[str, float]:
+    def num(key: str) -> float:
+        value = progress.get(key)
+        return float("nan") if value is None else float(value)
+
+    return {
+        "timesteps": num("timesteps"),
+        "wall_s": num("elapsed_s"),
+        "success_rate": num("success_rate"),
+        "collision_rate": num("collision_rate"),
+        "tolerance": num("tolerance"),
+        "eval_success_rate": num("eval_success_rate"),
+    }
+
+
+def _json_safe(value: Any) -> Any:
+    if isinstance(value, float) and (value != value or value in (float("inf"), float("-inf"))):
+        return None
+    return value
+
+
+def progress_properties(progress: dict[str, Any]) -> dict[str, Any]:
+    """Job properties from a ProgressCallback report (timesteps, success, ETA, curve point)."""
+    if not progress:
+        return {}
+    eta = _json_safe(progress.get("eta_s"))
+    return {
+        "timesteps": int(progress["timesteps"]),
+        "total_timesteps": int(progress["total_timesteps"]),
+        "progress": float(progress["fraction"]),
+        "success_rate": float(progress["success_rate"]),
+        "collision_rate": float(progress["collision_rate"]),
+        "eta_s": None if eta is None else float(eta),
+        "curve_point_json": json.dumps({k: _json_safe(v) for k, v in _curve_point(progress).items()}),
+    }
+
+
+class Heartbeat(threading.Thread):
+    """Writes progress + heartbeat every ``interval``; reads cancel requests and claim loss."""
+
+    def __init__(self, graph: SyncGraph, job_id: str, claim: str, state: AttemptState, interval: float) -> None:
+        super().__init__(name=f"heartbeat-{job_id}", daemon=True)
+        self.graph, self.job_id, self.claim, self.state, self.interval = graph, job_id, claim, state, interval
+        self._done = threading.Event()
+
+    def beat(self) -> None:
+        rows = self.graph.write(
+            "jobs/heartbeat",
+            id=self.job_id,
+            claim=self.claim,
+            now=time.time(),
+            progress=progress_properties(self.state.progress),
+        )
+        if not rows:
+            self.state.stop_reason = "lost_claim"
+        elif rows[0]["cancel"]:
+            self.state.stop_reason = self.state.stop_reason or "cancelled"
+
+    def run(self) -> None:
+        while not self._done.wait(self.interval):
+            try:
+                self.beat()
+            except Exception:  # a Neo4j blip must not kill training; the next beat retries
+                log.warning("heartbeat for %s failed", self.job_id, exc_info=True)
+
+    def stop(self) -> None:
+        self._done.set()
+        self.join(timeout=self.interval + 5)
+
+
+def worker_name() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _dead_claim(job: dict[str, Any]) -> str | None:
+    """The claim of a running attempt on this host whose process is gone (a killed child)."""
+    host, _, pid = str(job.get("worker") or "").rpartition(":")
+    if job.get("status") != "running" or host != socket.gethostname() or not pid.isdigit():
+        return None
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return str(job.get("claim") or "") or None
+    except PermissionError:
+        return None
+    return None
+
+
+def run_job(job_id: str, *, settings: Settings, graph: SyncGraph) -> dict[str, Any]:
+    """Run one delivery of a job; return a small summary (also the Celery result)."""
+    rows = graph.read("jobs/get_job", id=job_id)
+    if not rows:
+        return {"job_id": job_id, "outcome": "missing"}
+    claim = uuid.uuid4().hex
+    now = time.time()
+    attempt_dir = settings.job_runs_dir / job_id.replace(":", "_") / f"attempt-{claim[:8]}"
+    claimed = graph.write(
+        "jobs/claim_job",
+        id=job_id,
+        claim=claim,
+        worker=worker_name(),
+        now=now,
+        stale_before=now - settings.job_stale_after_s,
+        takeover_claim=_dead_claim(rows[0]["job"]) or "",
+        checkpoint_path=str(attempt_dir),
+    )
+    if not claimed:
+        return {"job_id": job_id, "outcome": "duplicate", "state": rows[0]["job"].get("status")}
+    job = claimed[0]["job"]
+    try:
+        if job.get("kind") == "noop":
+            graph.write("jobs/finish_job", id=job_id, claim=claim, status="succeeded", now=time.time(), props={})
+            return {"job_id": job_id, "outcome": "succeeded"}
+        return _train(job, claim=claim, attempt_dir=attempt_dir, settings=settings, graph=graph)
+    except Exception as exc:
+        log.exception("job %s failed", job_id)
+        error = f"{type(exc).__name__}: {exc}"[:MAX_ERROR_CHARS]
+        graph.write("jobs/finish_job", id=job_id, claim=claim, status="failed", now=time.time(), props={"error": error})
+        return {"job_id": job_id, "outcome": "failed", "error": error}
+
+
+def _train(
+    job: dict[str, Any], *, claim: str, attempt_dir: Path, settings: Settings, graph: SyncGraph
+) -> dict[str, Any]:
+    from services.marl.callbacks import ProgressCallback
+    from services.marl.train import train
+
+    job_id = str(job["id"])
+    spec = TrainingSpec.model_validate_json(job["spec_json"])
+    budget = Budget.model_validate_json(job.get("budget_json") or "{}")
+    config = spec.train_config(
+        out_dir=attempt_dir, seed=int(job.get("seed") or 0), budget=budget, torch_threads=settings.worker_torch_threads
+    )
+    state = AttemptState(wall_clock_s=budget.wall_clock_s, curve_every=max(1, config.total_timesteps // 100))
+    heartbeat = Heartbeat(graph, job_id, claim, state, settings.job_heartbeat_s)
+    heartbeat.start()
+    t0 = time.perf_counter()
+    try:
+        callback = ProgressCallback(
+            state.report, total_timesteps=config.total_timesteps, every=max(1, 5 * config.env.n_arms)
+        )
+        result = train(config, callback=callback)
+    finally:
+        heartbeat.stop()
+    train_s = time.perf_counter() - t0
+    if state.stop_reason == "lost_claim":
+        return {"job_id": job_id, "outcome": "lost_claim"}
+    done = {**progress_properties(state.progress), "train_s": train_s, "timesteps": result.timesteps}
+    if state.stop_reason == "cancelled":
+        graph.write("jobs/finish_job", id=job_id, claim=claim, status="cancelled", now=time.time(), props=done)
+        return {"job_id": job_id, "outcome": "cancelled", "checkpoint": str(result.artifact_path)}
+    return _evaluate_and_write_back(
+        job, spec=spec, claim=claim, result=result, state=state, done=done, settings=settings, graph=graph
+    )
+
+
+def _evaluate_and_write_back(
+    job: dict[str, Any],
+    *,
+    spec: TrainingSpec,
+    claim: str,
+    result: Any,
+    state: AttemptState,
+    done: dict[str, Any],
+    settings: Settings,
+    graph: SyncGraph,
+) -> dict[str, Any]:
+    from services.marl.artifact import resolve_artifact, versions
+    from services.marl.evaluate import EVAL_SEED, PolicyController, run_episodes
+    from services.marl.plots import plot_learning_curves
+    from services.policies.loader import load_model
+    from services.sim.env import MultiUR5Env
+
+    job_id = str(job["id"])
+    store = ArtifactStore(settings.artifact_store_dir)
+    zip_path, json_path = resolve_artifact(result.artifact_path)
+    sha256 = store.put_file(zip_path, "zip")
+    store.put_file(json_path, "json")
+
+    t_eval = time.perf_counter()
+    env_cfg = spec.env_config()
+    model = load_model(store, sha256)
+    env = MultiUR5Env(env_cfg.with_(seed=None))
+    report = run_episodes(
+        env, PolicyController(model, env.possible_agents), episodes=spec.final_eval_episodes, seed=EVAL_SEED
+    )
+    eval_s = time.perf_counter() - t_eval
+
+    t_wb = time.perf_counter()
+    curve_png = plot_learning_curves(
+        {f"{env_cfg.n_arms} arms (train, stochastic)": state.curve},
+        Path(result.artifact_path).parent / "job_curve.png",
+        title=job_id,
+    )
+    curve_sha = store.put_file(curve_png, "png")
+    config_hash = spec.config_hash()
+    metrics = PolicyMetrics(
+        success_rate=report.success_rate,
+        collision_rate=report.collision_rate,
+        eval_episodes=report.episodes,
+        train_success_rate=result.success_rate,
+        trained_steps=result.timesteps,
+        wall_time_s=result.wall_time_s,
+        seed=int(job.get("seed") or 0),
+    )
+    policy_id = policy_id_for_job(job_id)
+    source = f"training job {job_id}"
+    rows = graph.write(
+        "policies/write_back",
+        job_id=job_id,
+        claim=claim,
+        policy_id=policy_id,
+        policy=policy_properties(
+            name=f"Shared SAC policy, {env_cfg.n_arms} UR5 ({job_id})",
+            env=env_cfg,
+            config_hash=config_hash,
+            sha256=sha256,
+            metrics=metrics,
+            versions=versions(),
+            curve=state.curve,
+            curve_sha256=curve_sha,
+            job_id=job_id,
+            source=source,
+        ),
+        configuration_id=job.get("configuration_id") or configuration_id_for(config_hash),
+        configuration=configuration_properties(env_cfg, config_hash, source=source),
+        task_id=job.get("task_id") or "",
+        resource_ids=list(job.get("resource_ids") or []),
+        now=time.time(),
+        job={**done, "eval_s": eval_s},
+    )
+    if not rows:
+        return {"job_id": job_id, "outcome": "lost_claim"}
+    graph.write("jobs/set_job_props", id=job_id, props={"writeback_s": time.perf_counter() - t_wb})
+    return {"job_id": job_id, "outcome": "succeeded", "policy_id": policy_id}

@@ -1,0 +1,67 @@
+"""Public schema of a stored policy."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from pydantic import BaseModel, Field
+
+
+class PolicyMetricsOut(BaseModel):
+    success_rate: float | None = Field(description="Deterministic evaluation success rate.")
+    collision_rate: float | None = None
+    eval_episodes: int | None = None
+    train_success_rate: float | None = None
+    trained_steps: int | None = None
+    wall_time_s: float | None = None
+    seed: int | None = None
+
+
+class PolicyOut(BaseModel):
+    id: str
+    name: str | None = None
+    algorithm: str | None = None
+    n_agents: int | None = None
+    action_mode: str | None = None
+    config_hash: str | None = None
+    sha256: str | None = Field(default=None, description="sha256 of the SB3 zip, checked before every load.")
+    metrics: PolicyMetricsOut
+    versions: dict[str, str] = Field(default_factory=dict)
+    job_id: str | None = None
+    configurations: list[str] = Field(default_factory=list, description="Configurations it was trained with.")
+    solved_for: list[str] = Field(default_factory=list, description="Tasks, configurations and resources it solves.")
+    fused_into: str | None = Field(default=None, description="Eq. 13: the better policy this one was fused into.")
+    artifact_available: bool = Field(description="The artifact is in this service's store (downloadable, loadable).")
+    curve: list[dict[str, Any]] = Field(default_factory=list, description="Learning-curve points.")
+    created_at: str | None = None
+
+    @classmethod
+    def from_row(cls, row: dict[str, Any], *, artifact_available: bool) -> PolicyOut:
+        p = row["policy"]
+        try:
+            versions = json.loads(p.get("versions_json") or "{}")
+        except ValueError:
+            versions = {}
+        try:
+            curve = json.loads(p.get("curve_json") or "[]")
+        except ValueError:
+            curve = []
+        return cls(
+            id=p["id"],
+            name=p.get("name"),
+            algorithm=p.get("algorithm"),
+            n_agents=p.get("n_agents"),
+            action_mode=p.get("action_mode"),
+            config_hash=p.get("config_hash"),
+            sha256=p.get("sha256"),
+            metrics=PolicyMetricsOut(**{k: p.get(k) for k in PolicyMetricsOut.model_fields}),
+            versions={str(k): str(v) for k, v in versions.items()} if isinstance(versions, dict) else {},
+            job_id=p.get("job_id"),
+            configurations=row.get("configurations") or [],
+            solved_for=row.get("solved_for") or [],
+            fused_into=p.get("fused_into"),
+            artifact_available=artifact_available,
+            curve=curve if isinstance(curve, list) else [],
+            created_at=p.get("created_at"),
+        )

@@ -1,0 +1,113 @@
+"""Step 4 packaging: a trained policy's artifact, metrics and provenance as graph properties.
+
+The worker stores the files (zip, metadata JSON, learning-curve PNG) in the artifact
+store and writes the Policy node with what :func:`policy_properties` returns, plus the
+Configuration it was trained with (:func:`configuration_properties`), in one
+transaction (``cypher/policies/write_back.cypher``).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from typing import Any
+
+from services.sim.config import EnvConfig
+
+ALGORITHM = "SAC (stable-baselines3), parameters shared by all agents"
+_ACTION_MODES = {"joint": "joint_velocity", "task": "task_space", "cylindrical": "task_space"}
+MAX_CURVE_POINTS = 200
+
+
+@dataclass(frozen=True)
+class PolicyMetrics:
+    success_rate: float
+    """Deterministic evaluation success (every arm within tolerance and held)."""
+    collision_rate: float
+    eval_episodes: int
+    train_success_rate: float
+    trained_steps: int
+    wall_time_s: float
+    seed: int
+
+
+def policy_id_for_job(job_id: str) -> str:
+    """One job produces at most one policy, so a redelivered write-back merges into it."""
+    return "policy:" + job_id.removeprefix("job:")
+
+
+def configuration_id_for(config_hash: str) -> str:
+    return f"configuration:{config_hash[:24]}"
+
+
+def thin_curve(points: list[dict[str, float]], limit: int = MAX_CURVE_POINTS) -> list[dict[str, float]]:
+    if len(points) <= limit:
+        return points
+    step = len(points) / limit
+    kept = [points[int(i * step)] for i in range(limit - 1)]
+    return [*kept, points[-1]]
+
+
+def policy_properties(
+    *,
+    name: str,
+    env: EnvConfig,
+    config_hash: str,
+    sha256: str,
+    metrics: PolicyMetrics,
+    versions: dict[str, str],
+    curve: list[dict[str, float]],
+    curve_sha256: str | None,
+    job_id: str | None,
+    source: str,
+) -> dict[str, Any]:
+    props: dict[str, Any] = {
+        "name": name,
+        "description": (
+            f"Shared SAC policy for {env.n_arms} UR5 arms ({env.action_mode} actions, "
+            f"{100 * env.tolerance:.0f} cm tolerance): {100 * metrics.success_rate:.0f}% success, "
+            f"{100 * metrics.collision_rate:.0f}% collisions over {metrics.eval_episodes} evaluation episodes."
+        ),
+        "algorithm": ALGORITHM,
+        "artifact_uri": f"sha256:{sha256}",
+        "sha256": sha256,
+        "success_rate": metrics.success_rate,
+        "collision_rate": metrics.collision_rate,
+        "eval_episodes": metrics.eval_episodes,
+        "train_success_rate": metrics.train_success_rate,
+        "trained_steps": metrics.trained_steps,
+        "wall_time_s": metrics.wall_time_s,
+        "seed": metrics.seed,
+        "n_agents": env.n_arms,
+        "action_mode": env.action_mode,
+        "config_hash": config_hash,
+        "versions_json": json.dumps(versions, sort_keys=True),
+        "curve_json": json.dumps(thin_curve(curve)),
+        "created_at": datetime.now(UTC).isoformat(),
+        "source": source,
+    }
+    if curve_sha256 is not None:
+        props["curve_sha256"] = curve_sha256
+    if job_id is not None:
+        props["job_id"] = job_id
+    return props
+
+
+def configuration_properties(env: EnvConfig, config_hash: str, *, source: str) -> dict[str, Any]:
+    """A Configuration node for a spec no stored configuration named (knowledge complement)."""
+    return {
+        "name": f"{env.n_arms} UR5 reaching, {env.action_mode} actions, {100 * env.tolerance:.0f} cm tolerance",
+        "description": "MARL configuration stored after training (section 3.3 knowledge complement).",
+        "n_agents": env.n_arms,
+        "action_mode": _ACTION_MODES[env.action_mode],
+        "observation_radius_m": env.obs_radius,
+        "tolerance_m": env.tolerance,
+        "horizon": env.horizon,
+        "reward_individual_weight": env.w_progress,
+        "reward_group_weight": env.w_group,
+        "collision_penalty": env.w_collision,
+        "spec_json": json.dumps(env.to_dict(), sort_keys=True),
+        "config_hash": config_hash,
+        "source": source,
+    }

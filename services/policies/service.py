@@ -1,0 +1,73 @@
+"""Policy verbs: ``get``, ``artifact_bytes``, ``curve_png``, ``find_reusable`` (the reuse half of Self-X)."""
+
+from __future__ import annotations
+
+import asyncio
+from typing import Literal
+
+from services.graph.client import GraphClient
+from services.policies.models import PolicyOut
+from services.policies.store import ArtifactStore, check_digest
+
+
+class PolicyNotFound(LookupError):
+    def __init__(self, policy_id: str) -> None:
+        super().__init__(f"no policy with id {policy_id!r}")
+
+
+class ArtifactUnavailable(LookupError):
+    """The policy has no artifact in this service's store (e.g. an ingested Policy node)."""
+
+
+def _available(store: ArtifactStore, sha256: object) -> bool:
+    return isinstance(sha256, str) and store.has(sha256, "zip")
+
+
+async def get(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> PolicyOut:
+    rows = await client.read("policies/get_policy", id=policy_id)
+    if not rows:
+        raise PolicyNotFound(policy_id)
+    return PolicyOut.from_row(rows[0], artifact_available=_available(store, rows[0]["policy"].get("sha256")))
+
+
+async def _stored_bytes(
+    client: GraphClient, store: ArtifactStore, *, policy_id: str, digest_key: str, kind: Literal["zip", "png"]
+) -> tuple[str, bytes]:
+    rows = await client.read("policies/get_policy", id=policy_id)
+    if not rows:
+        raise PolicyNotFound(policy_id)
+    digest = rows[0]["policy"].get(digest_key)
+    try:
+        check_digest(digest)
+    except ValueError as exc:
+        raise ArtifactUnavailable(f"policy {policy_id!r} has no {kind} in the artifact store") from exc
+    if not store.has(digest, kind):
+        raise ArtifactUnavailable(f"policy {policy_id!r} has no {kind} in the artifact store")
+    # Read once and verified; the response is built from exactly these bytes.
+    return digest, await asyncio.to_thread(store.read_verified, digest, kind)
+
+
+async def artifact_bytes(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> tuple[str, bytes]:
+    return await _stored_bytes(client, store, policy_id=policy_id, digest_key="sha256", kind="zip")
+
+
+async def curve_png(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> tuple[str, bytes]:
+    return await _stored_bytes(client, store, policy_id=policy_id, digest_key="curve_sha256", kind="png")
+
+
+async def find_reusable(
+    client: GraphClient, store: ArtifactStore, *, config_hash: str, min_success_rate: float
+) -> PolicyOut | None:
+    """The best stored policy for an equivalent configuration whose artifact this store holds.
+
+    Equivalent means the same canonical configuration hash (:func:`services.jobs.spec.config_hash`).
+    A Policy node without its artifact in the store (for example one a client ingested)
+    is never an answer: it could not be loaded.
+    """
+    rows = await client.read(
+        "policies/find_reusable", config_hash=config_hash, min_success_rate=min_success_rate, limit=20
+    )
+    for row in rows:
+        if _available(store, row["policy"].get("sha256")):
+            return await get(client, store, policy_id=row["policy"]["id"])
+    return None

@@ -1,0 +1,95 @@
+"""Thin Celery tasks: validate the payload, call a service function, report progress.
+
+Progress goes into the Job node in Neo4j (the heartbeat in ``services.jobs.runner``),
+which is what the API reads; Celery's own result only records the outcome.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import threading
+from typing import Any
+
+import redis
+from celery import Task
+from celery.signals import worker_process_init, worker_ready, worker_shutdown
+from pydantic import BaseModel, ConfigDict, Field
+
+from services.ingest.models import NODE_ID_PATTERN
+from services.jobs.queue import enqueue
+from services.jobs.reconciler import ReconcileReport, reconcile
+from services.jobs.runner import run_job
+from services.jobs.sync_graph import process_graph
+from workers.app import RECONCILE_TASK, RUN_JOB_TASK, TRAINING_QUEUE, app, settings_of
+
+log = logging.getLogger(__name__)
+
+
+class JobPayload(BaseModel):
+    """What a job message carries: only the id; everything else is read from Neo4j."""
+
+    model_config = ConfigDict(extra="forbid")
+    job_id: str = Field(pattern=NODE_ID_PATTERN, max_length=200)
+
+
+@app.task(name=RUN_JOB_TASK, bind=True, acks_late=True, reject_on_worker_lost=True)
+def run_job_task(self: Task, payload: dict[str, Any]) -> dict[str, Any]:
+    job = JobPayload.model_validate(payload)
+    settings = settings_of(app)
+    return run_job(job.job_id, settings=settings, graph=process_graph(settings))
+
+
+def reconcile_once() -> ReconcileReport:
+    settings = settings_of(app)
+    return reconcile(
+        graph=process_graph(settings),
+        redis_client=redis.Redis.from_url(settings.redis_url, socket_timeout=5),
+        enqueue=lambda job_id: (enqueue(app, job_id, task=RUN_JOB_TASK, queue=TRAINING_QUEUE), None)[1],
+        settings=settings,
+        queue=TRAINING_QUEUE,
+    )
+
+
+@app.task(name=RECONCILE_TASK)
+def reconcile_task() -> dict[str, list[str]]:
+    report = reconcile_once()
+    return {
+        "requeued_stale": report.requeued_stale,
+        "failed_stale": report.failed_stale,
+        "reenqueued_lost": report.reenqueued_lost,
+    }
+
+
+@worker_process_init.connect
+def _limit_threads(**_: Any) -> None:
+    """Each pool process trains with ``worker_torch_threads`` so N workers share the cores."""
+    import torch
+
+    threads = settings_of(app).worker_torch_threads
+    os.environ["OMP_NUM_THREADS"] = str(threads)
+    torch.set_num_threads(threads)
+
+
+_stop_reconciler = threading.Event()
+
+
+def _reconcile_forever() -> None:
+    every = settings_of(app).reconcile_every_s
+    while True:
+        try:
+            reconcile_once()
+        except Exception:  # Neo4j or Redis down: try again next round
+            log.warning("reconciler round failed", exc_info=True)
+        if _stop_reconciler.wait(every):
+            return
+
+
+@worker_ready.connect
+def _start_reconciler(**_: Any) -> None:
+    threading.Thread(target=_reconcile_forever, name="ikg-reconciler", daemon=True).start()
+
+
+@worker_shutdown.connect
+def _stop(**_: Any) -> None:
+    _stop_reconciler.set()
