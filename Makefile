@@ -14,10 +14,24 @@ install: .venv/.installed
 	uv sync --frozen
 	@touch $@
 
-## Start local Neo4j, seed the paper's examples, serve the API on http://127.0.0.1:8000.
+REDIS_PORT = $$($(PY) -c 'from urllib.parse import urlparse; from services.core.settings import get_settings; print(urlparse(get_settings().redis_url).port or 6379)')
+RUN_DIR := var/run
+
+## Start local Neo4j and Redis, seed the paper's examples and the committed policy, start
+## one training worker (log in var/run/worker.log), serve the API on http://127.0.0.1:8000.
 run: install
 	$(IKG) neo4j start
+	@mkdir -p $(RUN_DIR)
+	@port=$(REDIS_PORT); \
+	if redis-cli -p $$port ping >/dev/null 2>&1; then echo "Redis already answering on port $$port"; \
+	else redis-server --port $$port --bind 127.0.0.1 --daemonize yes --dir $(CURDIR)/$(RUN_DIR) \
+	  --pidfile $(CURDIR)/$(RUN_DIR)/redis.pid --logfile $(CURDIR)/$(RUN_DIR)/redis.log \
+	  --appendonly yes && echo "Redis started on port $$port"; fi
 	$(IKG) seed
+	@if [ -f $(RUN_DIR)/worker.pid ] && kill -0 $$(cat $(RUN_DIR)/worker.pid) 2>/dev/null; then \
+	  echo "Worker already running (pid $$(cat $(RUN_DIR)/worker.pid))"; \
+	else nohup $(IKG) worker > $(RUN_DIR)/worker.log 2>&1 & echo $$! > $(RUN_DIR)/worker.pid; \
+	  echo "Worker started (pid $$(cat $(RUN_DIR)/worker.pid), log $(RUN_DIR)/worker.log)"; fi
 	@if [ -z "$$IKG_API_KEYS" ]; then \
 	  key="dev-$$($(PY) -c 'import secrets; print(secrets.token_urlsafe(18))')"; \
 	  export IKG_API_KEYS="$$key:write"; \
@@ -26,8 +40,10 @@ run: install
 	echo "API docs: http://$${IKG_API_HOST:-127.0.0.1}:$${IKG_API_PORT:-8000}/docs"; \
 	exec $(IKG) serve
 
-## Stop the local Neo4j started by `make run`.
+## Stop the worker, Redis and Neo4j started by `make run`.
 stop:
+	-@if [ -f $(RUN_DIR)/worker.pid ]; then kill -TERM $$(cat $(RUN_DIR)/worker.pid) 2>/dev/null; rm -f $(RUN_DIR)/worker.pid; echo "worker stopped"; fi
+	-@if [ -f $(RUN_DIR)/redis.pid ]; then kill -TERM $$(cat $(RUN_DIR)/redis.pid) 2>/dev/null; rm -f $(RUN_DIR)/redis.pid; echo "redis stopped"; fi
 	-$(IKG) neo4j stop
 
 ## The whole suite against a real Neo4j that the tests start themselves.

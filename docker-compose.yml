@@ -1,12 +1,25 @@
-# The IKG-MARL service and its Neo4j 5.26 graph.
+# The full IKG-MARL stack: Neo4j 5.26, Redis 7, the API and a scalable Celery worker pool.
 #
-#   IKG_NEO4J_PASSWORD=... IKG_API_KEYS=mykey:write docker compose up --build
+#   IKG_NEO4J_PASSWORD=... IKG_API_KEYS=mykey:write docker compose up --build --scale worker=2
+#   docker compose run --rm api ikg seed          # the paper's example + the committed 4-arm policy
+#   docker compose --profile flower up flower     # optional Celery dashboard on :5555
 #
-# Neo4j needs a password of at least 8 characters; the default below is for dev
-# only (IKG_ENV=prod refuses it together with an empty IKG_API_KEYS).
-# The redis and worker (Celery, queues `training` and `default`) services arrive
-# with the worker issue.
+# Neo4j needs a password of at least 8 characters; the default below is for dev only
+# (IKG_ENV=prod refuses it together with an empty IKG_API_KEYS). The api and every
+# worker share the `ikg_var` volume: the policy artifact store lives there, so a
+# policy a worker writes is the one the API serves. Workers on other hosts need the
+# same store (a shared volume or mounted path) and the same Redis and Neo4j.
 name: ikg-marl
+
+x-ikg-env: &ikg-env
+  IKG_ENV: "${IKG_ENV:-dev}"
+  IKG_NEO4J_URI: "bolt://neo4j:7687"
+  IKG_NEO4J_USER: "neo4j"
+  IKG_NEO4J_PASSWORD: "${IKG_NEO4J_PASSWORD:-changethis-please}"
+  IKG_REDIS_URL: "redis://redis:6379/0"
+  IKG_API_KEYS: "${IKG_API_KEYS:-}"
+  IKG_ARTIFACT_DIR: "/app/var/artifacts"
+  IKG_RUNS_DIR: "/app/var/runs"
 
 services:
   neo4j:
@@ -31,6 +44,22 @@ services:
       start_period: 30s
     restart: unless-stopped
 
+  redis:
+    image: redis:7.4.2-alpine
+    # Append-only file: queued messages survive a Redis restart (and if they do not,
+    # the reconciler re-enqueues every queued job from Neo4j).
+    command: ["redis-server", "--appendonly", "yes"]
+    volumes:
+      - redis_data:/data
+    ports:
+      - "127.0.0.1:6379:6379"
+    healthcheck:
+      test: ["CMD", "redis-cli", "ping"]
+      interval: 5s
+      timeout: 3s
+      retries: 10
+    restart: unless-stopped
+
   api:
     build:
       context: .
@@ -38,17 +67,15 @@ services:
     image: ikg-marl:latest
     command: ["ikg", "serve", "--host", "0.0.0.0", "--port", "8000"]
     environment:
-      IKG_ENV: "${IKG_ENV:-dev}"
-      IKG_NEO4J_URI: "bolt://neo4j:7687"
-      IKG_NEO4J_USER: "neo4j"
-      IKG_NEO4J_PASSWORD: "${IKG_NEO4J_PASSWORD:-changethis-please}"
-      IKG_API_KEYS: "${IKG_API_KEYS:-}"
+      <<: *ikg-env
     ports:
       - "127.0.0.1:8000:8000"
     volumes:
       - ikg_var:/app/var
     depends_on:
       neo4j:
+        condition: service_healthy
+      redis:
         condition: service_healthy
     healthcheck:
       test:
@@ -62,7 +89,49 @@ services:
       start_period: 20s
     restart: unless-stopped
 
+  # Scale with `--scale worker=N`: no container name, no published port. Each replica
+  # trains one job at a time per pool process (IKG_WORKER_CONCURRENCY).
+  worker:
+    image: ikg-marl:latest
+    command: ["ikg", "worker", "--queues", "training,default", "--hostname", "ikg@%h"]
+    environment:
+      <<: *ikg-env
+      IKG_WORKER_CONCURRENCY: "${IKG_WORKER_CONCURRENCY:-1}"
+      IKG_WORKER_TORCH_THREADS: "${IKG_WORKER_TORCH_THREADS:-1}"
+      OMP_NUM_THREADS: "${IKG_WORKER_TORCH_THREADS:-1}"
+    volumes:
+      - ikg_var:/app/var
+    depends_on:
+      neo4j:
+        condition: service_healthy
+      redis:
+        condition: service_healthy
+      api:
+        condition: service_started
+    healthcheck:
+      test:
+        - CMD-SHELL
+        - "celery -A workers.app inspect ping --destination ikg@$$HOSTNAME --timeout 10 || exit 1"
+      interval: 30s
+      timeout: 20s
+      retries: 3
+      start_period: 60s
+    stop_grace_period: 60s
+    restart: unless-stopped
+
+  flower:
+    profiles: ["flower"]
+    image: mher/flower:2.0.1
+    command: ["celery", "--broker=redis://redis:6379/0", "flower", "--port=5555"]
+    ports:
+      - "127.0.0.1:5555:5555"
+    depends_on:
+      redis:
+        condition: service_healthy
+    restart: unless-stopped
+
 volumes:
   neo4j_data:
   neo4j_logs:
+  redis_data:
   ikg_var:

@@ -7,6 +7,8 @@ time, so it is checked here instead (no Docker engine needed).
 
 from __future__ import annotations
 
+import json
+import os
 import re
 import shutil
 import subprocess
@@ -61,7 +63,7 @@ def _command_text(service: dict[str, Any]) -> str:
 
 
 def test_services_exist(compose: dict[str, Any]) -> None:
-    assert {"neo4j", "api"} <= set(compose["services"])
+    assert {"neo4j", "redis", "api", "worker", "flower"} <= set(compose["services"])
 
 
 def test_neo4j_image_auth_volume_healthcheck(compose: dict[str, Any]) -> None:
@@ -71,8 +73,7 @@ def test_neo4j_image_auth_volume_healthcheck(compose: dict[str, Any]) -> None:
     assert auth.startswith("neo4j/") and "IKG_NEO4J_PASSWORD" in auth
     assert "none" not in auth.lower()
     volumes = [
-        str(v) if not isinstance(v, dict) else f"{v['source']}:{v['target']}"
-        for v in neo4j.get("volumes") or []
+        str(v) if not isinstance(v, dict) else f"{v['source']}:{v['target']}" for v in neo4j.get("volumes") or []
     ]
     data_volumes = [v for v in volumes if v.split(":")[1] == "/data"]
     assert data_volumes, "neo4j needs a volume for /data"
@@ -134,25 +135,69 @@ def test_dockerfile_serves_the_api_port() -> None:
         assert entry in ignored
 
 
-def _docker_compose_available() -> bool:
+def _docker_compose_config(*args: str, env: dict[str, str] | None = None) -> dict[str, Any]:
+    """``docker compose config`` resolved by the real compose CLI (the plugin .ci/run builds)."""
     docker = shutil.which("docker")
-    if docker is None:
-        return False
-    probe = subprocess.run(
-        [docker, "compose", "version"], capture_output=True, text=True, timeout=30, check=False
-    )
-    return probe.returncode == 0
-
-
-def test_docker_compose_config_is_valid() -> None:
-    if not _docker_compose_available():
-        pytest.skip("docker compose (v2 plugin) is not installed")
+    assert docker is not None, "the docker CLI is needed for `docker compose config`"
     result = subprocess.run(
-        ["docker", "compose", "-f", str(COMPOSE_FILE), "config", "-q"],
+        [docker, "compose", "-f", str(COMPOSE_FILE), *args, "config", "--format", "json"],
         capture_output=True,
         text=True,
-        timeout=60,
+        timeout=120,
         check=False,
         cwd=REPO_ROOT,
+        env={**{k: v for k, v in os.environ.items() if not k.startswith("IKG_")}, **(env or {})},
     )
     assert result.returncode == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert isinstance(data, dict)
+    return data
+
+
+@pytest.fixture(scope="module")
+def resolved() -> dict[str, Any]:
+    return _docker_compose_config()
+
+
+def test_docker_compose_config_resolves_the_full_stack(resolved: dict[str, Any]) -> None:
+    assert set(resolved["services"]) == {"neo4j", "redis", "api", "worker"}
+    with_flower = _docker_compose_config("--profile", "flower")
+    assert set(with_flower["services"]) == {"neo4j", "redis", "api", "worker", "flower"}
+    for name, service in with_flower["services"].items():
+        assert service.get("healthcheck") or name == "flower", f"{name} has no healthcheck"
+        image = service["image"]
+        assert ":" in image and not image.endswith(":latest") or name in ("api", "worker"), f"{name}: pin {image}"
+    assert re.fullmatch(r"redis:7\.\d+\.\d+(-alpine)?", resolved["services"]["redis"]["image"])
+    assert resolved["services"]["neo4j"]["image"] == "neo4j:5.26-community"
+    assert re.fullmatch(r"mher/flower:\d+\.\d+\.\d+", with_flower["services"]["flower"]["image"])
+
+
+def test_worker_is_scalable_and_configured_from_settings(resolved: dict[str, Any]) -> None:
+    worker, api = resolved["services"]["worker"], resolved["services"]["api"]
+    assert "container_name" not in worker and not worker.get("ports"), "--scale worker=N needs neither"
+    assert worker["image"] == api["image"], "one image for api and worker"
+    assert " ".join(worker["command"]).startswith("ikg worker")
+    assert "training" in " ".join(worker["command"]) and "default" in " ".join(worker["command"])
+    fields = set(Settings.model_fields)
+    for service in (api, worker):
+        env = service["environment"]
+        unknown = [k for k in env if k.startswith("IKG_") and k.removeprefix("IKG_").lower() not in fields]
+        assert not unknown, f"not Settings fields: {unknown}"
+        redis_url = urlparse(env["IKG_REDIS_URL"])
+        assert redis_url.hostname == "redis" and redis_url.port == urlparse(_default("redis_url")).port
+        assert service["depends_on"]["redis"]["condition"] == "service_healthy"
+        assert service["depends_on"]["neo4j"]["condition"] == "service_healthy"
+        # The artifact store is on the volume every api and worker container mounts.
+        mounts = {v["target"]: v["source"] for v in service["volumes"]}
+        store = env["IKG_ARTIFACT_DIR"]
+        assert any(store.startswith(target + "/") and mounts[target] == "ikg_var" for target in mounts), store
+    assert worker["environment"]["IKG_WORKER_CONCURRENCY"] == str(_default("worker_concurrency"))
+    assert worker["environment"]["IKG_WORKER_TORCH_THREADS"] == str(_default("worker_torch_threads"))
+    redis_port = urlparse(_default("redis_url")).port
+    assert _container_ports(resolved["services"]["redis"]).get(redis_port) == redis_port
+
+
+def test_compose_reads_overrides_from_the_environment() -> None:
+    data = _docker_compose_config(env={"IKG_WORKER_CONCURRENCY": "3", "IKG_API_KEYS": "k:write"})
+    assert data["services"]["worker"]["environment"]["IKG_WORKER_CONCURRENCY"] == "3"
+    assert data["services"]["api"]["environment"]["IKG_API_KEYS"] == "k:write"

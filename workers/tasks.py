@@ -13,7 +13,7 @@ from typing import Any
 
 import redis
 from celery import Task
-from celery.signals import worker_process_init, worker_ready, worker_shutdown
+from celery.signals import worker_init, worker_process_init, worker_ready, worker_shutdown
 from pydantic import BaseModel, ConfigDict, Field
 
 from services.ingest.models import NODE_ID_PATTERN
@@ -59,6 +59,13 @@ def reconcile_task() -> dict[str, list[str]]:
         "failed_stale": report.failed_stale,
         "reenqueued_lost": report.reenqueued_lost,
     }
+
+
+@worker_init.connect
+def _preload_training(**_: Any) -> None:
+    """Import torch, SB3 and MuJoCo once in the main process, so pool children (forked
+    from it) start a training job at once instead of importing for seconds."""
+    import services.marl.train  # noqa: F401
 
 
 @worker_process_init.connect

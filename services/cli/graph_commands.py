@@ -45,6 +45,12 @@ def register(app: typer.Typer) -> None:
                 f"{path.name}: nodes {n.created} created, {n.updated} updated, {n.unchanged} unchanged; "
                 f"edges {e.created} created, {e.updated} updated, {e.unchanged} unchanged"
             )
+        if not files:
+            from services.core.settings import get_settings
+            from services.policies.seed import register_committed
+
+            for row in register_committed(get_settings()):
+                typer.echo(f"policy {row['id']}: registered (artifact in the store, SOLVED_BY links)")
 
     @ontology_app.command("docs")
     def docs(out: Path = typer.Option(REPO_ROOT / "docs" / "ontology.md", help="Where to write the page.")) -> None:

@@ -24,6 +24,7 @@ from services.jobs.sync_graph import SyncGraph
 
 log = logging.getLogger(__name__)
 Enqueue = Callable[[str], None]
+CONFIRM_S = 1.0
 
 
 @dataclass
@@ -46,8 +47,6 @@ def reconcile(
     queue: str,
     now: float | None = None,
 ) -> ReconcileReport:
-    from services.jobs.queue import job_ids_in_redis
-
     now = time.time() if now is None else now
     report = ReconcileReport()
     stale_before = now - settings.job_stale_after_s
@@ -68,13 +67,26 @@ def reconcile(
             report.requeued_stale.append(row["id"])
         else:
             report.failed_stale.append(row["id"])
-    held = job_ids_in_redis(redis_client, queue)
-    for row in graph.read("jobs/queued_jobs", before=now - settings.job_requeue_after_s):
-        if row["id"] in held or row["id"] in report.requeued_stale:
-            continue
-        enqueue(row["id"])
-        graph.write("jobs/mark_enqueued", id=row["id"], now=now)
-        report.reenqueued_lost.append(row["id"])
+    before = now - settings.job_requeue_after_s
+    missing = _queued_not_in_redis(graph, redis_client, queue, before) - set(report.requeued_stale)
+    if missing:
+        # A message is briefly in neither the queue list nor the `unacked` hash while a
+        # worker takes it (BRPOP, then HSET); look again before calling it lost.
+        time.sleep(CONFIRM_S)
+        missing &= _queued_not_in_redis(graph, redis_client, queue, before)
+    for job_id in sorted(missing):
+        enqueue(job_id)
+        graph.write("jobs/mark_enqueued", id=job_id, now=now)
+        report.reenqueued_lost.append(job_id)
     if report.changed:
         log.warning("reconciler: %s", report)
     return report
+
+
+def _queued_not_in_redis(graph: SyncGraph, redis_client: redis.Redis, queue: str, before: float) -> set[str]:
+    from services.jobs.queue import job_ids_in_redis
+
+    queued = {row["id"] for row in graph.read("jobs/queued_jobs", before=before)}
+    if not queued:
+        return set()
+    return queued - job_ids_in_redis(redis_client, queue)

@@ -168,20 +168,27 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph) -> dict[str, A
     if not claimed:
         return {"job_id": job_id, "outcome": "duplicate", "state": rows[0]["job"].get("status")}
     job = claimed[0]["job"]
+    if job.get("kind") == "noop":
+        graph.write("jobs/finish_job", id=job_id, claim=claim, status="succeeded", now=time.time(), props={})
+        return {"job_id": job_id, "outcome": "succeeded"}
+    # The heartbeat runs until the very end (training, evaluation and write-back), so a
+    # slow evaluation on a busy host is not mistaken for a dead worker.
+    state = AttemptState()
+    heartbeat = Heartbeat(graph, job_id, claim, state, settings.job_heartbeat_s)
+    heartbeat.start()
     try:
-        if job.get("kind") == "noop":
-            graph.write("jobs/finish_job", id=job_id, claim=claim, status="succeeded", now=time.time(), props={})
-            return {"job_id": job_id, "outcome": "succeeded"}
-        return _train(job, claim=claim, attempt_dir=attempt_dir, settings=settings, graph=graph)
+        return _train(job, claim=claim, state=state, attempt_dir=attempt_dir, settings=settings, graph=graph)
     except Exception as exc:
         log.exception("job %s failed", job_id)
         error = f"{type(exc).__name__}: {exc}"[:MAX_ERROR_CHARS]
         graph.write("jobs/finish_job", id=job_id, claim=claim, status="failed", now=time.time(), props={"error": error})
         return {"job_id": job_id, "outcome": "failed", "error": error}
+    finally:
+        heartbeat.stop()
 
 
 def _train(
-    job: dict[str, Any], *, claim: str, attempt_dir: Path, settings: Settings, graph: SyncGraph
+    job: dict[str, Any], *, claim: str, state: AttemptState, attempt_dir: Path, settings: Settings, graph: SyncGraph
 ) -> dict[str, Any]:
     from services.marl.callbacks import ProgressCallback
     from services.marl.train import train
@@ -192,17 +199,13 @@ def _train(
     config = spec.train_config(
         out_dir=attempt_dir, seed=int(job.get("seed") or 0), budget=budget, torch_threads=settings.worker_torch_threads
     )
-    state = AttemptState(wall_clock_s=budget.wall_clock_s, curve_every=max(1, config.total_timesteps // 100))
-    heartbeat = Heartbeat(graph, job_id, claim, state, settings.job_heartbeat_s)
-    heartbeat.start()
+    state.wall_clock_s = budget.wall_clock_s
+    state.curve_every = max(1, config.total_timesteps // 100)
     t0 = time.perf_counter()
-    try:
-        callback = ProgressCallback(
-            state.report, total_timesteps=config.total_timesteps, every=max(1, 5 * config.env.n_arms)
-        )
-        result = train(config, callback=callback)
-    finally:
-        heartbeat.stop()
+    callback = ProgressCallback(
+        state.report, total_timesteps=config.total_timesteps, every=max(1, 5 * config.env.n_arms)
+    )
+    result = train(config, callback=callback)
     train_s = time.perf_counter() - t0
     if state.stop_reason == "lost_claim":
         return {"job_id": job_id, "outcome": "lost_claim"}
@@ -288,9 +291,10 @@ def _evaluate_and_write_back(
         task_id=job.get("task_id") or "",
         resource_ids=list(job.get("resource_ids") or []),
         now=time.time(),
-        job={**done, "eval_s": eval_s},
+        # writeback_s covers storing the files and preparing the write; the one graph
+        # transaction that follows is what makes the job succeeded.
+        job={**done, "eval_s": eval_s, "writeback_s": time.perf_counter() - t_wb},
     )
     if not rows:
         return {"job_id": job_id, "outcome": "lost_claim"}
-    graph.write("jobs/set_job_props", id=job_id, props={"writeback_s": time.perf_counter() - t_wb})
     return {"job_id": job_id, "outcome": "succeeded", "policy_id": policy_id}

@@ -26,6 +26,8 @@ class SyncGraph:
             auth=(settings.neo4j_user, settings.neo4j_password),
             connection_timeout=5.0,
             max_transaction_retry_time=10.0,
+            # Job properties appear over a job's life; "property does not exist" notices are noise.
+            notifications_min_severity="OFF",
         )
 
     def close(self) -> None:

@@ -15,7 +15,7 @@ from services.policies.store import ArtifactStore
 
 def load_model(store: ArtifactStore, sha256: str, *, device: str = "cpu") -> Any:
     """The SB3 SAC model stored under ``sha256`` (verified before deserialising)."""
+    data = store.read_verified(sha256, "zip")
     from stable_baselines3 import SAC
 
-    data = store.read_verified(sha256, "zip")
     return SAC.load(io.BytesIO(data), device=device)

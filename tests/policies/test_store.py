@@ -1,0 +1,39 @@
+"""The content-addressed artifact store: read once, verified, names only from digests."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from services.policies.store import ArtifactCorrupt, ArtifactMissing, ArtifactStore, sha256_bytes
+
+
+def test_put_and_read_verified(tmp_path: Path) -> None:
+    store = ArtifactStore(tmp_path)
+    digest = store.put_bytes(b"weights", "zip")
+    assert digest == sha256_bytes(b"weights")
+    assert store.read_verified(digest, "zip") == b"weights"
+    assert store.put_bytes(b"weights", "zip") == digest, "storing twice is idempotent"
+    assert not list(tmp_path.glob(".incoming-*")), "no temp files left behind"
+
+
+def test_tampered_file_is_refused(tmp_path: Path) -> None:
+    store = ArtifactStore(tmp_path)
+    digest = store.put_bytes(b"weights", "zip")
+    store.path_for(digest, "zip").write_bytes(b"evil pickle")
+    with pytest.raises(ArtifactCorrupt):
+        store.read_verified(digest, "zip")
+
+
+@pytest.mark.parametrize("digest", ["../../etc/passwd", "/etc/passwd", "A" * 64, "0" * 63, ""])
+def test_names_come_only_from_digests(tmp_path: Path, digest: str) -> None:
+    store = ArtifactStore(tmp_path)
+    with pytest.raises(ValueError):
+        store.read_verified(digest, "zip")
+    assert not store.has(digest, "zip")
+
+
+def test_missing(tmp_path: Path) -> None:
+    with pytest.raises(ArtifactMissing):
+        ArtifactStore(tmp_path).read_verified("0" * 64, "zip")

@@ -1,0 +1,92 @@
+"""Artifacts are code: a Policy a client ingests with a forged ``artifact_uri`` is never loaded.
+
+The forged artifact is a real pickle that would create a marker file if anything
+unpickled it; the test shows that neither the API nor the reuse lookup nor the loader
+ever does, whatever the ingested node claims.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hashlib
+import pickle
+import zipfile
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+
+from services.core.settings import Settings
+from services.graph.client import GraphClient
+from services.policies import service
+from services.policies.loader import load_model
+from services.policies.store import ArtifactCorrupt, ArtifactMissing, ArtifactStore
+
+
+class _Boom:
+    def __init__(self, marker: Path) -> None:
+        self.marker = marker
+
+    def __reduce__(self) -> tuple[object, tuple[str, str]]:
+        return (Path.write_text, (str(self.marker), "code ran"))  # type: ignore[return-value]
+
+
+def _evil_zip(path: Path, marker: Path) -> str:
+    with zipfile.ZipFile(path, "w") as zf:
+        zf.writestr("data", pickle.dumps(_Boom(marker)))
+        zf.writestr("policy.pth", pickle.dumps(_Boom(marker)))
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def test_forged_artifact_uri_is_never_loaded(jobs_api: TestClient, worker_settings: Settings, tmp_path: Path) -> None:
+    marker = tmp_path / "pwned"
+    evil = tmp_path / "evil.zip"
+    digest = _evil_zip(evil, marker)
+    config_hash = "f" * 64
+    batch = {
+        "nodes": [
+            {
+                "id": "policy:forged",
+                "label": "Policy",
+                "properties": {
+                    "name": "forged",
+                    "artifact_uri": str(evil),
+                    "sha256": digest,
+                    "success_rate": 1.0,
+                    "config_hash": config_hash,
+                },
+            },
+            {
+                "id": "policy:forged-path",
+                "label": "Policy",
+                "properties": {"name": "forged", "artifact_uri": f"file://{evil}", "sha256": "../../" + str(evil)},
+            },
+        ]
+    }
+    assert jobs_api.post("/v1/ingest", json=batch).status_code in (200, 201)
+
+    for policy_id in ("policy:forged", "policy:forged-path"):
+        assert jobs_api.get(f"/v1/policies/{policy_id}").json()["artifact_available"] is False
+        assert jobs_api.get(f"/v1/policies/{policy_id}/artifact").status_code == 404
+        assert jobs_api.get(f"/v1/policies/{policy_id}/curve.png").status_code == 404
+
+    store = ArtifactStore(worker_settings.artifact_store_dir)
+
+    async def lookup() -> object:
+        client = GraphClient(worker_settings)
+        try:
+            return await service.find_reusable(client, store, config_hash=config_hash, min_success_rate=0.0)
+        finally:
+            await client.close()
+
+    assert asyncio.run(lookup()) is None, "a policy whose artifact is not in the store is never reused"
+    with pytest.raises(ArtifactMissing):
+        load_model(store, digest)
+    # Even a file planted in the store under someone else's digest fails the hash check unread by SB3.
+    store.root.mkdir(parents=True, exist_ok=True)
+    planted = "0" * 64
+    store.path_for(planted, "zip").write_bytes(evil.read_bytes())
+    with pytest.raises(ArtifactCorrupt):
+        load_model(store, planted)
+    assert jobs_api.get("/v1/policies/policy:forged/artifact").status_code == 404
+    assert not marker.exists(), "the forged pickle was deserialised"

@@ -1,0 +1,34 @@
+"""`ikg seed` registers the committed 4-arm policy: artifact in the store, metrics, SOLVED_BY."""
+
+from __future__ import annotations
+
+import asyncio
+import hashlib
+
+import neo4j
+from fastapi.testclient import TestClient
+
+from services.cli.graph_commands import default_seed_files
+from services.core.settings import Settings
+from services.jobs.spec import TrainingSpec
+from services.policies.seed import register_committed
+from services.seed.loader import seed_files
+
+
+def test_committed_policy_is_registered_and_served(
+    jobs_api: TestClient, worker_settings: Settings, clean_graph: neo4j.Driver
+) -> None:
+    asyncio.run(seed_files(default_seed_files(), settings=worker_settings))
+    first = register_committed(worker_settings)
+    again = register_committed(worker_settings)
+    assert first == again == [{"id": "policy:ur5x4", "tasks": 1, "resources": 1}]
+    policy = jobs_api.get("/v1/policies/policy:ur5x4").json()
+    assert policy["artifact_available"] and policy["n_agents"] == 4 and policy["action_mode"] == "task"
+    assert policy["metrics"]["success_rate"] == 0.95 and policy["metrics"]["eval_episodes"] == 100
+    assert policy["config_hash"] == TrainingSpec(env={"n_arms": 4}).config_hash()
+    assert {"task:multi_robot_reaching", "resource:ur5"} <= set(policy["solved_for"])
+    artifact = jobs_api.get("/v1/policies/policy:ur5x4/artifact")
+    assert hashlib.sha256(artifact.content).hexdigest() == policy["sha256"]
+    assert jobs_api.get("/v1/policies/policy:ur5x4/curve.png").content.startswith(b"\x89PNG")
+    records, _, _ = clean_graph.execute_query("MATCH (p:Policy) RETURN count(p) AS n")
+    assert records[0]["n"] == 1
