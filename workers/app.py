@@ -22,6 +22,7 @@ TRAINING_QUEUE = "training"
 DEFAULT_QUEUE = "default"
 RUN_JOB_TASK = "ikg.jobs.run"
 RECONCILE_TASK = "ikg.jobs.reconcile"
+PING_TASK = "ikg.ping"
 
 
 def make_celery(settings: Settings) -> Celery:
@@ -29,7 +30,11 @@ def make_celery(settings: Settings) -> Celery:
     app.conf.update(
         task_queues=(Queue(TRAINING_QUEUE), Queue(DEFAULT_QUEUE)),
         task_default_queue=DEFAULT_QUEUE,
-        task_routes={RUN_JOB_TASK: {"queue": TRAINING_QUEUE}, RECONCILE_TASK: {"queue": DEFAULT_QUEUE}},
+        task_routes={
+            RUN_JOB_TASK: {"queue": TRAINING_QUEUE},
+            RECONCILE_TASK: {"queue": DEFAULT_QUEUE},
+            PING_TASK: {"queue": DEFAULT_QUEUE},
+        },
         task_serializer="json",
         result_serializer="json",
         accept_content=["json"],

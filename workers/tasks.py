@@ -21,7 +21,7 @@ from services.jobs.queue import enqueue
 from services.jobs.reconciler import ReconcileReport, reconcile
 from services.jobs.runner import run_job
 from services.jobs.sync_graph import process_graph
-from workers.app import RECONCILE_TASK, RUN_JOB_TASK, TRAINING_QUEUE, app, settings_of
+from workers.app import PING_TASK, RECONCILE_TASK, RUN_JOB_TASK, TRAINING_QUEUE, app, settings_of
 
 log = logging.getLogger(__name__)
 
@@ -59,6 +59,12 @@ def reconcile_task() -> dict[str, list[str]]:
         "failed_stale": report.failed_stale,
         "reenqueued_lost": report.reenqueued_lost,
     }
+
+
+@app.task(name=PING_TASK)
+def ping_task() -> str:
+    """A bare round trip through Redis and a worker (the queue benchmark's baseline)."""
+    return "pong"
 
 
 @worker_init.connect
