@@ -10,7 +10,7 @@ from celery import Celery
 from fastapi import FastAPI
 
 from services.api.problems import install_problem_handlers
-from services.api.routes import health, ingest, jobs, nodes, ontology, policies, query
+from services.api.routes import decomposition, health, ingest, jobs, nodes, ontology, policies, query
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
 from services.ontology import get_ontology
@@ -55,6 +55,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "ingest", "description": "Validated, transactional, idempotent writes."},
             {"name": "nodes", "description": "Look-ups, fuzzy search and neighbourhoods."},
             {"name": "query", "description": "Rule-based search (Task_search_rule)."},
+            {
+                "name": "decomposition",
+                "description": "Task decomposition and configuration searching (Algorithm 1, section 3.1.2).",
+            },
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
             {"name": "jobs", "description": "Training jobs on the Celery worker pool (queued -> running -> final)."},
             {"name": "policies", "description": "Trained policies, their artifacts and learning curves."},
@@ -69,6 +73,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(ingest.router)
     app.include_router(nodes.router)
     app.include_router(query.router)
+    app.include_router(decomposition.router)
     app.include_router(ontology.router)
     app.include_router(jobs.router)
     app.include_router(policies.router)

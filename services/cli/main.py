@@ -18,6 +18,9 @@ def _register() -> None:
     from services.cli import worker
 
     worker.register(app)
+    from services.cli import decompose
+
+    app.add_typer(decompose.app, name="decompose", help="Task decomposition and configuration search (Algorithm 1).")
     try:
         from services.cli import sim
 
