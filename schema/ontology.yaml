@@ -142,6 +142,7 @@ labels:
       # Lifecycle and progress, written by the API (create, cancel), the worker and the reconciler.
       kind: {type: string, enum: [training, noop], description: "training runs Algorithm 2; noop only exercises the queue."}
       spec_json: {type: string, description: "The validated training spec (environment and training overrides) as JSON."}
+      marl_spec_json: {type: string, description: "The marl_spec of /v1/configure the job trains, as JSON."}
       budget_json: {type: string, description: "The training budget (timesteps, wall_clock_s) as JSON."}
       seed: {type: integer}
       configuration_id: {type: string, description: "The Configuration the job trains for, if any."}

@@ -257,7 +257,7 @@ def _evaluate_and_write_back(
         title=job_id,
     )
     curve_sha = store.put_file(curve_png, "png")
-    config_hash = spec.config_hash()
+    config_hash = str(job.get("config_hash") or spec.config_hash())
     metrics = PolicyMetrics(
         success_rate=report.success_rate,
         collision_rate=report.collision_rate,
@@ -287,7 +287,9 @@ def _evaluate_and_write_back(
             source=source,
         ),
         configuration_id=job.get("configuration_id") or configuration_id_for(config_hash),
-        configuration=configuration_properties(env_cfg, config_hash, source=source),
+        configuration=configuration_properties(
+            env_cfg, config_hash, source=source, spec_json=job.get("marl_spec_json")
+        ),
         task_id=job.get("task_id") or "",
         resource_ids=list(job.get("resource_ids") or []),
         now=time.time(),

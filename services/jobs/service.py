@@ -45,7 +45,9 @@ class BadJobCursor(ValueError):
     pass
 
 
-def job_properties(body: JobCreate, job_id: str, now: float) -> dict[str, Any]:
+def job_properties(
+    body: JobCreate, job_id: str, now: float, *, config_hash: str | None = None, marl_spec_json: str | None = None
+) -> dict[str, Any]:
     props: dict[str, Any] = {
         "name": f"{body.kind} job {job_id}",
         "kind": body.kind,
@@ -53,7 +55,7 @@ def job_properties(body: JobCreate, job_id: str, now: float) -> dict[str, Any]:
         "spec_json": body.spec.model_dump_json(),
         "budget_json": body.budget.model_dump_json(exclude_none=True),
         "seed": body.seed,
-        "config_hash": body.spec.config_hash(),
+        "config_hash": config_hash or body.spec.config_hash(),
         "resource_ids": list(body.resource_ids),
         "created_ts": now,
         "enqueued_ts": now,
@@ -62,6 +64,8 @@ def job_properties(body: JobCreate, job_id: str, now: float) -> dict[str, Any]:
         "attempts": 0,
         "source": "api",
     }
+    if marl_spec_json is not None:
+        props["marl_spec_json"] = marl_spec_json
     if body.task_id:
         props["task_id"] = body.task_id
     if body.configuration_id:
@@ -69,8 +73,18 @@ def job_properties(body: JobCreate, job_id: str, now: float) -> dict[str, Any]:
     return props
 
 
-async def create(client: GraphClient, celery: Celery, *, body: JobCreate) -> tuple[JobOut, bool]:
-    """Record the job, then enqueue it; ``(job, created)`` (False: that id existed)."""
+async def create(
+    client: GraphClient,
+    celery: Celery,
+    *,
+    body: JobCreate,
+    config_hash: str | None = None,
+    marl_spec_json: str | None = None,
+) -> tuple[JobOut, bool]:
+    """Record the job, then enqueue it; ``(job, created)`` (False: that id existed).
+
+    ``config_hash`` and ``marl_spec_json`` come from ``/v1/configure``: the Policy the
+    worker writes carries that hash, so the reuse lookup of Algorithm 1 finds it."""
     from workers.app import RUN_JOB_TASK, TRAINING_QUEUE
 
     job_id = body.id or f"job:{uuid.uuid4().hex}"
@@ -79,7 +93,7 @@ async def create(client: GraphClient, celery: Celery, *, body: JobCreate) -> tup
         client,
         "jobs/create_job",
         id=job_id,
-        props=job_properties(body, job_id, now),
+        props=job_properties(body, job_id, now, config_hash=config_hash, marl_spec_json=marl_spec_json),
         task_id=body.task_id or "",
         configuration_id=body.configuration_id or "",
     )

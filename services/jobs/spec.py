@@ -64,6 +64,34 @@ class Budget(BaseModel):
     wall_clock_s: float | None = Field(default=None, gt=0, description="Seconds of training at most.")
 
 
+def _check_train_overrides(value: dict[str, Any]) -> dict[str, Any]:
+    unknown = sorted(set(value) - TRAIN_FIELDS)
+    if unknown:
+        raise ValueError(f"unknown or not settable training fields {unknown}")
+    _TRAIN_ADAPTER.validate_python(value)
+    return value
+
+
+class TrainingOptions(BaseModel):
+    """How to train (not what): Algorithm 2 hyper-parameters and the final evaluation."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    train: dict[str, Any] = Field(
+        default_factory=dict,
+        description="Algorithm 2 hyper-parameters (learning_rate, batch_size, gamma, tau, eval_every, ...).",
+        examples=[{"learning_starts": 200, "batch_size": 64}],
+    )
+    final_eval_episodes: int = Field(
+        default=20, ge=1, le=1_000, description="Deterministic evaluation episodes behind the Policy's success_rate."
+    )
+
+    @field_validator("train")
+    @classmethod
+    def _check_train(cls, value: dict[str, Any]) -> dict[str, Any]:
+        return _check_train_overrides(value)
+
+
 class TrainingSpec(BaseModel):
     """Environment (EnvConfig fields) and training overrides (TrainConfig fields)."""
 
@@ -96,11 +124,7 @@ class TrainingSpec(BaseModel):
     @field_validator("train")
     @classmethod
     def _check_train(cls, value: dict[str, Any]) -> dict[str, Any]:
-        unknown = sorted(set(value) - TRAIN_FIELDS)
-        if unknown:
-            raise ValueError(f"unknown or not settable training fields {unknown}")
-        _TRAIN_ADAPTER.validate_python(value)
-        return value
+        return _check_train_overrides(value)
 
     def env_config(self) -> EnvConfig:
         return env_config(self.env)
@@ -120,6 +144,8 @@ class TrainingSpec(BaseModel):
         }
         if budget.timesteps is not None:
             changes["total_timesteps"] = budget.timesteps
+            # A replay buffer larger than the whole run only costs memory (SB3 allocates it up front).
+            changes["buffer_size"] = max(1, min(base.buffer_size, budget.timesteps))
         return base.with_(**changes)
 
 

@@ -94,20 +94,31 @@ def policy_properties(
     return props
 
 
-def configuration_properties(env: EnvConfig, config_hash: str, *, source: str) -> dict[str, Any]:
-    """A Configuration node for a spec no stored configuration named (knowledge complement)."""
-    return {
+def configuration_properties(
+    env: EnvConfig, config_hash: str, *, source: str, spec_json: str | None = None
+) -> dict[str, Any]:
+    """A Configuration node for a trained spec (section 3.3 knowledge complement).
+
+    Properties use the graph's vocabulary, the one Find_configuration reads: reward
+    weights relative to the trainer's measured defaults, the collision penalty per step,
+    the named layout. ``spec_json`` is the ``marl_spec`` the policy was trained for (what
+    the reuse lookup compares); without one, the environment configuration."""
+    base = EnvConfig()
+    props: dict[str, Any] = {
         "name": f"{env.n_arms} UR5 reaching, {env.action_mode} actions, {100 * env.tolerance:.0f} cm tolerance",
-        "description": "MARL configuration stored after training (section 3.3 knowledge complement).",
+        "description": "MARL configuration a policy was trained with (section 3.3 knowledge complement).",
         "n_agents": env.n_arms,
         "action_mode": _ACTION_MODES[env.action_mode],
         "observation_radius_m": env.obs_radius,
         "tolerance_m": env.tolerance,
         "horizon": env.horizon,
-        "reward_individual_weight": env.w_progress,
-        "reward_group_weight": env.w_group,
+        "reward_individual_weight": env.w_progress / base.w_progress,
+        "reward_group_weight": env.w_group / base.w_group,
         "collision_penalty": env.w_collision,
-        "spec_json": json.dumps(env.to_dict(), sort_keys=True),
+        "spec_json": spec_json if spec_json is not None else json.dumps(env.to_dict(), sort_keys=True),
         "config_hash": config_hash,
         "source": source,
     }
+    if env.layout is None and env.n_arms == 4:
+        props["layout"] = "square_1m"  # LayoutSpec.compact(4): bases on a 1 m square
+    return props

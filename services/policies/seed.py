@@ -14,7 +14,16 @@ from pathlib import Path
 from typing import Any
 
 from services.core.settings import REPO_ROOT, Settings
-from services.jobs.spec import config_hash
+from services.decomposition.marl_spec import (
+    ActionSpec,
+    BudgetModel,
+    LayoutModel,
+    MarlSpec,
+    ObservationSpec,
+    RewardSpec,
+    TargetModel,
+)
+from services.decomposition.marl_spec import config_hash as spec_hash
 from services.jobs.sync_graph import SyncGraph
 from services.policies.packaging import (
     PolicyMetrics,
@@ -70,6 +79,35 @@ def _metrics(meta: dict[str, Any], results: dict[str, Any]) -> tuple[PolicyMetri
     return metrics, list(results["train"].get("eval_curve") or [])
 
 
+def marl_spec_of(env: EnvConfig, resource_id: str, *, seed: int) -> MarlSpec:
+    """The marl_spec (the graph-side description) of the environment a policy was trained in.
+
+    Only for the compact polygon layout the committed policy used; reward weights are
+    expressed relative to the trainer's defaults, as :func:`build_env_config` reads them.
+    """
+    base = EnvConfig()
+    return MarlSpec(
+        resource=resource_id,
+        n_agents=env.n_arms,
+        observation=ObservationSpec(radius_m=env.obs_radius),
+        action=ActionSpec(dof=6, mode=env.action_mode, joint_range_deg=360.0, max_speed_deg_s=180.0),
+        reward=RewardSpec(
+            group=env.w_group / base.w_group, individual=env.w_progress / base.w_progress, penalty=env.w_collision
+        ),
+        layout=LayoutModel(kind="polygon", spacing_m=1.0, name="square_1m" if env.n_arms == 4 else None),
+        targets=TargetModel(
+            min_radius_m=env.target_min_radius,
+            max_radius_m=env.target_max_radius,
+            min_height_m=env.target_min_height,
+            min_separation_m=env.target_min_separation,
+        ),
+        horizon=env.horizon,
+        tolerance_m=env.tolerance,
+        budget=BudgetModel(seed=seed),
+        provenance={"*": "trained policy artifact"},
+    )
+
+
 def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph) -> dict[str, Any]:
     meta_bytes = (committed.artifact_dir / "policy.json").read_bytes()
     meta = json.loads(meta_bytes)
@@ -83,7 +121,10 @@ def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph
     curve_sha = store.put_file(committed.curve_png, "png") if committed.curve_png.is_file() else None
     metrics, curve = _metrics(meta, json.loads(committed.results_json.read_text()))
     env = EnvConfig.from_dict(meta["env_config"])
-    digest = config_hash(env)
+    if env.layout is not None:
+        raise SeedPolicyError("only the compact layout is described as a marl_spec here")
+    spec = marl_spec_of(env, committed.resource_ids[0], seed=int(meta["seed"]))
+    digest = spec_hash(spec)
     source = f"committed artifact {committed.artifact_dir.relative_to(REPO_ROOT)}"
     rows = graph.write(
         "policies/register_policy",
@@ -101,9 +142,26 @@ def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph
             source=source,
         ),
         configuration_id=configuration_id_for(digest),
-        configuration=configuration_properties(env, digest, source=source),
+        configuration=configuration_properties(env, digest, source=source, spec_json=spec.model_dump_json()),
         task_id=committed.task_id,
         resource_ids=list(committed.resource_ids),
+    )
+    graph.write(
+        "policies/register_case",
+        configuration_id=configuration_id_for(digest),
+        case_id=committed.policy_id.replace("policy:", "case:policy_"),
+        case={
+            "name": f"{env.n_arms} UR5 reaching, compact 1 m square (trained shared SAC policy)",
+            "description": (
+                f"Trained policy {committed.policy_id}: {100 * metrics.success_rate:.0f}% success, "
+                f"{100 * metrics.collision_rate:.0f}% collisions over {metrics.eval_episodes} evaluation episodes."
+            ),
+            "success_rate": metrics.success_rate,
+            "collision_rate": metrics.collision_rate,
+            "recorded_at": str(meta.get("created_at", ""))[:10],
+            "source": source,
+        },
+        task_id=committed.task_id,
     )
     return rows[0]
 

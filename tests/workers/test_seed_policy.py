@@ -32,3 +32,19 @@ def test_committed_policy_is_registered_and_served(
     assert jobs_api.get("/v1/policies/policy:ur5x4/curve.png").content.startswith(b"\x89PNG")
     records, _, _ = clean_graph.execute_query("MATCH (p:Policy) RETURN count(p) AS n")
     assert records[0]["n"] == 1
+
+
+def test_seeded_graph_answers_the_paper_example_by_reuse(
+    jobs_api: TestClient, worker_settings: Settings, clean_graph: neo4j.Driver
+) -> None:
+    """What a fresh `make run` does: seed files + the committed policy, then the paper's request."""
+    from services.decomposition.models import PAPER_EXAMPLE
+
+    asyncio.run(seed_files(default_seed_files(), settings=worker_settings))
+    register_committed(worker_settings)
+    answer = jobs_api.post("/v1/configure", json=PAPER_EXAMPLE).json()
+    assert answer["reused"] is True and answer["policy_id"] == "policy:ur5x4", answer["reuse"]
+    assert answer["job_id"] is None and answer["training_needed"] is False
+    assert answer["marl_spec"]["action"]["mode"] == "task" and answer["marl_spec"]["horizon"] == 75
+    records, _, _ = clean_graph.execute_query("MATCH (j:Job) RETURN count(j) AS n")
+    assert records[0]["n"] == 0

@@ -7,19 +7,20 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Body, Depends, Request
 from fastapi.responses import JSONResponse
 
-from services.api.deps import ClientDep, ReadScope, SettingsDep
+from services.api.deps import ClientDep, ReadScope, SettingsDep, require_read
 from services.api.problems import problem
+from services.core.settings import Scope
 from services.decomposition.models import (
     PAPER_EXAMPLE,
     PARAPHRASE_EXAMPLE,
     UNKNOWN_EXAMPLE,
-    ConfigureResult,
     DecomposeResult,
     TaskRequest,
 )
 from services.decomposition.semantic import SemanticIndex
 from services.decomposition.semantic_index import semantic_index
-from services.decomposition.service import NothingToSimulate, configure, decompose
+from services.decomposition.service import NothingToSimulate, decompose
+from services.jobs.configure import ConfigureAnswer, ConfigureRequest, configure_with_reuse
 
 router = APIRouter(prefix="/v1", tags=["decomposition"], dependencies=[ReadScope])
 
@@ -39,6 +40,14 @@ EXAMPLES: dict[str, Any] = {
     "unknown": {"summary": "No resource the graph knows", "value": UNKNOWN_EXAMPLE},
 }
 TaskBody = Annotated[TaskRequest, Body(openapi_examples=EXAMPLES)]
+CONFIGURE_EXAMPLES: dict[str, Any] = {
+    **EXAMPLES,
+    "train": {
+        "summary": "Reuse a stored policy, or queue training with a small budget",
+        "value": {**PAPER_EXAMPLE, "train": True, "budget": {"timesteps": 20_000}},
+    },
+}
+ConfigureBody = Annotated[ConfigureRequest, Body(openapi_examples=CONFIGURE_EXAMPLES)]
 
 
 async def get_index(request: Request, client: ClientDep) -> SemanticIndex:
@@ -68,10 +77,11 @@ async def decompose_route(task: TaskBody, client: ClientDep, settings: SettingsD
 
 @router.post(
     "/configure",
-    response_model=ConfigureResult,
-    summary="Algorithm 1, lines 26-41: configuration set, marl_spec and policy reuse",
+    response_model=ConfigureAnswer,
+    summary="Algorithm 1, lines 26-41: configuration set, marl_spec, and policy reuse or a training job",
     responses={
         **_ERRORS,
+        403: {"description": "`train` or `force_train` needs a write key"},
         422: {
             "description": "Malformed task, or no resource the IKG knows and can simulate (the violations say which)",
             "content": {"application/problem+json": {}},
@@ -79,14 +89,30 @@ async def decompose_route(task: TaskBody, client: ClientDep, settings: SettingsD
     },
 )
 async def configure_route(
-    task: TaskBody, client: ClientDep, settings: SettingsDep, index: IndexDep
-) -> ConfigureResult | JSONResponse:
+    task: ConfigureBody,
+    client: ClientDep,
+    settings: SettingsDep,
+    index: IndexDep,
+    request: Request,
+    scope: Annotated[Scope, Depends(require_read)],
+) -> ConfigureAnswer | JSONResponse:
     """Decompose, then Find_configuration per sub-task, Conflict (Eq. 4) and Fusion (PageRank
     Eq. 5, Louvain Eq. 6). Returns the integrated configuration set, the `marl_spec` the
-    trainer accepts (`ikg marl train --spec`), which of its fields are defaults, and either a
-    stored Policy to reuse or `training_needed: true`."""
+    trainer accepts (`ikg marl train --spec`), which of its fields are defaults, and either
+    `reused: true` with the `policy_id` of a stored policy that solves an equivalent
+    configuration, or `reused: false`: with `train: true` the `job_id` of the training job
+    queued for it (`GET /v1/jobs/{id}`), else `training_needed: true`."""
+    if (task.train or task.force_train) and scope != "write":
+        return problem(403, "Forbidden", "this API key has read scope; queueing training needs write")
     try:
-        return await configure(client, task, settings, index)
+        return await configure_with_reuse(
+            client,
+            body=task,
+            settings=settings,
+            index=index,
+            celery=request.app.state.celery,
+            store=request.app.state.artifacts,
+        )
     except NothingToSimulate as exc:
         return problem(
             422,

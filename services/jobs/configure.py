@@ -1,0 +1,122 @@
+"""``POST /v1/configure`` with training: the Self-X loop (section 3.3, Step 4).
+
+Algorithm 1 finds the configuration and its ``marl_spec``; then exactly one of:
+
+* a stored Policy solves an equivalent configuration, its recorded success is at least
+  ``min_success_rate`` and its artifact is in this service's store: the answer is
+  ``reused: true`` with its ``policy_id``, no job;
+* otherwise, with ``train: true`` (or ``force_train: true``, which skips the reuse), a
+  training job is queued for the spec (or the job already queued or running for the
+  same configuration is returned): ``reused: false`` with its ``job_id``. The worker
+  writes the Policy back, so the next equivalent request is answered by reuse.
+"""
+
+from __future__ import annotations
+
+from dataclasses import fields
+from typing import Any
+
+from celery import Celery
+from pydantic import Field
+
+from services.core.settings import Settings
+from services.decomposition.marl_spec import MarlSpec, build_env_config
+from services.decomposition.models import ConfigureResult, TaskRequest, Thresholds
+from services.decomposition.semantic import SemanticIndex
+from services.decomposition.service import configure
+from services.graph.client import GraphClient
+from services.jobs import service as jobs
+from services.jobs.models import JobCreate
+from services.jobs.spec import ENV_FIELDS, Budget, TrainingOptions, TrainingSpec
+from services.policies import service as policies
+from services.policies.store import ArtifactStore
+from services.sim.config import EnvConfig
+
+
+class ConfigureRequest(TaskRequest):
+    """A task, and what to do when no stored policy answers it."""
+
+    train: bool = Field(default=False, description="Queue a training job when no stored policy is reusable.")
+    force_train: bool = Field(default=False, description="Queue a training job even if a policy is reusable.")
+    min_success_rate: float | None = Field(
+        default=None,
+        ge=0.0,
+        le=1.0,
+        description="Lowest recorded success that counts as reusable; default IKG_DECOMPOSITION_REUSE_MIN_SUCCESS.",
+    )
+    budget: Budget | None = Field(
+        default=None, description="Bounds on the training (timesteps, wall_clock_s); default the spec's budget."
+    )
+    training: TrainingOptions = Field(
+        default_factory=TrainingOptions, description="Hyper-parameters and final evaluation of a queued training."
+    )
+
+
+class ConfigureAnswer(ConfigureResult):
+    reused: bool = Field(description="True: `policy_id` is a stored policy that answers the request, no job.")
+    policy_id: str | None = None
+    job_id: str | None = Field(default=None, description="The training job queued (or already running) for it.")
+
+
+def env_fields(spec: MarlSpec) -> dict[str, Any]:
+    """The EnvConfig fields of a spec that a training job accepts (no seed, no provenance)."""
+    env: EnvConfig = build_env_config(spec)
+    data = env.to_dict()
+    known = {f.name for f in fields(EnvConfig)}
+    return {k: v for k, v in data.items() if k in ENV_FIELDS and k in known}
+
+
+def _task_request(body: ConfigureRequest) -> TaskRequest:
+    data = body.model_dump(exclude={"train", "force_train", "min_success_rate", "budget", "training"})
+    if body.min_success_rate is not None:
+        thresholds = body.thresholds or Thresholds()
+        data["thresholds"] = thresholds.model_copy(update={"reuse_min_success": body.min_success_rate}).model_dump()
+    return TaskRequest.model_validate(data)
+
+
+async def configure_with_reuse(
+    client: GraphClient,
+    *,
+    body: ConfigureRequest,
+    settings: Settings,
+    index: SemanticIndex,
+    celery: Celery,
+    store: ArtifactStore,
+) -> ConfigureAnswer:
+    result = await configure(client, _task_request(body), settings, index)
+    policy_id: str | None = None
+    if result.reuse.policy is not None:
+        found = await policies.get(client, store, policy_id=result.reuse.policy.id)
+        policy_id = found.id if found.artifact_available else None
+    base = result.model_dump()
+    if policy_id is not None and not body.force_train:
+        base["training_needed"] = False
+        return ConfigureAnswer(**base, reused=True, policy_id=policy_id)
+    base["training_needed"] = True
+    if not (body.train or body.force_train):
+        return ConfigureAnswer(**base, reused=False)
+    job_id = await _queue_training(client, celery, result, body)
+    return ConfigureAnswer(**base, reused=False, job_id=job_id)
+
+
+async def _queue_training(client: GraphClient, celery: Celery, result: ConfigureResult, body: ConfigureRequest) -> str:
+    active = await client.read("jobs/active_for_hash", config_hash=result.config_hash)
+    if active:
+        return str(active[0]["id"])
+    spec = result.marl_spec
+    context = result.decomposition.context
+    job = JobCreate(
+        spec=TrainingSpec(
+            env=env_fields(spec),
+            train=body.training.train,
+            final_eval_episodes=body.training.final_eval_episodes,
+        ),
+        budget=body.budget or Budget(timesteps=spec.budget.total_timesteps),
+        seed=spec.budget.seed,
+        task_id=context[0].node.id if context else None,
+        resource_ids=[spec.resource],
+    )
+    created, _ = await jobs.create(
+        client, celery, body=job, config_hash=result.config_hash, marl_spec_json=spec.model_dump_json()
+    )
+    return created.id
