@@ -169,6 +169,7 @@ labels:
       train_s: {type: float}
       eval_s: {type: float}
       writeback_s: {type: float}
+      complement_json: {type: string, description: "Eq. 13 complement after write-back: nodes embedded, configurations compared and fused."}
 
 relationships:
   # --- Table 1 -------------------------------------------------------------

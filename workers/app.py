@@ -23,6 +23,7 @@ DEFAULT_QUEUE = "default"
 RUN_JOB_TASK = "ikg.jobs.run"
 RECONCILE_TASK = "ikg.jobs.reconcile"
 PING_TASK = "ikg.ping"
+COMPLEMENT_TASK = "ikg.policies.complement"
 
 
 def make_celery(settings: Settings) -> Celery:
@@ -34,6 +35,7 @@ def make_celery(settings: Settings) -> Celery:
             RUN_JOB_TASK: {"queue": TRAINING_QUEUE},
             RECONCILE_TASK: {"queue": DEFAULT_QUEUE},
             PING_TASK: {"queue": DEFAULT_QUEUE},
+            COMPLEMENT_TASK: {"queue": DEFAULT_QUEUE},
         },
         task_serializer="json",
         result_serializer="json",

@@ -6,6 +6,7 @@ which is what the API reads; Celery's own result only records the outcome.
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import threading
@@ -21,7 +22,17 @@ from services.jobs.queue import enqueue
 from services.jobs.reconciler import ReconcileReport, reconcile
 from services.jobs.runner import run_job
 from services.jobs.sync_graph import process_graph
-from workers.app import PING_TASK, RECONCILE_TASK, RUN_JOB_TASK, TRAINING_QUEUE, app, settings_of
+from services.policies.complement import run_complement
+from workers.app import (
+    COMPLEMENT_TASK,
+    DEFAULT_QUEUE,
+    PING_TASK,
+    RECONCILE_TASK,
+    RUN_JOB_TASK,
+    TRAINING_QUEUE,
+    app,
+    settings_of,
+)
 
 log = logging.getLogger(__name__)
 
@@ -33,11 +44,33 @@ class JobPayload(BaseModel):
     job_id: str = Field(pattern=NODE_ID_PATTERN, max_length=200)
 
 
+class ComplementPayload(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    job_id: str = Field(pattern=NODE_ID_PATTERN, max_length=200)
+    configuration_id: str = Field(pattern=NODE_ID_PATTERN, max_length=200)
+    new_node_ids: list[str] = Field(max_length=100)
+
+
+def _queue_complement(outcome: dict[str, Any]) -> None:
+    payload = {k: outcome[k] for k in ("job_id", "configuration_id", "new_node_ids")}
+    app.send_task(COMPLEMENT_TASK, args=[payload], queue=DEFAULT_QUEUE)
+
+
 @app.task(name=RUN_JOB_TASK, bind=True, acks_late=True, reject_on_worker_lost=True)
 def run_job_task(self: Task, payload: dict[str, Any]) -> dict[str, Any]:
     job = JobPayload.model_validate(payload)
     settings = settings_of(app)
-    return run_job(job.job_id, settings=settings, graph=process_graph(settings))
+    return run_job(job.job_id, settings=settings, graph=process_graph(settings), on_policy=_queue_complement)
+
+
+@app.task(name=COMPLEMENT_TASK, acks_late=True)
+def complement_task(payload: dict[str, Any]) -> dict[str, Any]:
+    """Eq. 13 after a write-back: embed the new nodes, fuse similar configurations."""
+    body = ComplementPayload.model_validate(payload)
+    settings = settings_of(app)
+    report = run_complement(settings, configuration_id=body.configuration_id, new_node_ids=body.new_node_ids)
+    process_graph(settings).write("jobs/set_job_props", id=body.job_id, props={"complement_json": json.dumps(report)})
+    return report
 
 
 def reconcile_once() -> ReconcileReport:

@@ -90,10 +90,14 @@ class JobOut(BaseModel):
     finished_ts: float | None = None
     heartbeat_ts: float | None = None
     worker: str | None = None
+    complement: dict[str, Any] | None = Field(
+        default=None, description="Eq. 13 after write-back: nodes embedded, configurations compared and fused."
+    )
 
     @classmethod
     def from_props(cls, props: dict[str, Any]) -> JobOut:
         point = props.get("curve_point_json")
+        complement = props.get("complement_json")
         return cls(
             id=props["id"],
             kind=props.get("kind", "training"),
@@ -122,6 +126,7 @@ class JobOut(BaseModel):
             finished_ts=props.get("finished_ts"),
             heartbeat_ts=props.get("heartbeat_ts"),
             worker=props.get("worker"),
+            complement=json.loads(complement) if complement else None,
         )
 
 

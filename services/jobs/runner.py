@@ -14,6 +14,7 @@ import socket
 import threading
 import time
 import uuid
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -147,8 +148,14 @@ def _dead_claim(job: dict[str, Any]) -> str | None:
     return None
 
 
-def run_job(job_id: str, *, settings: Settings, graph: SyncGraph) -> dict[str, Any]:
-    """Run one delivery of a job; return a small summary (also the Celery result)."""
+OnPolicy = Callable[[dict[str, Any]], None]
+
+
+def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnPolicy | None = None) -> dict[str, Any]:
+    """Run one delivery of a job; return a small summary (also the Celery result).
+
+    ``on_policy`` gets the write-back summary (job, policy, configuration and linked node
+    ids) once the Policy is in the graph; the worker uses it to queue the complement."""
     rows = graph.read("jobs/get_job", id=job_id)
     if not rows:
         return {"job_id": job_id, "outcome": "missing"}
@@ -177,7 +184,10 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph) -> dict[str, A
     heartbeat = Heartbeat(graph, job_id, claim, state, settings.job_heartbeat_s)
     heartbeat.start()
     try:
-        return _train(job, claim=claim, state=state, attempt_dir=attempt_dir, settings=settings, graph=graph)
+        outcome = _train(job, claim=claim, state=state, attempt_dir=attempt_dir, settings=settings, graph=graph)
+        if outcome["outcome"] == "succeeded" and on_policy is not None:
+            on_policy(outcome)
+        return outcome
     except Exception as exc:
         log.exception("job %s failed", job_id)
         error = f"{type(exc).__name__}: {exc}"[:MAX_ERROR_CHARS]
@@ -268,6 +278,7 @@ def _evaluate_and_write_back(
         seed=int(job.get("seed") or 0),
     )
     policy_id = policy_id_for_job(job_id)
+    configuration_id = str(job.get("configuration_id") or configuration_id_for(config_hash))
     source = f"training job {job_id}"
     rows = graph.write(
         "policies/write_back",
@@ -286,7 +297,7 @@ def _evaluate_and_write_back(
             job_id=job_id,
             source=source,
         ),
-        configuration_id=job.get("configuration_id") or configuration_id_for(config_hash),
+        configuration_id=configuration_id,
         configuration=configuration_properties(
             env_cfg, config_hash, source=source, spec_json=job.get("marl_spec_json")
         ),
@@ -299,4 +310,11 @@ def _evaluate_and_write_back(
     )
     if not rows:
         return {"job_id": job_id, "outcome": "lost_claim"}
-    return {"job_id": job_id, "outcome": "succeeded", "policy_id": policy_id}
+    linked = [n for n in (job.get("task_id"), *(job.get("resource_ids") or [])) if n]
+    return {
+        "job_id": job_id,
+        "outcome": "succeeded",
+        "policy_id": policy_id,
+        "configuration_id": configuration_id,
+        "new_node_ids": [policy_id, configuration_id, job_id, *linked],
+    }
