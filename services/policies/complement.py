@@ -59,9 +59,12 @@ async def complement(
     client: GraphClient, settings: Settings, *, configuration_id: str, new_node_ids: list[str]
 ) -> ComplementReport:
     """Embed the new nodes, then fuse the new configuration with any similar one (Eq. 13)."""
-    from services.embedding import NoEmbeddingModel, cosine, current_model, node_vectors, refresh
-
     report = ComplementReport()
+    try:
+        from services.embedding import NoEmbeddingModel, cosine, current_model, node_vectors, refresh
+    except ImportError:  # a deployment without the embedding service
+        report.skipped = "embedding service not installed"
+        return report
     try:
         model = await current_model(client)
     except NoEmbeddingModel:

@@ -77,6 +77,12 @@ def test_configure_trains_once_then_reuses(
     assert _count(clean_graph, "Job") == 1, "reuse queued nothing"
     assert reuse_s < trained_s
 
+    deadline = time.monotonic() + 120  # the Eq. 13 complement runs after write-back, on the default queue
+    while jobs_api.get(f"/v1/jobs/{job['id']}").json()["complement"] is None and time.monotonic() < deadline:
+        time.sleep(0.5)
+    complement = jobs_api.get(f"/v1/jobs/{job['id']}").json()["complement"]
+    assert complement is not None and (complement["skipped"] or complement["refreshed"] > 0), complement
+
     forced = jobs_api.post("/v1/configure", json={**TRAIN, "force_train": True}).json()
     assert forced["reused"] is False and forced["job_id"] not in (None, first["job_id"])
     assert jobs_api.delete(f"/v1/jobs/{forced['job_id']}").status_code == 200
