@@ -26,8 +26,11 @@ PING_TASK = "ikg.ping"
 COMPLEMENT_TASK = "ikg.policies.complement"
 
 
-def make_celery(settings: Settings) -> Celery:
-    app = Celery("ikg", broker=settings.redis_url, backend=settings.redis_url, set_as_current=False)
+def make_celery(settings: Settings, *, results: bool = True) -> Celery:
+    """The app; ``results=False`` for a publisher that never reads task results (the API):
+    with the Redis result backend every send would otherwise subscribe to a result channel."""
+    backend = settings.redis_url if results else None
+    app = Celery("ikg", broker=settings.redis_url, backend=backend, set_as_current=False)
     app.conf.update(
         task_queues=(Queue(TRAINING_QUEUE), Queue(DEFAULT_QUEUE)),
         task_default_queue=DEFAULT_QUEUE,

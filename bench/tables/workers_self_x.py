@@ -37,9 +37,11 @@ def render(results_dir: Path) -> str:
         ["Retrain / reuse", f"**{data['retrain_vs_reuse_ratio']:.0f}×**", "same run"],
     ]  # fmt: skip
     load_avg = data["machine"]["loadavg_at_start"][0]
+    real = load(results_dir, "learning_4arms_task_13min")
     note = (
         f"\nThe tiny budget learns nothing useful (success {100 * retrain['success_rate']:.0f} %): it measures the "
-        f"pipeline, not learning. A real 4-arm training takes about 13 minutes (the committed policy); "
+        f"pipeline, not learning. The committed policy took {real['train']['wall_time_s'] / 60:.0f} minutes of "
+        f"training ({real['train']['timesteps']:,} transitions, `bench/results/learning_4arms_task_13min.json`); "
         f"load average {load_avg:.1f} on {data['machine']['nproc']} cores at the start.\n"
     )
     return table(["Self-X loop", "Measured", "Reproduce"], rows) + note

@@ -84,4 +84,4 @@ def _make_celery(settings: Settings) -> Celery:
     """The API only publishes; the app connects to Redis on first use, not at start-up."""
     from workers.app import make_celery
 
-    return make_celery(settings)
+    return make_celery(settings, results=False)
