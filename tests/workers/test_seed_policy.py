@@ -10,7 +10,7 @@ from fastapi.testclient import TestClient
 
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
-from services.jobs.spec import TrainingSpec
+from services.decomposition.marl_spec import MarlSpec, config_hash
 from services.policies.seed import register_committed
 from services.seed.loader import seed_files
 
@@ -25,7 +25,12 @@ def test_committed_policy_is_registered_and_served(
     policy = jobs_api.get("/v1/policies/policy:ur5x4").json()
     assert policy["artifact_available"] and policy["n_agents"] == 4 and policy["action_mode"] == "task"
     assert policy["metrics"]["success_rate"] == 0.95 and policy["metrics"]["eval_episodes"] == 100
-    assert policy["config_hash"] == TrainingSpec(env={"n_arms": 4}).config_hash()
+    records, _, _ = clean_graph.execute_query(
+        "MATCH (:Policy {id: 'policy:ur5x4'})-[:TRAINED_WITH]->(c:Configuration) RETURN c.spec_json AS spec"
+    )
+    spec = MarlSpec.model_validate_json(records[0]["spec"])  # what it was really trained with
+    assert (spec.n_agents, spec.action.mode, spec.horizon, spec.tolerance_m) == (4, "task", 75, 0.02)
+    assert policy["config_hash"] == config_hash(spec)
     assert {"task:multi_robot_reaching", "resource:ur5"} <= set(policy["solved_for"])
     artifact = jobs_api.get("/v1/policies/policy:ur5x4/artifact")
     assert hashlib.sha256(artifact.content).hexdigest() == policy["sha256"]
