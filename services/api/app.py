@@ -13,12 +13,14 @@ from services.api.problems import install_problem_handlers
 from services.api.routes import (
     decomposition,
     embeddings,
+    extraction,
     health,
     ingest,
     jobs,
     nodes,
     ontology,
     policies,
+    quality,
     query,
     semantic,
 )
@@ -77,6 +79,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
             {"name": "jobs", "description": "Training jobs on the Celery worker pool (queued -> running -> final)."},
             {"name": "policies", "description": "Trained policies, their artifacts and learning curves."},
+            {"name": "quality", "description": "Quality check: uniqueness, validity, consistency, dangling, orphan."},
             {"name": "health", "description": "Liveness and readiness."},
         ],
     )
@@ -94,6 +97,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(ontology.router)
     app.include_router(jobs.router)
     app.include_router(policies.router)
+    app.include_router(extraction.router)
+    app.include_router(quality.router)
     return app
 
 
