@@ -240,7 +240,8 @@ def _evaluate_and_write_back(
     graph: SyncGraph,
 ) -> dict[str, Any]:
     from services.marl.artifact import resolve_artifact, versions
-    from services.marl.evaluate import EVAL_SEED, PolicyController, run_episodes
+    from services.marl.config import EvalConfig
+    from services.marl.evaluate import PolicyController, run_episodes
     from services.marl.plots import plot_learning_curves
     from services.policies.loader import load_model
     from services.sim.env import MultiUR5Env
@@ -256,7 +257,7 @@ def _evaluate_and_write_back(
     model = load_model(store, sha256)
     env = MultiUR5Env(env_cfg.with_(seed=None))
     report = run_episodes(
-        env, PolicyController(model, env.possible_agents), episodes=spec.final_eval_episodes, seed=EVAL_SEED
+        env, PolicyController(model, env.possible_agents), episodes=spec.final_eval_episodes, seed=EvalConfig().seed
     )
     eval_s = time.perf_counter() - t_eval
 

@@ -17,7 +17,7 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, field_validator
 
-from services.marl.config import TrainConfig, default_env
+from services.marl.config import TrainConfig
 from services.sim.config import EnvConfig
 
 # EnvConfig fields a request may not set: the seed is the job's, `extra` is provenance.
@@ -150,8 +150,8 @@ class TrainingSpec(BaseModel):
 
 
 def env_config(values: dict[str, Any]) -> EnvConfig:
-    """EnvConfig from partial values over :func:`default_env` (the measured defaults)."""
-    merged = {**default_env().to_dict(), **values}
+    """EnvConfig from partial values over the EnvConfig defaults (the measured ones)."""
+    merged = {**EnvConfig().to_dict(), **values}
     for name in _ENV_EXCLUDED:
         merged.pop(name, None)
     return _ENV_ADAPTER.validate_python(merged)

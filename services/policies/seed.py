@@ -50,8 +50,8 @@ COMMITTED = (
     CommittedPolicy(
         policy_id="policy:ur5x4",
         artifact_dir=REPO_ROOT / "bench/results/policies/ur5x4",
-        results_json=REPO_ROOT / "bench/results/learning_4arms_task_13min.json",
-        curve_png=REPO_ROOT / "bench/results/learning_curve_4arms_task.png",
+        results_json=REPO_ROOT / "bench/results/marl_archive/learning_4arms_task_13min.json",
+        curve_png=REPO_ROOT / "bench/results/marl_archive/learning_curve_4arms_task.png",
         task_id="task:multi_robot_reaching",
         resource_ids=("resource:ur5",),
     ),
