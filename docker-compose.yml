@@ -28,6 +28,8 @@ services:
       NEO4J_AUTH: "neo4j/${IKG_NEO4J_PASSWORD:-changethis-please}"
       # No plugins: the service only uses built-in Cypher and vector indexes.
       NEO4J_server_memory_heap_max__size: "${IKG_NEO4J_HEAP:-1G}"
+      # A server-side bound on every transaction (the service also sets its own, shorter ones).
+      NEO4J_db_transaction_timeout: "120s"
     volumes:
       - neo4j_data:/data
       - neo4j_logs:/logs

@@ -51,7 +51,7 @@ def child_env(settings: Settings) -> dict[str, str]:
             "IKG_API_KEYS": f"{API_KEY}:write",
             "IKG_NEO4J_URI": settings.neo4j_uri,
             "IKG_NEO4J_USER": settings.neo4j_user,
-            "IKG_NEO4J_PASSWORD": settings.neo4j_password,
+            "IKG_NEO4J_PASSWORD": settings.neo4j_auth()[1],
             "IKG_NEO4J_DATABASE": settings.neo4j_database,
             "IKG_REDIS_URL": settings.redis_url,
             "IKG_VAR_DIR": str(settings.var_dir),

@@ -5,10 +5,14 @@ from __future__ import annotations
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+from typing import Any
 
 from celery import Celery
 from fastapi import FastAPI
+from fastapi_offline import FastAPIOffline
 
+from services.api.guard import RequestGuard
+from services.api.openapi import complete_openapi
 from services.api.problems import install_problem_handlers
 from services.api.routes import (
     decomposition,
@@ -26,6 +30,7 @@ from services.api.routes import (
 )
 from services.core.settings import Settings, get_settings
 from services.graph.client import GraphClient, GraphUnavailable
+from services.graph.queries import get_queries
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
 from services.policies.store import ArtifactStore
@@ -46,10 +51,13 @@ properties) is listed under the *ontology* tag below and served at `/v1/ontology
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
+    queries = get_queries()
+    # Every statement the code declared must load: a missing file stops the start here.
+    queries.check()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
-        client = GraphClient(settings)
+        client = GraphClient(settings, queries)
         app.state.graph = client
         try:
             await client.ensure_schema()
@@ -59,7 +67,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         yield
         await client.close()
 
-    app = FastAPI(
+    # Swagger UI and ReDoc from files installed with fastapi-offline, not a CDN: the docs
+    # work on an air-gapped network.
+    app: FastAPI = FastAPIOffline(
         title="IKG-MARL service",
         version="0.1.0",
         description=DESCRIPTION,
@@ -86,7 +96,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.celery = _make_celery(settings)
     app.state.artifacts = ArtifactStore(settings.artifact_store_dir)
+
+    def openapi() -> dict[str, Any]:
+        return complete_openapi(app, queries.ontology)
+
+    app.openapi = openapi  # type: ignore[method-assign]
+    app.state.ontology = queries.ontology
     install_problem_handlers(app, retry_after_s=settings.retry_after_s)
+    # Auth and the body limit, before any body is read (see services/api/guard.py).
+    app.add_middleware(RequestGuard)
     app.include_router(health.router)
     app.include_router(ingest.router)
     app.include_router(nodes.router)

@@ -6,29 +6,34 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from services.core.limits import MAX_NAME_CHARS, MAX_PROPERTIES
+
 NODE_ID_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.:/\-]{0,199}$"
 
 
 class NodeIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
     id: str = Field(pattern=NODE_ID_PATTERN, description="Unique across the whole graph.")
-    label: str = Field(description="A label of the ontology, e.g. `Resource`.")
-    properties: dict[str, Any] = Field(default_factory=dict)
+    label: str = Field(max_length=MAX_NAME_CHARS, description="A label of the ontology, e.g. `Resource`.")
+    properties: dict[str, Any] = Field(default_factory=dict, max_length=MAX_PROPERTIES)
 
 
 class EdgeIn(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
     source: str = Field(pattern=NODE_ID_PATTERN)
     target: str = Field(pattern=NODE_ID_PATTERN)
-    type: str = Field(description="A relationship type of the ontology, e.g. `HAS_COMPONENT`.")
-    properties: dict[str, Any] = Field(default_factory=dict)
+    type: str = Field(
+        max_length=MAX_NAME_CHARS, description="A relationship type of the ontology, e.g. `HAS_COMPONENT`."
+    )
+    properties: dict[str, Any] = Field(default_factory=dict, max_length=MAX_PROPERTIES)
 
 
 class IngestBatch(BaseModel):
     model_config = ConfigDict(
         extra="forbid",
+        strict=True,
         json_schema_extra={
             "examples": [
                 {

@@ -100,7 +100,7 @@ async def configure_with_reuse(
 
 
 async def _queue_training(client: GraphClient, celery: Celery, result: ConfigureResult, body: ConfigureRequest) -> str:
-    active = await client.read("jobs/active_for_hash", config_hash=result.config_hash)
+    active = await client.read_named("jobs/active_for_hash", config_hash=result.config_hash)
     if active:
         return str(active[0]["id"])
     spec = result.marl_spec

@@ -107,7 +107,7 @@ async def create(
 
 
 async def get(client: GraphClient, *, job_id: str) -> JobOut:
-    rows = await client.read("jobs/get_job", id=job_id)
+    rows = await client.read_named("jobs/get_job", id=job_id)
     if not rows:
         raise JobNotFound(job_id)
     return JobOut.from_props(rows[0]["job"])
@@ -127,7 +127,9 @@ def _decode(cursor: str) -> tuple[float, str]:
 
 async def list_jobs(client: GraphClient, *, state: str | None, limit: int, cursor: str | None) -> JobPage:
     after_ts, after_id = _decode(cursor) if cursor else (None, None)
-    rows = await client.read("jobs/list_jobs", status=state, after_ts=after_ts, after_id=after_id, limit=limit + 1)
+    rows = await client.read_named(
+        "jobs/list_jobs", status=state, after_ts=after_ts, after_id=after_id, limit=limit + 1
+    )
     items = [JobOut.from_props(r["job"]) for r in rows[:limit]]
     more = len(rows) > limit
     return JobPage(items=items, next_cursor=_encode(items[-1]) if more and items else None)

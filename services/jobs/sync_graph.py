@@ -23,7 +23,7 @@ class SyncGraph:
         self.queries = queries or get_queries()
         self.driver = neo4j.GraphDatabase.driver(
             settings.neo4j_uri,
-            auth=(settings.neo4j_user, settings.neo4j_password),
+            auth=settings.neo4j_auth(),
             connection_timeout=5.0,
             max_transaction_retry_time=10.0,
             # Job properties appear over a job's life; "property does not exist" notices are noise.

@@ -71,7 +71,7 @@ async def complement(
         report.skipped = "no embedding model trained yet (ikg embeddings train)"
         return report
     report.refreshed = (await refresh(client, settings, node_ids=new_node_ids, model=model)).refreshed
-    rows = await client.read("policies/fusion_candidates", limit=MAX_CANDIDATES)
+    rows = await client.read_named("policies/fusion_candidates", limit=MAX_CANDIDATES)
     mine = next((r for r in rows if r["configuration_id"] == configuration_id), None)
     if mine is None:
         report.skipped = "the configuration has no active policy"

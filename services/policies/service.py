@@ -24,7 +24,7 @@ def _available(store: ArtifactStore, sha256: object) -> bool:
 
 
 async def get(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> PolicyOut:
-    rows = await client.read("policies/get_policy", id=policy_id)
+    rows = await client.read_named("policies/get_policy", id=policy_id)
     if not rows:
         raise PolicyNotFound(policy_id)
     return PolicyOut.from_row(rows[0], artifact_available=_available(store, rows[0]["policy"].get("sha256")))
@@ -33,7 +33,7 @@ async def get(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> P
 async def _stored_bytes(
     client: GraphClient, store: ArtifactStore, *, policy_id: str, digest_key: str, kind: Literal["zip", "png"]
 ) -> tuple[str, bytes]:
-    rows = await client.read("policies/get_policy", id=policy_id)
+    rows = await client.read_named("policies/get_policy", id=policy_id)
     if not rows:
         raise PolicyNotFound(policy_id)
     digest = rows[0]["policy"].get(digest_key)
@@ -64,7 +64,7 @@ async def find_reusable(
     A Policy node without its artifact in the store (for example one a client ingested)
     is never an answer: it could not be loaded.
     """
-    rows = await client.read(
+    rows = await client.read_named(
         "policies/find_reusable", config_hash=config_hash, min_success_rate=min_success_rate, limit=20
     )
     for row in rows:

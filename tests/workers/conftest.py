@@ -137,7 +137,6 @@ def settings_env(settings: Settings) -> dict[str, str]:
         "env",
         "neo4j_uri",
         "neo4j_user",
-        "neo4j_password",
         "neo4j_database",
         "redis_url",
         "var_dir",
@@ -149,6 +148,7 @@ def settings_env(settings: Settings) -> dict[str, str]:
         value = getattr(settings, name)
         if value is not None:
             env[f"IKG_{name.upper()}"] = str(value)
+    env["IKG_NEO4J_PASSWORD"] = settings.neo4j_auth()[1]
     env["OMP_NUM_THREADS"] = "1"
     env["PYTHONUNBUFFERED"] = "1"
     return env
