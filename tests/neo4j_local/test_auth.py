@@ -14,7 +14,7 @@ from services.neo4j_local import Neo4jLauncherError, launcher
 
 
 def test_password_is_generated_once_with_mode_0600(tmp_path: Path) -> None:
-    settings = Settings(env="test", var_dir=tmp_path)
+    settings = Settings(env="test", var_dir=tmp_path, neo4j_password=None)  # not the session one
     first = launcher.ensure_password(settings)
     assert len(first) >= 24
     assert stat.S_IMODE(settings.neo4j_password_file.stat().st_mode) == 0o600
