@@ -13,9 +13,11 @@ stopped at the end; or ``IKG_NEO4J_URI`` if set, wiped with maintenance/delete_a
       full graph, split into calls of ~``--batch-items`` items of whole cells (a single 400k-item
       transaction does not fit the launcher's 1 GiB heap), into a wiped db; items/s.
   (b) re-ingest of the same batches (every item unchanged); items/s.
-  (c) baseline: one transaction per item (the same merge Cypher with a one-row ``UNWIND``) on a
-      SAMPLE - the first ``--sample-cells`` cells (3,000 nodes + 9,000 edges by default) into a
-      wiped db; items/s. The batched path is also run on that same sample.
+  (c) the same work both ways, on a SAMPLE - the first ``--sample-cells`` cells (500 nodes +
+      1,500 edges by default), each into a wiped db: ``writer.ingest_per_item`` (one transaction
+      per item) and ``writer.ingest`` (one transaction for the sample). Both run the same
+      validation and the same statements (``writer.write_prepared``: CREATE for absent rows);
+      only the transaction boundaries differ. Both rates and their ratio are reported.
 
 Usage:  .venv/bin/python bench/bench_ingest_throughput.py [--cells 2000] [--repeats 3]
 Writes bench/results/ingest_throughput.json.
@@ -48,16 +50,14 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 if str(REPO_ROOT) not in sys.path:
     sys.path.insert(0, str(REPO_ROOT))
 
-from neo4j import AsyncManagedTransaction  # noqa: E402
-
 from services.core.settings import Settings  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
 from services.ingest.models import EdgeIn, IngestBatch, NodeIn  # noqa: E402
-from services.ingest.validation import validate_batch  # noqa: E402
-from services.ingest.writer import ingest  # noqa: E402
+from services.ingest.writer import ingest, ingest_per_item  # noqa: E402
 
 RESULT_PATH = REPO_ROOT / "bench" / "results" / "ingest_throughput.json"
 BENCH_VAR = REPO_ROOT / "var" / "bench"
+TARGET_ITEMS_PER_S = 50_000
 NODES_PER_CELL = 50
 EDGES_PER_CELL = 150
 PARTS = ("base", "shoulder", "elbow", "wrist 1", "wrist 2", "wrist 3", "gripper")
@@ -320,34 +320,14 @@ async def ingest_batches(client: GraphClient, batches: Sequence[IngestBatch], ba
             "counts": counts}  # fmt: skip
 
 
-async def ingest_per_item(client: GraphClient, batch: IngestBatch, time_cap_s: float) -> dict[str, Any]:
-    """Baseline: validate, then one write transaction per item with a one-row UNWIND of the same Cypher."""
+async def per_item(client: GraphClient, batch: IngestBatch) -> dict[str, Any]:
+    """Baseline: ``writer.ingest_per_item``, the same validation and statements, one transaction per item."""
     t0 = time.perf_counter()
-    prepared, violations = validate_batch(batch, client.queries.ontology)
-    if violations:
-        raise RuntimeError(f"sample does not validate: {violations[:3]}")
-    work: list[tuple[str, dict[str, Any]]] = []
-    for label, rows in sorted(prepared.node_rows.items()):
-        statement = client.queries.render("ingest/merge_nodes", label=label)
-        work.extend((statement, row) for row in rows)
-    for rel_type, rows in sorted(prepared.edge_rows.items()):
-        statement = client.queries.render("ingest/merge_edges", rel_type=rel_type)
-        work.extend((statement, row) for row in rows)
-    created = 0
-    done = 0
-    for statement, row in work:
-
-        async def one(tx: AsyncManagedTransaction, statement: str = statement, row: dict[str, Any] = row) -> int:
-            record = await (await tx.run(statement, rows=[row])).single(strict=True)
-            return int(record["created"])
-
-        created += await client.write(one)
-        done += 1
-        if time.perf_counter() - t0 > time_cap_s:
-            break
+    result = await ingest_per_item(client, batch)
     wall = time.perf_counter() - t0
-    return {"items": done, "of": len(work), "wall_s": round(wall, 3), "items_per_s": round(done / wall, 1),
-            "created": created, "capped": done < len(work)}  # fmt: skip
+    counts = {kind: getattr(result, kind).model_dump() for kind in ("nodes", "edges")}
+    return {"items": batch.size, "calls": batch.size, "wall_s": round(wall, 3),
+            "items_per_s": round(batch.size / wall, 1), "counts": counts}  # fmt: skip
 
 
 async def run(args: argparse.Namespace) -> dict[str, Any]:
@@ -373,7 +353,7 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
             deadline = time.monotonic() + args.total_time_cap_s
             for _ in range(args.warmup_repeats):  # untimed: JIT, plan cache, page cache
                 await wipe(client)
-                await ingest_per_item(client, sample, min(10.0, args.baseline_time_cap_s))
+                await per_item(client, to_batches(graph[:1], 10**9)[0])
                 await wipe(client)
                 await ingest_batches(client, batches, args.batch_size)
                 await ingest_batches(client, batches[:2], args.batch_size)
@@ -382,15 +362,18 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
                 if time.monotonic() > deadline:
                     print("[bench] total time cap reached", flush=True)
                     break
+                # The same items, the same statements: one transaction per item, then one for all.
                 await wipe(client)
-                m = await ingest_per_item(client, sample, args.baseline_time_cap_s)
+                m = await per_item(client, sample)
+                assert m["counts"] == expected_counts(sample), m
                 measurements["per_item_sample"].append(m)
                 print(f"[{rep}] per-item sample  {m['items_per_s']:>9.0f} items/s ({m['items']} in {m['wall_s']}s)",
                       flush=True)  # fmt: skip
                 await wipe(client)
                 m = await ingest_batches(client, [sample], args.batch_size)
+                assert m["counts"] == expected_counts(sample), m
                 measurements["batched_sample"].append(m)
-                print(f"[{rep}] batched sample   {m['items_per_s']:>9.0f} items/s", flush=True)
+                print(f"[{rep}] batched sample   {m['items_per_s']:>9.0f} items/s ({m['wall_s']}s)", flush=True)
                 await wipe(client)
                 m = await ingest_batches(client, batches, args.batch_size)
                 assert m["counts"]["nodes"]["created"] == n_nodes and m["counts"]["edges"]["created"] == n_edges, m
@@ -400,12 +383,16 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
                 assert m["counts"]["nodes"]["unchanged"] == n_nodes and m["counts"]["edges"]["unchanged"] == n_edges, m
                 measurements["reingest_full"].append(m)
                 print(f"[{rep}] re-ingest full   {m['items_per_s']:>9.0f} items/s ({m['wall_s']}s)", flush=True)
+                for m in (measurements[k][-1] for k in measurements):
+                    m["loadavg_1m_after"] = round(os.getloadavg()[0], 2)
             if not args.keep_data:
                 await wipe(client)
         finally:
             await client.close()
 
     med = {k: median([m["items_per_s"] for m in v]) for k, v in measurements.items() if v}
+    pairs = zip(measurements["batched_sample"], measurements["per_item_sample"], strict=True)
+    same_work = [b["items_per_s"] / p["items_per_s"] for b, p in pairs]
     return {
         "benchmark": "ingest_throughput",
         "date": datetime.now(UTC).isoformat(timespec="seconds"),
@@ -417,22 +404,32 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
             "batch_items": args.batch_items, "ingest_calls": len(batches), "unwind_batch_size": args.batch_size,
             "sample_cells": args.sample_cells, "sample_nodes": len(sample.nodes), "sample_edges": len(sample.edges),
             "repeats": args.repeats, "warmup_repeats": args.warmup_repeats,
-            "baseline_time_cap_s": args.baseline_time_cap_s,
         },  # fmt: skip
         "untimed_prep_s": {"generate": round(t_gen, 2), "pydantic_models": round(t_parse, 2)},
         "measurements": measurements,
         "median_items_per_s": med,
-        "ratio_batched_full_vs_per_item_sample": round(med["batched_full"] / med["per_item_sample"], 1),
-        "ratio_batched_sample_vs_per_item_sample": round(med["batched_sample"] / med["per_item_sample"], 1),
-        "target_items_per_s": 50_000,
+        "ratio_batched_vs_per_item_same_sample": round(median(same_work), 1),
+        "ratio_batched_vs_per_item_same_sample_each_repeat": [round(r, 1) for r in same_work],
+        "target_items_per_s": TARGET_ITEMS_PER_S,
+        "target_met": med["batched_full"] >= TARGET_ITEMS_PER_S,
         "notes": [
             "items/s = (nodes+edges) / wall time of the ingest() calls, which includes validate_batch and the "
             "in-transaction reference check; building the pydantic IngestBatch models is not timed.",
-            f"the full graph is written in {len(batches)} ingest() calls (one transaction each) of whole cells, "
-            "into a wiped db; re-ingest repeats them on the full graph (all unchanged).",
-            "per_item_sample is a SAMPLE (the first sample_cells cells) into a wiped db, one transaction per item.",
+            f"batched_full writes the full graph in {len(batches)} ingest() calls (one transaction each) of whole "
+            "cells into a wiped db; reingest_full repeats them (every item unchanged).",
+            "per_item_sample and batched_sample are the SAME items (the first sample_cells cells) with the SAME "
+            "statements (writer.write_prepared: CREATE for absent rows), each into a wiped db: one transaction "
+            "per item vs one transaction for the sample. Their ratio is the honest batching gain.",
         ],
         "command": " ".join([".venv/bin/python", "bench/bench_ingest_throughput.py", *sys.argv[1:]]),
+    }
+
+
+def expected_counts(batch: IngestBatch) -> dict[str, dict[str, int]]:
+    """Counts of a batch written into an empty graph: every item created."""
+    return {
+        "nodes": {"created": len(batch.nodes), "updated": 0, "unchanged": 0},
+        "edges": {"created": len(batch.edges), "updated": 0, "unchanged": 0},
     }
 
 
@@ -442,10 +439,9 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     p.add_argument("--seed", type=int, default=20261213)
     p.add_argument("--batch-items", type=int, default=50_000, help="items per ingest() call (whole cells)")
     p.add_argument("--batch-size", type=int, default=5_000, help="rows per UNWIND (IKG_INGEST_BATCH_SIZE)")
-    p.add_argument("--sample-cells", type=int, default=60, help="cells in the per-item baseline sample")
+    p.add_argument("--sample-cells", type=int, default=10, help="cells in the same-work sample (50+150 items each)")
     p.add_argument("--repeats", type=int, default=3)
     p.add_argument("--warmup-repeats", type=int, default=1, help="untimed cycles before the timed repeats")
-    p.add_argument("--baseline-time-cap-s", type=float, default=30.0)
     p.add_argument("--total-time-cap-s", type=float, default=1200.0, help="no new repeat starts after this")
     p.add_argument("--keep", action="store_true", help="keep the var/bench store directory")
     p.add_argument("--keep-data", action="store_true", help="do not wipe the graph at the end")
@@ -458,7 +454,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     install_sigterm()
     result = asyncio.run(run(args))
     write_json(args.out, result)
-    print(json.dumps({k: result[k] for k in ("median_items_per_s", "ratio_batched_full_vs_per_item_sample")}))
+    print(json.dumps({k: result[k] for k in ("median_items_per_s", "ratio_batched_vs_per_item_same_sample")}))
     print(f"wrote {args.out}")
     return 0
 

@@ -8,7 +8,7 @@ Re-posting a batch is a no-op that reports every item as unchanged.
 from __future__ import annotations
 
 import re
-from collections.abc import Collection, Iterator
+from collections.abc import Awaitable, Callable, Collection, Iterator
 from typing import Any, TypeVar
 
 from neo4j import AsyncManagedTransaction
@@ -69,7 +69,7 @@ async def ingest(
         problems = violations + validate_references(batch, ontology, prepared, existing)
         if problems:
             raise IngestRejected(sorted(problems, key=_position))
-        return await write_prepared(tx, client, prepared, size, existing.keys())
+        return await write_prepared(in_transaction(tx), client, prepared, size, existing.keys())
 
     for attempt in range(1, _CONCURRENT_CREATE_ATTEMPTS + 1):
         try:
@@ -102,8 +102,22 @@ async def _existing_labels(tx: AsyncManagedTransaction, client: GraphClient, ids
     return labels
 
 
+RunStatement = Callable[[str, list[dict[str, Any]]], Awaitable[dict[str, Any]]]
+"""Runs one statement with ``$rows`` bound to a chunk and returns its single summary row."""
+
+
+def in_transaction(tx: AsyncManagedTransaction) -> RunStatement:
+    """Every statement in the one transaction ``tx`` (the service's path)."""
+
+    async def run(statement: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
+        record = await (await tx.run(statement, rows=rows)).single(strict=True)
+        return record.data()
+
+    return run
+
+
 async def write_prepared(
-    tx: AsyncManagedTransaction,
+    run: RunStatement,
     client: GraphClient,
     prepared: PreparedBatch,
     batch_size: int,
@@ -114,32 +128,57 @@ async def write_prepared(
     Rows for ids this transaction found absent are CREATEd, as are edges touching such a
     node; only the rest go through MERGE and the unchanged check. A concurrent writer that
     creates one of these ids first makes CREATE fail on the unique constraint, and the
-    caller retries the whole transaction, which then sees the node as existing."""
+    caller retries the whole transaction, which then sees the node as existing.
+
+    ``run`` decides the transaction boundaries: the service passes :func:`in_transaction`
+    (everything in one); ``bench_ingest_throughput`` passes one transaction per chunk with
+    ``batch_size=1`` to measure the per-item baseline on exactly these statements."""
     result = IngestResult()
     new_ids: set[str] = set()
     for label, rows in sorted(prepared.node_rows.items()):
         fresh = [row for row in rows if row["id"] not in existing]
         new_ids.update(row["id"] for row in fresh)
         await _run_chunks(
-            tx, client.queries.render("ingest/create_nodes", label=label), fresh, batch_size, result.nodes
+            run, client.queries.render("ingest/create_nodes", label=label), fresh, batch_size, result.nodes
         )
         known = [row for row in rows if row["id"] in existing]
-        await _run_chunks(tx, client.queries.render("ingest/merge_nodes", label=label), known, batch_size, result.nodes)
+        await _run_chunks(
+            run, client.queries.render("ingest/merge_nodes", label=label), known, batch_size, result.nodes
+        )
     for rel_type, rows in sorted(prepared.edge_rows.items()):
         fresh = [row for row in rows if row["source"] in new_ids or row["target"] in new_ids]
         await _run_chunks(
-            tx, client.queries.render("ingest/create_edges", rel_type=rel_type), fresh, batch_size, result.edges
+            run, client.queries.render("ingest/create_edges", rel_type=rel_type), fresh, batch_size, result.edges
         )
         known = [row for row in rows if row["source"] not in new_ids and row["target"] not in new_ids]
         await _run_chunks(
-            tx, client.queries.render("ingest/merge_edges", rel_type=rel_type), known, batch_size, result.edges
+            run, client.queries.render("ingest/merge_edges", rel_type=rel_type), known, batch_size, result.edges
         )
     return result
 
 
 async def _run_chunks(
-    tx: AsyncManagedTransaction, statement: str, rows: list[dict[str, Any]], batch_size: int, counts: WriteCounts
+    run: RunStatement, statement: str, rows: list[dict[str, Any]], batch_size: int, counts: WriteCounts
 ) -> None:
     for chunk in _chunks(rows, batch_size):
-        record = await (await tx.run(statement, rows=chunk)).single(strict=True)
-        counts.add(record.data())
+        counts.add(await run(statement, chunk))
+
+
+async def ingest_per_item(client: GraphClient, batch: IngestBatch, *, ontology: Ontology | None = None) -> IngestResult:
+    """The same work as :func:`ingest`, but one write transaction per item: the baseline of
+    ``bench_ingest_throughput``. Validation and the reference check are those of
+    :func:`ingest`; every node and edge then runs the very statement the batched path picks
+    for it (``CREATE`` for absent rows), as a one-row ``UNWIND`` in its own transaction.
+    Not atomic, so not for the API."""
+    ontology = ontology or client.queries.ontology
+    prepared, violations = validate_batch(batch, ontology)
+    referenced = sorted({n.id for n in batch.nodes} | prepared.external_ids)
+    existing = await client.write(lambda tx: _existing_labels(tx, client, referenced))
+    problems = violations + validate_references(batch, ontology, prepared, existing)
+    if problems:
+        raise IngestRejected(sorted(problems, key=_position))
+
+    async def own_transaction(statement: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
+        return await client.write(lambda tx: in_transaction(tx)(statement, rows))
+
+    return await write_prepared(own_transaction, client, prepared, 1, existing.keys())
