@@ -1,7 +1,8 @@
 // Batched idempotent upsert of edges of one allow-listed type; (source, type, target) is the key.
+// row.s / row.t are the endpoints' internal ids from this same transaction (see create_edges).
 UNWIND $rows AS row
-MATCH (a:IkgNode {id: row.source})
-MATCH (b:IkgNode {id: row.target})
+MATCH (a) WHERE id(a) = row.s
+MATCH (b) WHERE id(b) = row.t
 MERGE (a)-[r:{{rel_type}}]->(b)
   ON CREATE SET r._ikg_new = true
 WITH r, row,

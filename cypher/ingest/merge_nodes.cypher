@@ -1,4 +1,5 @@
 // Batched idempotent upsert of nodes of one allow-listed label.
+// refs: [id, internal id] pairs for the edges of this transaction (see create_nodes).
 // A node is "unchanged" when every given property already has the given value.
 UNWIND $rows AS row
 MERGE (n:IkgNode {id: row.id})
@@ -10,4 +11,5 @@ SET n:{{label}}, n += row.props
 REMOVE n._ikg_new
 RETURN sum(CASE WHEN created THEN 1 ELSE 0 END) AS created,
        sum(CASE WHEN NOT created AND NOT same THEN 1 ELSE 0 END) AS updated,
-       sum(CASE WHEN NOT created AND same THEN 1 ELSE 0 END) AS unchanged
+       sum(CASE WHEN NOT created AND same THEN 1 ELSE 0 END) AS unchanged,
+       collect([row.id, id(n)]) AS refs

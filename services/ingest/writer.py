@@ -8,20 +8,22 @@ Re-posting a batch is a no-op that reports every item as unchanged.
 from __future__ import annotations
 
 import re
-from collections.abc import Awaitable, Callable, Collection, Iterator
+from collections.abc import Awaitable, Callable, Iterator
+from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from neo4j import AsyncManagedTransaction
 from neo4j.exceptions import ConstraintError
 
 from services.graph.client import GraphClient
-from services.ingest.models import IngestBatch, IngestResult, WriteCounts
+from services.ingest.models import IngestBatch, IngestResult
 from services.ingest.validation import PreparedBatch, validate_batch, validate_references
 from services.ontology import Ontology
 from services.ontology.validation import Violation
 
 T = TypeVar("T")
-# A concurrent request may create an id between our existence check and our CREATE.
+# A concurrent request may create an id between our existence check and our CREATE, or
+# delete an endpoint between our look-up and our edge.
 _CONCURRENT_CREATE_ATTEMPTS = 3
 
 
@@ -65,16 +67,16 @@ async def ingest(
     async def work(tx: AsyncManagedTransaction) -> IngestResult:
         # The graph-side checks run even when the batch already has violations, so the
         # client gets every problem at once; raising here rolls the transaction back.
-        existing = await _existing_labels(tx, client, referenced)
-        problems = violations + validate_references(batch, ontology, prepared, existing)
+        existing = await _existing(tx, client, referenced)
+        problems = violations + validate_references(batch, ontology, prepared, existing.labels)
         if problems:
             raise IngestRejected(sorted(problems, key=_position))
-        return await write_prepared(in_transaction(tx), client, prepared, size, existing.keys())
+        return await write_prepared(in_transaction(tx), client, prepared, size, existing)
 
     for attempt in range(1, _CONCURRENT_CREATE_ATTEMPTS + 1):
         try:
             return await client.write(work)
-        except ConstraintError:
+        except (ConstraintError, EndpointVanished):
             if attempt == _CONCURRENT_CREATE_ATTEMPTS:
                 raise
     raise AssertionError("unreachable")
@@ -91,15 +93,31 @@ def _position(violation: Violation) -> tuple[int, int]:
     return (0 if match.group(1) == "nodes" else 1, int(match.group(2)))
 
 
-async def _existing_labels(tx: AsyncManagedTransaction, client: GraphClient, ids: list[str]) -> dict[str, str]:
-    labels: dict[str, str] = {}
+@dataclass
+class Existing:
+    """What the transaction found for the ids a batch references."""
+
+    labels: dict[str, str] = field(default_factory=dict)
+    """Ontology label of each id that exists (``""`` if it has none)."""
+    refs: dict[str, Any] = field(default_factory=dict)
+    """Neo4j's internal id of each such node, valid for the rest of this transaction."""
+
+
+async def _existing(tx: AsyncManagedTransaction, client: GraphClient, ids: list[str]) -> Existing:
+    found = Existing()
     statement = client.queries.get("ingest/existing_nodes")
     for chunk in _chunks(ids, 20_000):
         result = await tx.run(statement, ids=chunk)
         async for record in result:
-            found = record["labels"]
-            labels[record["id"]] = found[0] if found else ""
-    return labels
+            labels = record["labels"]
+            found.labels[record["id"]] = labels[0] if labels else ""
+            found.refs[record["id"]] = record["ref"]
+    return found
+
+
+class EndpointVanished(RuntimeError):
+    """An edge endpoint seen by this transaction was deleted by another one before the edge
+    was written; the whole transaction is retried (and then reports a dangling reference)."""
 
 
 RunStatement = Callable[[str, list[dict[str, Any]]], Awaitable[dict[str, Any]]]
@@ -121,47 +139,49 @@ async def write_prepared(
     client: GraphClient,
     prepared: PreparedBatch,
     batch_size: int,
-    existing: Collection[str],
+    existing: Existing,
 ) -> IngestResult:
-    """Nodes first (edges MATCH their endpoints), each label/type in ``batch_size`` chunks.
+    """Nodes first, then edges, each label/type in ``batch_size`` chunks.
 
     Rows for ids this transaction found absent are CREATEd, as are edges touching such a
     node; only the rest go through MERGE and the unchanged check. A concurrent writer that
     creates one of these ids first makes CREATE fail on the unique constraint, and the
     caller retries the whole transaction, which then sees the node as existing.
 
+    Endpoints are resolved once: the node statements and the existence look-up return
+    each node's internal id, and the edge statements MATCH on it (a direct record
+    access) instead of seeking the unique ``id`` index twice per edge, which took most of
+    the edge statements' time (profile in the README's Performance section).
+
     ``run`` decides the transaction boundaries: the service passes :func:`in_transaction`
-    (everything in one); ``bench_ingest_throughput`` passes one transaction per chunk with
-    ``batch_size=1`` to measure the per-item baseline on exactly these statements."""
+    (everything in one); ``ingest_per_item`` passes one transaction per chunk with
+    ``batch_size=1``, so the per-item baseline runs exactly these statements."""
     result = IngestResult()
+    refs = dict(existing.refs)
     new_ids: set[str] = set()
     for label, rows in sorted(prepared.node_rows.items()):
-        fresh = [row for row in rows if row["id"] not in existing]
+        fresh = [row for row in rows if row["id"] not in existing.labels]
         new_ids.update(row["id"] for row in fresh)
-        await _run_chunks(
-            run, client.queries.render("ingest/create_nodes", label=label), fresh, batch_size, result.nodes
-        )
-        known = [row for row in rows if row["id"] in existing]
-        await _run_chunks(
-            run, client.queries.render("ingest/merge_nodes", label=label), known, batch_size, result.nodes
-        )
+        known = [row for row in rows if row["id"] in existing.labels]
+        for name, part in (("ingest/create_nodes", fresh), ("ingest/merge_nodes", known)):
+            statement = client.queries.render(name, label=label)
+            for chunk in _chunks(part, batch_size):
+                summary = await run(statement, chunk)
+                refs.update(summary.pop("refs"))
+                result.nodes.add(summary)
     for rel_type, rows in sorted(prepared.edge_rows.items()):
-        fresh = [row for row in rows if row["source"] in new_ids or row["target"] in new_ids]
-        await _run_chunks(
-            run, client.queries.render("ingest/create_edges", rel_type=rel_type), fresh, batch_size, result.edges
-        )
-        known = [row for row in rows if row["source"] not in new_ids and row["target"] not in new_ids]
-        await _run_chunks(
-            run, client.queries.render("ingest/merge_edges", rel_type=rel_type), known, batch_size, result.edges
-        )
+        resolved = [{"s": refs[row["source"]], "t": refs[row["target"]], "props": row["props"]} for row in rows]
+        touches_new = [row["source"] in new_ids or row["target"] in new_ids for row in rows]
+        fresh = [r for r, new in zip(resolved, touches_new, strict=True) if new]
+        known = [r for r, new in zip(resolved, touches_new, strict=True) if not new]
+        for name, part in (("ingest/create_edges", fresh), ("ingest/merge_edges", known)):
+            statement = client.queries.render(name, rel_type=rel_type)
+            for chunk in _chunks(part, batch_size):
+                summary = await run(statement, chunk)
+                if sum(summary.values()) != len(chunk):
+                    raise EndpointVanished(f"{len(chunk) - sum(summary.values())} {rel_type} endpoint(s) vanished")
+                result.edges.add(summary)
     return result
-
-
-async def _run_chunks(
-    run: RunStatement, statement: str, rows: list[dict[str, Any]], batch_size: int, counts: WriteCounts
-) -> None:
-    for chunk in _chunks(rows, batch_size):
-        counts.add(await run(statement, chunk))
 
 
 async def ingest_per_item(client: GraphClient, batch: IngestBatch, *, ontology: Ontology | None = None) -> IngestResult:
@@ -173,12 +193,12 @@ async def ingest_per_item(client: GraphClient, batch: IngestBatch, *, ontology: 
     ontology = ontology or client.queries.ontology
     prepared, violations = validate_batch(batch, ontology)
     referenced = sorted({n.id for n in batch.nodes} | prepared.external_ids)
-    existing = await client.write(lambda tx: _existing_labels(tx, client, referenced))
-    problems = violations + validate_references(batch, ontology, prepared, existing)
+    existing = await client.write(lambda tx: _existing(tx, client, referenced))
+    problems = violations + validate_references(batch, ontology, prepared, existing.labels)
     if problems:
         raise IngestRejected(sorted(problems, key=_position))
 
     async def own_transaction(statement: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
         return await client.write(lambda tx: in_transaction(tx)(statement, rows))
 
-    return await write_prepared(own_transaction, client, prepared, 1, existing.keys())
+    return await write_prepared(own_transaction, client, prepared, 1, existing)
