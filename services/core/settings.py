@@ -53,6 +53,38 @@ class Settings(BaseSettings):
     retry_after_s: int = 5
     """Retry-After sent with a 503 when Neo4j is unreachable."""
 
+    # --- embedding (GCN + TransE, Eq. 1-3; hyper-parameters live in EmbeddingConfig) ---
+    embedding_page_size: int = Field(default=2_000, ge=1)
+    """Nodes per page when the training graph is streamed from Neo4j, and rows per write-back batch."""
+    embedding_threshold: float = Field(default=0.8, ge=0.0, le=1.0)
+    """Default lambda of Find_maxprob_task: a cosine match counts when its score (1 + cos) / 2 reaches it."""
+    embedding_max_top_k: int = Field(default=100, ge=1)
+    """Largest top_k a semantic query may ask for."""
+    embedding_max_text_length: int = Field(default=2_000, ge=1)
+    """Longest bare text a semantic query may embed."""
+    embedding_torch_threads: int = Field(default=1, ge=1)
+    """torch threads for embedding training and inference (the machine is shared)."""
+    embedding_holdout_fraction: float = Field(default=0.1, ge=0.0, lt=1.0)
+    """Edges held out to measure link prediction when the IKG model is trained with evaluation."""
+
+    # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
+    decomposition_lambda: float = Field(default=0.5, ge=-1.0, le=1.0)
+    """lambda of Find_maxprob_task: the best cosine (Eq. 3) must reach it to be kept."""
+    decomposition_semantic_max_distance: float = Field(default=1.0, ge=0.0)
+    """Task_search_semantic: largest ||h + e - t|| (Eq. 2) accepted as a translation hit."""
+    decomposition_rho: float = Field(default=0.5, ge=-2.0, le=2.0)
+    """rho of Conflict: phi = STR_D - SEM_D (Eq. 4) above it means two configurations conflict."""
+    decomposition_damping: float = Field(default=0.85, gt=0.0, lt=1.0)
+    """d of PageRank (Eq. 5) in Fusion."""
+    decomposition_str_d_scale: float = Field(default=2.0, gt=0.0)
+    """STR_D is the Dijkstra distance d mapped to [0, 1) as d / (d + scale)."""
+    decomposition_reuse_min_similarity: float = Field(default=0.95, ge=-1.0, le=1.0)
+    """A stored Policy is reused when its configuration is at least this similar ..."""
+    decomposition_reuse_min_success: float = Field(default=0.8, ge=0.0, le=1.0)
+    """... and its recorded success rate is at least this."""
+    decomposition_cache_ttl_s: float = Field(default=60.0, ge=0.0)
+    """Age after which the in-memory term lexicon of the graph is rebuilt (in the background)."""
+
     @field_validator("api_keys")
     @classmethod
     def _check_keys(cls, value: str) -> str:
@@ -75,6 +107,11 @@ class Settings(BaseSettings):
     @property
     def neo4j_dir(self) -> Path:
         return self.var_dir / "neo4j"
+
+    @property
+    def embedding_dir(self) -> Path:
+        """Encoder weights of each EmbeddingModel version."""
+        return self.var_dir / "embeddings"
 
 
 def parse_api_keys(value: str) -> dict[str, Scope]:
