@@ -7,6 +7,7 @@ Re-posting a batch is a no-op that reports every item as unchanged.
 
 from __future__ import annotations
 
+import asyncio
 import re
 from collections.abc import Awaitable, Callable, Iterator
 from dataclasses import dataclass, field
@@ -60,14 +61,17 @@ async def ingest(
     limit = max_items if max_items is not None else client.settings.ingest_max_items
     if batch.size > limit:
         raise BatchTooLarge(batch.size, limit)
-    prepared, violations = validate_batch(batch, ontology)
     size = batch_size or client.settings.ingest_batch_size
-    referenced = sorted({n.id for n in batch.nodes} | prepared.external_ids)
+    # Validation is CPU work in Python and the look-up of referenced nodes is work in
+    # Neo4j: run them at the same time (a worker thread; the look-up needs only the ids).
+    validation = asyncio.ensure_future(asyncio.to_thread(validate_batch, batch, ontology))
+    referenced = sorted(referenced_ids(batch))
 
     async def work(tx: AsyncManagedTransaction) -> IngestResult:
         # The graph-side checks run even when the batch already has violations, so the
         # client gets every problem at once; raising here rolls the transaction back.
         existing = await _existing(tx, client, referenced)
+        prepared, violations = await validation
         problems = violations + validate_references(batch, ontology, prepared, existing.labels)
         if problems:
             raise IngestRejected(sorted(problems, key=_position))
@@ -80,6 +84,15 @@ async def ingest(
             if attempt == _CONCURRENT_CREATE_ATTEMPTS:
                 raise
     raise AssertionError("unreachable")
+
+
+def referenced_ids(batch: IngestBatch) -> set[str]:
+    """Every id the batch names: its nodes and both ends of its edges."""
+    ids = {n.id for n in batch.nodes}
+    for edge in batch.edges:
+        ids.add(edge.source)
+        ids.add(edge.target)
+    return ids
 
 
 _POSITION = re.compile(r"^(nodes|edges)\[(\d+)\]")
