@@ -11,7 +11,9 @@ concurrency and for the same duration:
   * ``api_healthz`` wrk -> ``GET /healthz`` (no Neo4j): the HTTP + framework ceiling;
   * ``driver_node`` the same Cypher (``cypher/nodes/get_node.cypher``) and the same call the
     service makes (``GraphClient.read_named``), from ``c`` asyncio tasks in this process: the
-    ceiling the async driver itself allows.
+    ceiling the async driver itself allows;
+  * ``driver_execute_query`` the same Cypher through ``driver.execute_query`` (a managed
+    transaction: BEGIN + RUN + PULL, then COMMIT), the form the service used before.
 
 Targets kept in the JSON: ``api_node`` >= 1,000 req/s at 8 connections with p99 <= 25 ms, or,
 if the driver alone is the limit, ``api_node`` >= 0.8 x ``driver_node``. Rounds alternate the
@@ -44,6 +46,7 @@ for _p in (REPO_ROOT, REPO_ROOT / "bench"):
     if str(_p) not in sys.path:
         sys.path.insert(0, str(_p))
 
+import neo4j  # noqa: E402
 from bench_api_latency import API_KEY, api_server, percentiles  # noqa: E402
 from bench_ingest_throughput import (  # noqa: E402
     all_nodes,
@@ -113,20 +116,37 @@ def wrk_run(base: str, path: str, ids_file: Path, script: Path, *, connections: 
     }  # fmt: skip
 
 
-async def driver_run(client: GraphClient, ids: Sequence[str], *, concurrency: int, duration_s: float,
-                     seed: int) -> dict[str, Any]:  # fmt: skip
-    """``concurrency`` tasks calling the service's own read method back to back for ``duration_s``."""
+async def driver_run(client: GraphClient, ids: Sequence[str], *, concurrency: int, duration_s: float, seed: int,
+                     form: str = "service") -> dict[str, Any]:  # fmt: skip
+    """``concurrency`` tasks reading nodes back to back for ``duration_s``, without HTTP.
+
+    ``service``: ``GraphClient.read_named``, the exact driver call ``GET /v1/nodes/{id}`` makes.
+    ``execute_query``: the driver's managed-transaction shortcut on the same Cypher (the form
+    the service used before), for comparison."""
     rng = random.Random(seed)
     latencies: list[float] = []
     deadline = time.perf_counter() + duration_s
+    statement = client.queries.get("nodes/get_node")
+
+    async def rows(result: neo4j.AsyncResult) -> list[dict[str, Any]]:
+        return [record.data() async for record in result]
+
+    async def read(node_id: str) -> list[dict[str, Any]]:
+        if form == "service":
+            return await client.read_named("nodes/get_node", id=node_id)
+        return await client.driver.execute_query(
+            neo4j.Query(statement, timeout=client.settings.neo4j_read_timeout_s), {"id": node_id},
+            database_=client.settings.neo4j_database, routing_=neo4j.RoutingControl.READ,
+            bookmark_manager_=None, result_transformer_=rows,
+        )  # fmt: skip
 
     async def worker() -> None:
         while time.perf_counter() < deadline:
             node_id = ids[rng.randrange(len(ids))]
             t0 = time.perf_counter()
-            rows = await client.read_named("nodes/get_node", id=node_id)
+            found = await read(node_id)
             latencies.append(time.perf_counter() - t0)
-            if not rows:
+            if not found:
                 raise RuntimeError(f"node {node_id} not found")
 
     t0 = time.perf_counter()
@@ -173,10 +193,11 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
                                 base, "/healthz", ids_file, script, connections=c, duration_s=args.duration_s, seed=s
                             ),
                         }
-                        for name in ("api_node", "driver_node", "api_healthz"):
-                            if name == "driver_node":
+                        for name in ("api_node", "driver_node", "driver_execute_query", "api_healthz"):
+                            if name.startswith("driver_"):
+                                form = "service" if name == "driver_node" else "execute_query"
                                 m = await driver_run(client, ids, concurrency=conc, duration_s=args.duration_s,
-                                                     seed=seed)  # fmt: skip
+                                                     seed=seed, form=form)  # fmt: skip
                             else:
                                 m = runs[name]()
                             m["loadavg_1m"] = round(os.getloadavg()[0], 2)
