@@ -361,6 +361,7 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
     t0 = time.perf_counter()
     batches = to_batches(graph, args.batch_items)
     sample = to_batches(graph[: args.sample_cells], 10**9)[0]
+    sample_head = to_batches(graph[:1], 10**9)[0]  # one cell: warms the per-item plans
     t_parse = time.perf_counter() - t0
     n_nodes = sum(len(b.nodes) for b in batches)
     n_edges = sum(len(b.edges) for b in batches)
@@ -377,7 +378,7 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
             deadline = time.monotonic() + args.total_time_cap_s
             for _ in range(args.warmup_repeats):  # untimed: JIT, plan cache, page cache
                 await wipe(client)
-                await per_item(client, to_batches(graph[:1], 10**9)[0])
+                await per_item(client, sample_head)
                 await wipe(client)
                 await ingest_batches(client, batches, args.batch_size)
                 await ingest_batches(client, batches[:2], args.batch_size)
@@ -387,12 +388,19 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
                     print("[bench] total time cap reached", flush=True)
                     break
                 # The same items, the same statements: one transaction per item, then one for all.
+                # Each timed run follows an untimed one on the same (wiped) graph, so both find
+                # their plans cached for an empty graph: a wipe changes the statistics enough for
+                # Neo4j to re-plan every statement, which would otherwise land in the timed run.
+                await wipe(client)
+                await per_item(client, sample_head)
                 await wipe(client)
                 m = await per_item(client, sample)
                 assert m["counts"] == expected_counts(sample), m
                 measurements["per_item_sample"].append(m)
                 print(f"[{rep}] per-item sample  {m['items_per_s']:>9.0f} items/s ({m['items']} in {m['wall_s']}s)",
                       flush=True)  # fmt: skip
+                await wipe(client)
+                await ingest_batches(client, [sample], args.batch_size)
                 await wipe(client)
                 m = await ingest_batches(client, [sample], args.batch_size)
                 assert m["counts"] == expected_counts(sample), m
