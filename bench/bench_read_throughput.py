@@ -9,9 +9,9 @@ concurrency and for the same duration:
 
   * ``api_node``    wrk -> ``GET /v1/nodes/{id}`` (API key checked, Neo4j read, JSON out);
   * ``api_healthz`` wrk -> ``GET /healthz`` (no Neo4j): the HTTP + framework ceiling;
-  * ``driver_node`` the same Cypher (``cypher/nodes/get_node.cypher``) and the same call the
-    service makes (``GraphClient.read_named``), from ``c`` asyncio tasks in this process: the
-    ceiling the async driver itself allows;
+  * ``driver_node`` the same Cypher (``cypher/nodes/get_node.cypher``) through the same
+    function the route calls (``services.nodes.service.get``), from ``c`` asyncio tasks in this
+    process: the ceiling the async driver itself allows;
   * ``driver_execute_query`` the same Cypher through ``driver.execute_query`` (a managed
     transaction: BEGIN + RUN + PULL, then COMMIT), the form the service used before.
 
@@ -65,6 +65,7 @@ from bench_ingest_throughput import (  # noqa: E402
 )
 
 from services.graph.client import GraphClient  # noqa: E402
+from services.nodes import service as nodes_service  # noqa: E402
 
 RESULT_PATH = REPO_ROOT / "bench" / "results" / "read_throughput.json"
 TARGET_RPS = 1000.0
@@ -120,7 +121,8 @@ async def driver_run(client: GraphClient, ids: Sequence[str], *, concurrency: in
                      form: str = "service") -> dict[str, Any]:  # fmt: skip
     """``concurrency`` tasks reading nodes back to back for ``duration_s``, without HTTP.
 
-    ``service``: ``GraphClient.read_named``, the exact driver call ``GET /v1/nodes/{id}`` makes.
+    ``service``: ``services.nodes.service.get``, the exact function (and driver call) behind
+    ``GET /v1/nodes/{id}``, without HTTP, the API key check and JSON.
     ``execute_query``: the driver's managed-transaction shortcut on the same Cypher (the form
     the service used before), for comparison."""
     rng = random.Random(seed)
@@ -131,9 +133,9 @@ async def driver_run(client: GraphClient, ids: Sequence[str], *, concurrency: in
     async def rows(result: neo4j.AsyncResult) -> list[dict[str, Any]]:
         return [record.data() async for record in result]
 
-    async def read(node_id: str) -> list[dict[str, Any]]:
+    async def read(node_id: str) -> Any:
         if form == "service":
-            return await client.read_named("nodes/get_node", id=node_id)
+            return await nodes_service.get(client, node_id=node_id)
         return await client.driver.execute_query(
             neo4j.Query(statement, timeout=client.settings.neo4j_read_timeout_s), {"id": node_id},
             database_=client.settings.neo4j_database, routing_=neo4j.RoutingControl.READ,
@@ -259,8 +261,21 @@ async def run(args: argparse.Namespace) -> dict[str, Any]:
         "ratios": ratios,
         "targets": {"c8_rps": TARGET_RPS, "c8_p99_ms": TARGET_P99_MS, "c8_driver_ratio": TARGET_DRIVER_RATIO},
         "target_met": target,
-        "command": " ".join([".venv/bin/python", "bench/bench_read_throughput.py", *sys.argv[1:]]),
+        "command": " ".join([".venv/bin/python", "bench/bench_read_throughput.py", *_shown_args(sys.argv[1:])]),
     }
+
+
+def _shown_args(argv: Sequence[str]) -> list[str]:
+    """The arguments that change what is measured (not where the JSON goes)."""
+    shown, skip = [], False
+    for arg in argv:
+        if skip:
+            skip = False
+        elif arg == "--out":
+            skip = True
+        elif not arg.startswith("--out="):
+            shown.append(arg)
+    return shown
 
 
 def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
