@@ -156,7 +156,7 @@ def api_server(settings: Settings, port: int, log_path: Path) -> Iterator[str]:
                                 stderr=subprocess.STDOUT, start_new_session=True)  # fmt: skip
     base = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.monotonic() + 60
+        deadline = time.monotonic() + 300  # a busy 2-core machine can take minutes to import
         while True:
             if proc.poll() is not None:
                 raise RuntimeError(f"uvicorn exited with {proc.returncode}: {log_path.read_text()[-2000:]}")
@@ -164,7 +164,7 @@ def api_server(settings: Settings, port: int, log_path: Path) -> Iterator[str]:
                 if httpx.get(f"{base}/readyz", timeout=2).status_code == 200:
                     break
             if time.monotonic() > deadline:
-                raise RuntimeError("the API did not become ready within 60s")
+                raise RuntimeError("the API did not become ready within 300s")
             time.sleep(0.3)
         print(f"[api] uvicorn pid {proc.pid} ready on {base}", flush=True)
         yield base
