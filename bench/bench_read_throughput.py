@@ -137,7 +137,7 @@ async def driver_run(client: GraphClient, ids: Sequence[str], *, concurrency: in
         if form == "service":
             return await nodes_service.get(client, node_id=node_id)
         return await client.driver.execute_query(
-            neo4j.Query(statement, timeout=client.settings.neo4j_read_timeout_s), {"id": node_id},
+            statement, {"id": node_id},
             database_=client.settings.neo4j_database, routing_=neo4j.RoutingControl.READ,
             bookmark_manager_=None, result_transformer_=rows,
         )  # fmt: skip

@@ -112,12 +112,22 @@ def read_rows(data: dict[str, Any]) -> list[list[str]]:
         )
         rows.append(
             [
-                f"the same Cypher through the async driver alone, {conc[1:]} concurrent",
+                f"the same Cypher through the async driver alone (the service's call), {conc[1:]} concurrent",
                 f"{drv['throughput_rps']:,.0f} req/s, p50 {drv['p50_ms']:.1f} ms, p99 {drv['p99_ms']:.1f} ms",
                 "",
                 "same run",
             ]
         )
+        if "driver_execute_query" in t:
+            eq = t["driver_execute_query"]
+            rows.append(
+                [
+                    f"the same Cypher through `driver.execute_query` (managed transaction), {conc[1:]} concurrent",
+                    f"{eq['throughput_rps']:,.0f} req/s, p50 {eq['p50_ms']:.1f} ms, p99 {eq['p99_ms']:.1f} ms",
+                    "",
+                    "same run",
+                ]
+            )
         rows.append(
             [
                 f"`GET /healthz` under wrk (no Neo4j), {conc[1:]} connection{'s' if conc != 'c1' else ''}",
