@@ -202,8 +202,13 @@ def main(argv: list[str] | None = None) -> int:
         "started_at": started,
         "machine": machine_info(),
         "versions": package_versions("neo4j", "fastapi", "igraph", "networkx", "scipy"),
-        "parameters": {"requests": args.requests, "warmup": args.warmup, "cells": args.cells,
-                       "bodies": ["paper example", "paraphrase"], "concurrency": 1},  # fmt: skip
+        "parameters": {
+            "requests": args.requests,
+            "warmup": args.warmup,
+            "cells": args.cells,
+            "bodies": ["paper example", "paraphrase"],
+            "concurrency": 1,
+        },  # fmt: skip
         **results,
     }
     write_json(RESULT_PATH, payload)
