@@ -38,7 +38,7 @@ def register(app: typer.Typer) -> None:
         from services.extraction.models import TextDocument, TextIngestRequest
         from services.extraction.service import ingest_text
         from services.graph.client import GraphClient, GraphUnavailable
-        from services.ingest.writer import IngestRejected
+        from services.ontology.violations import ViolationError
 
         documents = [TextDocument(id=p.stem, text=p.read_text(encoding="utf-8"), source=str(p)) for p in files]
 
@@ -51,7 +51,7 @@ def register(app: typer.Typer) -> None:
 
         try:
             response = asyncio.run(run())
-        except IngestRejected as exc:
+        except ViolationError as exc:
             for v in exc.violations:
                 typer.echo(f"error: {v.path}: {v.message}", err=True)
             raise typer.Exit(1) from exc

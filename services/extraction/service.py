@@ -14,6 +14,7 @@ from services.ingest import writer
 from services.ingest.validation import validate_batch
 from services.ontology import Ontology
 from services.ontology.validation import Violation
+from services.ontology.violations import ViolationError
 
 
 class TooManyDocuments(ValueError):
@@ -92,25 +93,25 @@ def conflict_violations(conflicts: list[Conflict], documents: list[TextDocument]
 
 
 async def known_entities(client: GraphClient) -> list[dict[str, Any]]:
-    return await client.read("extraction/known_entities", limit=client.settings.extraction_max_known_entities)
+    return await client.read_named("extraction/known_entities", limit=client.settings.extraction_max_known_entities)
 
 
 async def ingest_text(client: GraphClient, request: TextIngestRequest) -> TextIngestResponse:
     settings = client.settings
     violations = check_documents(request.documents, settings)
     if violations:
-        raise writer.IngestRejected(violations)
+        raise ViolationError(violations)
     known = await known_entities(client)
     ontology = client.queries.ontology
     plan, extractions = await asyncio.to_thread(plan_documents, request.documents, known, settings, ontology)
     refused = [c for c in plan.conflicts if c.action == "refused"]
     if refused:
-        raise writer.IngestRejected(conflict_violations(refused, request.documents))
+        raise ViolationError(conflict_violations(refused, request.documents))
     result = None
     if request.dry_run:
         _, problems = validate_batch(plan.batch, ontology)
         if problems:
-            raise writer.IngestRejected(problems)
+            raise ViolationError(problems)
     else:
         result = await writer.ingest(client, plan.batch)
     return TextIngestResponse(

@@ -8,7 +8,6 @@ Re-posting a batch is a no-op that reports every item as unchanged.
 from __future__ import annotations
 
 import asyncio
-import re
 from collections.abc import Awaitable, Callable, Iterator
 from dataclasses import dataclass, field
 from typing import Any, TypeVar
@@ -17,23 +16,26 @@ from neo4j import AsyncManagedTransaction
 from neo4j.exceptions import ConstraintError
 
 from services.graph.client import GraphClient
+from services.graph.queries import named
 from services.ingest.models import IngestBatch, IngestResult
 from services.ingest.validation import PreparedBatch, validate_batch, validate_references
 from services.ontology import Ontology
-from services.ontology.validation import Violation
+from services.ontology.violations import BATCH_REJECTED, Violation, ViolationError
 
 T = TypeVar("T")
+_STATEMENTS = [
+    named(n)
+    for n in (
+        "ingest/existing_nodes",
+        "ingest/create_nodes",
+        "ingest/merge_nodes",
+        "ingest/create_edges",
+        "ingest/merge_edges",
+    )
+]
 # A concurrent request may create an id between our existence check and our CREATE, or
 # delete an endpoint between our look-up and our edge.
 _CONCURRENT_CREATE_ATTEMPTS = 3
-
-
-class IngestRejected(ValueError):
-    """The batch breaks the ontology; nothing was written."""
-
-    def __init__(self, violations: list[Violation]) -> None:
-        super().__init__(f"{len(violations)} violation(s)")
-        self.violations = violations
 
 
 class BatchTooLarge(ValueError):
@@ -56,7 +58,7 @@ async def ingest(
     max_items: int | None = None,
     batch_size: int | None = None,
 ) -> IngestResult:
-    """Validate ``batch`` and write it atomically; raise :class:`IngestRejected` listing every violation."""
+    """Validate ``batch`` and write it atomically; raise :class:`ViolationError` listing every violation."""
     ontology = ontology or client.queries.ontology
     limit = max_items if max_items is not None else client.settings.ingest_max_items
     if batch.size > limit:
@@ -74,7 +76,7 @@ async def ingest(
         prepared, violations = await validation
         problems = violations + validate_references(batch, ontology, prepared, existing.labels)
         if problems:
-            raise IngestRejected(sorted(problems, key=_position))
+            raise rejected(problems)
         return await write_prepared(in_transaction(tx), client, prepared, size, existing)
 
     for attempt in range(1, _CONCURRENT_CREATE_ATTEMPTS + 1):
@@ -95,15 +97,17 @@ def referenced_ids(batch: IngestBatch) -> set[str]:
     return ids
 
 
-_POSITION = re.compile(r"^(nodes|edges)\[(\d+)\]")
+def rejected(violations: list[Violation]) -> ViolationError:
+    """The 422 of an ingest: violations in batch order (nodes, then edges, each by index)."""
 
+    def position(violation: Violation) -> tuple[int, int]:
+        loc = violation.loc
+        if len(loc) < 2 or loc[0] not in ("nodes", "edges") or not isinstance(loc[1], int):
+            return (2, 0)
+        return (0 if loc[0] == "nodes" else 1, loc[1])
 
-def _position(violation: Violation) -> tuple[int, int]:
-    """Report violations in batch order: nodes, then edges, each by index (stable sort)."""
-    match = _POSITION.match(violation.path)
-    if not match:
-        return (2, 0)
-    return (0 if match.group(1) == "nodes" else 1, int(match.group(2)))
+    ordered = sorted(violations, key=position)
+    return ViolationError(ordered, title=BATCH_REJECTED, detail=f"{len(ordered)} violation(s); nothing was written")
 
 
 @dataclass
@@ -209,7 +213,7 @@ async def ingest_per_item(client: GraphClient, batch: IngestBatch, *, ontology: 
     existing = await client.write(lambda tx: _existing(tx, client, referenced))
     problems = violations + validate_references(batch, ontology, prepared, existing.labels)
     if problems:
-        raise IngestRejected(sorted(problems, key=_position))
+        raise rejected(problems)
 
     async def own_transaction(statement: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
         return await client.write(lambda tx: in_transaction(tx)(statement, rows))
