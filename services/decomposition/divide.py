@@ -141,7 +141,9 @@ async def _resources(client: GraphClient, resource_ids: list[str]) -> tuple[dict
     """The resources' specifications and their components, in one query."""
     if not resource_ids:
         return {}, []
-    rows = await client.read("decomposition/resource_components", ids=resource_ids, limit=MAX_COMPONENTS_PER_RESOURCE)
+    rows = await client.read_named(
+        "decomposition/resource_components", ids=resource_ids, limit=MAX_COMPONENTS_PER_RESOURCE
+    )
     specs = {str(row["id"]): {k: v for k, v in row.items() if k != "components"} for row in rows}
     components = [
         Component(
@@ -204,7 +206,9 @@ async def task_context(
         anchors[m.entry.id] = max(anchors.get(m.entry.id, 0.0), m.score)
     if not anchors:
         return [], None
-    rows = await client.read("decomposition/task_context", anchors=[{"id": k, "weight": v} for k, v in anchors.items()])
+    rows = await client.read_named(
+        "decomposition/task_context", anchors=[{"id": k, "weight": v} for k, v in anchors.items()]
+    )
     ranked = []
     for row in rows:
         weights = {str(e["anchor"]): float(e["weight"]) for e in row["evidence"]}

@@ -49,7 +49,7 @@ async def find_reusable_policy(
 
 async def stored_policies(client: GraphClient, *, min_success: float) -> list[dict[str, object]]:
     """Policies with a recorded success rate of at least ``min_success``, best first."""
-    return await client.read("decomposition/reusable_policies", min_success=min_success, limit=MAX_POLICIES)
+    return await client.read_named("decomposition/reusable_policies", min_success=min_success, limit=MAX_POLICIES)
 
 
 async def choose_policy(

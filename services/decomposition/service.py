@@ -127,23 +127,25 @@ def _missing(result: DecomposeResult) -> list[Violation]:
     for i, r in enumerate(result.resources):
         if r.node is None:
             out.append(
-                Violation(f"body.resources[{i}].name", f"no Resource named {r.name!r} in the IKG", "unknown_resource")
+                Violation(
+                    ("body", "resources", i, "name"), f"no Resource named {r.name!r} in the IKG", "unknown_resource"
+                )
             )
         elif not r.simulatable:
             out.append(
                 Violation(
-                    f"body.resources[{i}].name",
+                    ("body", "resources", i, "name"),
                     f"{r.node.id} is not a robot arm with 6 joints and known joint range and speed",
                     "not_simulatable",
                 )
             )
     if not result.resources:
-        out.append(Violation("body.resources", "the task names no resource to act as agents", "missing"))
+        out.append(Violation(("body", "resources"), "the task names no resource to act as agents", "missing"))
     return out
 
 
 async def _neighbourhood(client: GraphClient, ids: list[str]) -> EdgeList:
-    rows = await client.read(
+    rows = await client.read_named(
         "decomposition/neighbourhood", ids=ids, fanout=NEIGHBOURHOOD_FANOUT, max_edges=NEIGHBOURHOOD_MAX_EDGES
     )
     return EdgeList.from_rows(rows, ids)
@@ -220,7 +222,7 @@ async def _integrate(
         return candidates, []
     ids = [c.node.id for c in candidates]
     graph, recorded_rows = await asyncio.gather(
-        _neighbourhood(client, ids), client.read("decomposition/recorded_conflicts", ids=ids)
+        _neighbourhood(client, ids), client.read_named("decomposition/recorded_conflicts", ids=ids)
     )
     recorded = {frozenset((str(r["a"]), str(r["b"]))) for r in recorded_rows}
     ctx = ConflictContext(graph.degree_weighted(), recorded, index, th.rho, th.str_d_scale)
