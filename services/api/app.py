@@ -7,6 +7,7 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Any
 
+from celery import Celery
 from fastapi import FastAPI
 from fastapi_offline import FastAPIOffline
 
@@ -19,8 +20,10 @@ from services.api.routes import (
     extraction,
     health,
     ingest,
+    jobs,
     nodes,
     ontology,
+    policies,
     quality,
     query,
     semantic,
@@ -30,6 +33,7 @@ from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
+from services.policies.store import ArtifactStore
 
 log = logging.getLogger(__name__)
 
@@ -83,11 +87,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 "description": "Task decomposition and configuration searching (Algorithm 1, section 3.1.2).",
             },
             {"name": "ontology", "description": render_markdown(get_ontology()).split("\n", 1)[1]},
+            {"name": "jobs", "description": "Training jobs on the Celery worker pool (queued -> running -> final)."},
+            {"name": "policies", "description": "Trained policies, their artifacts and learning curves."},
             {"name": "quality", "description": "Quality check: uniqueness, validity, consistency, dangling, orphan."},
             {"name": "health", "description": "Liveness and readiness."},
         ],
     )
     app.state.settings = settings
+    app.state.celery = _make_celery(settings)
+    app.state.artifacts = ArtifactStore(settings.artifact_store_dir)
 
     def openapi() -> dict[str, Any]:
         return complete_openapi(app, queries.ontology)
@@ -105,6 +113,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(embeddings.router)
     app.include_router(decomposition.router)
     app.include_router(ontology.router)
+    app.include_router(jobs.router)
+    app.include_router(policies.router)
     app.include_router(extraction.router)
     app.include_router(quality.router)
     return app
+
+
+def _make_celery(settings: Settings) -> Celery:
+    """The API only publishes; the app connects to Redis on first use, not at start-up."""
+    from workers.app import make_celery
+
+    return make_celery(settings, results=False)

@@ -10,11 +10,12 @@ app = typer.Typer(help="Industrial knowledge graph + MARL service.", no_args_is_
 def _register() -> None:
     # Imported here so that `ikg --help` pays for them once; an ImportError is a broken
     # install and must surface, not silently drop a command group.
-    from services.cli import decompose, embed, extraction, graph_commands, marl, neo4j, serve, sim
+    from services.cli import decompose, embed, extraction, graph_commands, marl, neo4j, serve, sim, worker
 
     app.add_typer(neo4j.app, name="neo4j", help="Run the local (embedded) Neo4j 5.26.")
     serve.register(app)
     graph_commands.register(app)
+    worker.register(app)
     extraction.register(app)
     app.add_typer(decompose.app, name="decompose", help="Task decomposition and configuration search (Algorithm 1).")
     app.add_typer(sim.app, name="sim", help="MuJoCo multi-UR5 scene tools.")
