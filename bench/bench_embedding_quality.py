@@ -150,6 +150,31 @@ def aggregate(runs: list[dict[str, Any]]) -> dict[str, Any]:
     return out
 
 
+def write(results: dict[str, Any], args: argparse.Namespace, argv: Sequence[str] | None) -> None:
+    """The results so far (after every dataset, so a slow one cannot lose the others)."""
+    payload = {
+        "benchmark": "embedding_quality",
+        "command": "python bench/bench_embedding_quality.py " + " ".join(argv or sys.argv[1:]),
+        "config": {
+            **EmbeddingConfig(epochs=args.epochs, dim=args.dim, batch_size=args.batch_size).to_dict(),
+            "seeds": args.seeds,
+        },
+        "baseline": {
+            "model": "torch_geometric.nn.kge.TransE",
+            "margin": 1.0,
+            "p_norm": 1.0,
+            "lr": 0.01,
+            "batch_size": args.batch_size,
+        },
+        "metric": "filtered, both directions, realistic tie rank; mean over seeds",
+        "machine": {"python": platform.python_version(), "torch": torch.__version__, "threads": 1},
+        "datasets": results,
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    print(f"wrote {args.out}")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     defaults = EmbeddingConfig()
@@ -192,27 +217,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             "gcn_transe": aggregate(ours),
             "pyg_transe": aggregate(base),
         }
-    payload = {
-        "benchmark": "embedding_quality",
-        "command": "python bench/bench_embedding_quality.py " + " ".join(argv or sys.argv[1:]),
-        "config": {
-            **EmbeddingConfig(epochs=args.epochs, dim=args.dim, batch_size=args.batch_size).to_dict(),
-            "seeds": args.seeds,
-        },
-        "baseline": {
-            "model": "torch_geometric.nn.kge.TransE",
-            "margin": 1.0,
-            "p_norm": 1.0,
-            "lr": 0.01,
-            "batch_size": args.batch_size,
-        },
-        "metric": "filtered, both directions, realistic tie rank; mean over seeds",
-        "machine": {"python": platform.python_version(), "torch": torch.__version__, "threads": 1},
-        "datasets": results,
-    }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    print(f"wrote {args.out}")
+        write(results, args, argv)
     return 0
 
 

@@ -102,6 +102,27 @@ def plot(rows: list[dict[str, Any]], path: Path) -> None:
     fig.savefig(path, dpi=110)
 
 
+def write(rows: list[dict[str, Any]], argv: Sequence[str] | None, planned: list[int]) -> None:
+    """Results so far (written after every size, so a long 1M run cannot lose the others)."""
+    at_100k = next((r for r in rows if abs(r["edges"] - 100_000) < 1000), None)
+    payload = {
+        "benchmark": "embedding_scale",
+        "command": "python bench/bench_embedding_scale.py " + " ".join(argv or sys.argv[1:]),
+        "threads": 1,
+        "rows": rows,
+        "planned_edges": planned,
+        "target": {
+            "seconds_per_epoch_at_100k": TARGET_S_PER_EPOCH_AT_100K,
+            "met_wall": bool(at_100k and at_100k["seconds_per_epoch"] <= TARGET_S_PER_EPOCH_AT_100K),
+            "met_cpu": bool(at_100k and at_100k["cpu_seconds_per_epoch"] <= TARGET_S_PER_EPOCH_AT_100K),
+        },
+    }
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    plot(rows, PLOT)
+    print(f"wrote {RESULTS} and {PLOT}", flush=True)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--edges", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
@@ -127,22 +148,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"{r['peak_rss_mb']:.0f} MB",
             flush=True,
         )
-    at_100k = next((r for r in rows if abs(r["edges"] - 100_000) < 1000), None)
-    payload = {
-        "benchmark": "embedding_scale",
-        "command": "python bench/bench_embedding_scale.py " + " ".join(argv or sys.argv[1:]),
-        "threads": 1,
-        "rows": rows,
-        "target": {
-            "seconds_per_epoch_at_100k": TARGET_S_PER_EPOCH_AT_100K,
-            "met_wall": bool(at_100k and at_100k["seconds_per_epoch"] <= TARGET_S_PER_EPOCH_AT_100K),
-            "met_cpu": bool(at_100k and at_100k["cpu_seconds_per_epoch"] <= TARGET_S_PER_EPOCH_AT_100K),
-        },
-    }
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    plot(rows, PLOT)
-    print(f"wrote {RESULTS} and {PLOT}")
+        write(rows, argv, args.edges)
     return 0
 
 

@@ -21,6 +21,10 @@ def render(results_dir: Path) -> str:
             f"{r['steps_per_epoch']}", f"{r['peak_rss_mb']:,.0f}", f"{base['seconds_per_epoch']:.2f}",
             f"{r['seconds_per_epoch'] / base['seconds_per_epoch']:.2f}",
         ])  # fmt: skip
+    measured = {r["edges"] // 1000 for r in data["rows"]}
+    missing = [
+        e for e in data.get("planned_edges", []) if e // 1000 not in measured and (e - 100) // 1000 not in measured
+    ]
     target = data["target"]
     verdict = "met" if target["met_wall"] else ("met in CPU time only" if target["met_cpu"] else "**missed**")
     header = ["generated IKG", "s/epoch (wall)", "s/epoch (CPU)", "steps/epoch", "peak RSS (MB)",
@@ -28,6 +32,7 @@ def render(results_dir: Path) -> str:
     return (
         table(header, rows)
         + f"\nTarget ≤ {target['seconds_per_epoch_at_100k']:.0f} s per epoch at 100k edges: {verdict}. "
+        + (f"Not measured in the time available: {', '.join(f'{e:,}' for e in missing)} edges. " if missing else "")
         + "1 torch thread; curve in [bench/results/embedding_scale.png](bench/results/embedding_scale.png). "
         + f"Reproduce: `.venv/bin/python {data['command'].removeprefix('python ').strip()}`\n"
     )

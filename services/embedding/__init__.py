@@ -60,32 +60,19 @@ Pure parts (no Neo4j): ``train.train(GraphData, EmbeddingConfig)``,
 ``features.FeatureSpace`` (label one-hot + hashed n-grams + normalised numbers).
 """
 
-from services.embedding.config import EmbeddingConfig
-from services.embedding.service import (
-    EmbeddingStatus,
-    Hit,
-    ModelArtifactMissing,
-    ModelInfo,
-    NewNode,
-    NoEmbeddingModel,
-    RefreshResult,
-    SearchResult,
-    Source,
-    UnknownRelation,
-    cosine,
-    cosine_score,
-    current_model,
-    embed_new,
-    embed_text,
-    maxprob_search,
-    nearest,
-    node_vectors,
-    refresh,
-    semantic_similarity,
-    status,
-    train_model,
-    translation_search,
-)
+from importlib import import_module
+from typing import Any
+
+# Imported on first use (PEP 562): the API and CLI import this package at start-up, and
+# torch + PyG take seconds to import, which only the embedding code paths should pay.
+_LAZY = {"EmbeddingConfig": "services.embedding.config"}
+
+
+def __getattr__(name: str) -> Any:
+    if name in __all__:
+        return getattr(import_module(_LAZY.get(name, "services.embedding.service")), name)
+    raise AttributeError(f"module 'services.embedding' has no attribute {name!r}")
+
 
 __all__ = [
     "EmbeddingConfig",

@@ -5,7 +5,6 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from services.api.deps import ClientDep, ReadScope
-from services.embedding import service, store
 from services.embedding.models import EmbeddingModelOut, EmbeddingStatusOut
 
 router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[ReadScope])
@@ -20,6 +19,8 @@ router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[R
 async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
     """`model` is null before the first training; `stale_nodes` counts the nodes that have
     no embedding from the current model (added since it was trained, not yet refreshed)."""
+    from services.embedding import service, store  # torch is imported on first use
+
     try:
         st = await service.status(client)
     except service.NoEmbeddingModel as exc:

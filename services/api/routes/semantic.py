@@ -8,7 +8,6 @@ from fastapi.responses import JSONResponse
 
 from services.api.deps import ClientDep, ReadScope, SettingsDep
 from services.api.problems import problem
-from services.embedding import service
 from services.embedding.models import SemanticHit, SemanticQuery, SemanticResult
 
 router = APIRouter(prefix="/v1/query", tags=["embeddings"], dependencies=[ReadScope])
@@ -60,6 +59,8 @@ async def semantic_query(
     with `threshold` (default from the server's settings). A text source, or a node added
     after training, is embedded from its features and neighbours without retraining.
     The answer names the embedding version it used."""
+    from services.embedding import service  # torch is imported on the first semantic query
+
     violations = _check_limits(
         query, max_top_k=settings.embedding_max_top_k, max_text=settings.embedding_max_text_length, client=client
     )
