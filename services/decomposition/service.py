@@ -27,8 +27,8 @@ from services.decomposition.models import (
     TaskRequest,
     Unresolved,
 )
-from services.decomposition.reuse import find_reusable_policy
-from services.decomposition.rule_search import RuleScope, task_search_rule
+from services.decomposition.reuse import choose_policy, stored_policies
+from services.decomposition.rule_search import RuleScope, task_search_rule, task_search_rule_resources
 from services.decomposition.semantic import SemanticIndex, find_maxprob_task, task_search_semantic
 from services.decomposition.spec_builder import build_spec
 from services.decomposition.terms import Lexicon, lexicon_cache
@@ -55,9 +55,11 @@ async def _search(
     scope: RuleScope,
     lexicon: Lexicon,
     th: ResolvedThresholds,
+    precomputed: list[SubTask] | None = None,
 ) -> tuple[list[SubTask], Unresolved | None]:
-    """Lines 5-24 for one component: rule, else semantic, else max-probability."""
-    found = await task_search_rule(client, component, scope, lexicon)
+    """Lines 5-24 for one component: rule (``precomputed`` if the batch gave it), else
+    semantic, else max-probability."""
+    found = precomputed if precomputed is not None else await task_search_rule(client, component, scope, lexicon)
     if found:
         return found, None
     candidates = None if scope.allowed is None else sorted(scope.allowed)
@@ -74,13 +76,24 @@ async def decompose_division(
     th = ResolvedThresholds.resolve(settings, task.thresholds)
     lexicon = await lexicon_cache(client).get(client, settings.decomposition_cache_ttl_s)
     division = await divide_component(client, task, lexicon)
-    allowed = None
-    if division.context:
-        rows = await client.read("decomposition/context_subtasks", ids=division.context_ids)
-        allowed = frozenset(str(r["id"]) for r in rows)
-    scope = RuleScope(allowed)
-    searches = [_search(client, index, c, scope, lexicon, th) for c in division.components]
-    results, semantic_available = await asyncio.gather(asyncio.gather(*searches), index.available())
+    scope = RuleScope(division.context_subtasks)
+    # The resource components' rules run as one batch, concurrently with the other components.
+    # A Task the description names outside the context is not part of this task: dropped.
+    components = [
+        c for c in division.components if not (c.kind == "mention" and c.node and not scope.admits(c.node.id))
+    ]
+    batched = [c for c in components if c.kind == "resource_component"]
+    others = [c for c in components if c.kind != "resource_component"]
+    batch, other_results, semantic_available = await asyncio.gather(
+        task_search_rule_resources(client, batched, scope),
+        asyncio.gather(*(_search(client, index, c, scope, lexicon, th) for c in others)),
+        index.available(),
+    )
+    batched_results = await asyncio.gather(
+        *(_search(client, index, c, scope, lexicon, th, batch.get(c.key)) for c in batched)
+    )
+    by_key = dict(zip([c.key for c in batched + others], list(batched_results) + list(other_results), strict=True))
+    results = [by_key[c.key] for c in components]
     subtasks: list[SubTask] = []
     unresolved: list[Unresolved] = []
     for found, why in results:
@@ -92,7 +105,7 @@ async def decompose_division(
         thresholds=th,
         resources=division.resources,
         context=division.context,
-        components=division.components,
+        components=components,
         subtasks=subtasks,
         unresolved=unresolved,
         unresolved_resources=division.unresolved_resources,
@@ -114,23 +127,25 @@ def _missing(result: DecomposeResult) -> list[Violation]:
     for i, r in enumerate(result.resources):
         if r.node is None:
             out.append(
-                Violation(f"body.resources[{i}].name", f"no Resource named {r.name!r} in the IKG", "unknown_resource")
+                Violation(
+                    ("body", "resources", i, "name"), f"no Resource named {r.name!r} in the IKG", "unknown_resource"
+                )
             )
         elif not r.simulatable:
             out.append(
                 Violation(
-                    f"body.resources[{i}].name",
+                    ("body", "resources", i, "name"),
                     f"{r.node.id} is not a robot arm with 6 joints and known joint range and speed",
                     "not_simulatable",
                 )
             )
     if not result.resources:
-        out.append(Violation("body.resources", "the task names no resource to act as agents", "missing"))
+        out.append(Violation(("body", "resources"), "the task names no resource to act as agents", "missing"))
     return out
 
 
 async def _neighbourhood(client: GraphClient, ids: list[str]) -> EdgeList:
-    rows = await client.read(
+    rows = await client.read_named(
         "decomposition/neighbourhood", ids=ids, fanout=NEIGHBOURHOOD_FANOUT, max_edges=NEIGHBOURHOOD_MAX_EDGES
     )
     return EdgeList.from_rows(rows, ids)
@@ -147,8 +162,10 @@ async def configure(
         raise NothingToSimulate(_missing(result), result)
     task_ids = list(dict.fromkeys(s.task.id for s in result.subtasks))
     path_ids = division.context_ids + task_ids
-    rows, path = await asyncio.gather(
-        candidate_configurations(client, task_ids, division.context_ids), pathway(client, path_ids)
+    rows, path, policies = await asyncio.gather(
+        candidate_configurations(client, task_ids, division.context_ids),
+        pathway(client, path_ids),
+        stored_policies(client, min_success=th.reuse_min_success),
     )
     found = [
         c
@@ -165,13 +182,12 @@ async def configure(
         path=path,
     )
     base = max(cfgs, key=lambda c: (c.fit, c.node.id)) if cfgs else None
-    reuse = await find_reusable_policy(
-        client,
+    reuse = await choose_policy(
+        policies,
         spec,
         index=index,
         config_id=base.node.id if base else None,
         min_similarity=th.reuse_min_similarity,
-        min_success=th.reuse_min_success,
     )
     return ConfigureResult(
         decomposition=result,
@@ -206,10 +222,10 @@ async def _integrate(
         return candidates, []
     ids = [c.node.id for c in candidates]
     graph, recorded_rows = await asyncio.gather(
-        _neighbourhood(client, ids), client.read("decomposition/recorded_conflicts", ids=ids)
+        _neighbourhood(client, ids), client.read_named("decomposition/recorded_conflicts", ids=ids)
     )
     recorded = {frozenset((str(r["a"]), str(r["b"]))) for r in recorded_rows}
-    ctx = ConflictContext(graph, recorded, index, th.rho, th.str_d_scale)
+    ctx = ConflictContext(graph.degree_weighted(), recorded, index, th.rho, th.str_d_scale)
     ranking = rank(candidates, graph, damping=th.damping, default_damping=settings.decomposition_damping)
     cfgs: list[CandidateConfig] = []
     reports: list[ConflictReport] = []

@@ -80,14 +80,14 @@ async def pull_graph(client: GraphClient, *, page_size: int) -> tuple[GraphData,
     raw_edges: list[tuple[str, str, str]] = []
     after: str | None = None
     while True:
-        rows = await client.read("embedding/pull_nodes", after=after, limit=page_size)
+        rows = await client.read_named("embedding/pull_nodes", after=after, limit=page_size)
         if not rows:
             break
         page = [NodeRow(r["id"], r["label"] or "", _clean(r["properties"])) for r in rows]
         for node in page:
             line = json.dumps([node.id, node.label, node.properties], sort_keys=True, default=str)
             digest.update(b"N" + line.encode() + b"\n")
-        edges = await client.read("embedding/pull_edges", ids=[n.id for n in page])
+        edges = await client.read_named("embedding/pull_edges", ids=[n.id for n in page])
         page_edges = sorted((e["source"], e["type"], e["target"]) for e in edges)
         for edge in page_edges:
             digest.update(b"E" + "\t".join(edge).encode() + b"\n")
@@ -123,7 +123,7 @@ async def write_embeddings(
 async def ensure_vector_indexes(client: GraphClient, *, labels: Sequence[str], dim: int) -> list[str]:
     """A cosine vector index of dimension ``dim`` on each label's ``embedding``;
     an index of another dimension (an older model) is dropped first."""
-    existing = {row["name"]: row for row in await client.read("embedding/vector_indexes")}
+    existing = {row["name"]: row for row in await client.read_named("embedding/vector_indexes")}
     names = []
     for label in sorted(set(labels)):
         name = vector_index_name(label)
@@ -145,7 +145,7 @@ async def _run_text(client: GraphClient, statement: str, **params: Any) -> None:
 
 
 async def next_version(client: GraphClient) -> int:
-    rows = await client.read("embedding/max_version")
+    rows = await client.read_named("embedding/max_version")
     current = rows[0]["version"] if rows else None
     return int(current or 0) + 1
 
@@ -169,7 +169,7 @@ async def mark_ready(client: GraphClient, *, model_id: str) -> None:
 
 
 async def latest_model_props(client: GraphClient) -> dict[str, Any]:
-    rows = await client.read("embedding/latest_model")
+    rows = await client.read_named("embedding/latest_model")
     if not rows:
         raise NoEmbeddingModel("no embedding model has been trained yet; run `ikg embed train`")
     props: dict[str, Any] = rows[0]["model"]
@@ -177,7 +177,7 @@ async def latest_model_props(client: GraphClient) -> dict[str, Any]:
 
 
 async def stale_count(client: GraphClient, *, version: int) -> int:
-    rows = await client.read("embedding/stale_count", version=version)
+    rows = await client.read_named("embedding/stale_count", version=version)
     return int(rows[0]["stale"]) if rows else 0
 
 
@@ -185,7 +185,7 @@ async def stale_ids(client: GraphClient, *, version: int, page_size: int) -> lis
     ids: list[str] = []
     after: str | None = None
     while True:
-        rows = await client.read("embedding/stale_nodes", version=version, after=after, limit=page_size)
+        rows = await client.read_named("embedding/stale_nodes", version=version, after=after, limit=page_size)
         ids.extend(r["id"] for r in rows)
         if len(rows) < page_size:
             return ids
@@ -193,29 +193,29 @@ async def stale_ids(client: GraphClient, *, version: int, page_size: int) -> lis
 
 
 async def incident_edges(client: GraphClient, ids: Sequence[str]) -> list[tuple[str, str, str]]:
-    rows = await client.read("embedding/incident_edges", ids=list(ids))
+    rows = await client.read_named("embedding/incident_edges", ids=list(ids))
     return sorted({(r["source"], r["type"], r["target"]) for r in rows})
 
 
 async def nodes_by_id(client: GraphClient, ids: Sequence[str]) -> dict[str, tuple[NodeRow, int]]:
     """Node rows with their full degree in the IKG."""
-    rows = await client.read("embedding/nodes_by_id", ids=list(ids))
+    rows = await client.read_named("embedding/nodes_by_id", ids=list(ids))
     return {r["id"]: (NodeRow(r["id"], r["label"] or "", _clean(r["properties"])), int(r["degree"])) for r in rows}
 
 
 async def node_embeddings(client: GraphClient, ids: Sequence[str], *, version: int) -> dict[str, dict[str, Any]]:
-    rows = await client.read("embedding/node_embeddings", ids=list(ids), version=version)
+    rows = await client.read_named("embedding/node_embeddings", ids=list(ids), version=version)
     return {r["id"]: r for r in rows}
 
 
 async def query_index(
     client: GraphClient, *, label: str, vector: Sequence[float], k: int, version: int
 ) -> list[dict[str, Any]]:
-    return await client.read(
+    return await client.read_named(
         "embedding/query_vector", index=vector_index_name(label), k=k, vector=list(vector), version=version
     )
 
 
 async def label_embeddings(client: GraphClient, *, label: str, version: int) -> list[dict[str, Any]]:
     statement = client.queries.render("embedding/label_embeddings", label=label)
-    return await client.read("embedding/label_embeddings", text=statement, version=version)
+    return await client.read_cypher(statement, version=version)

@@ -100,7 +100,7 @@ def validity(
             )
             continue
         props = {k: v for k, v in (n.get("properties") or {}).items() if k != "id" and not _ignored(k, ignore)}
-        _, violations = validate_properties(label_model(labels[0], ontology), props, f"{n['id']}.properties")
+        _, violations = validate_properties(label_model(labels[0], ontology), props, (str(n["id"]), "properties"))
         out += [
             Issue(
                 check="validity",
@@ -140,7 +140,9 @@ def validity(
                 )
             )
         props = {k: v for k, v in (e.get("properties") or {}).items() if not _ignored(k, ignore)}
-        _, violations = validate_properties(relationship_model(e["type"], ontology), props, f"{e['type']}.properties")
+        _, violations = validate_properties(
+            relationship_model(e["type"], ontology), props, (str(e["type"]), "properties")
+        )
         out += [
             Issue(
                 check="validity",

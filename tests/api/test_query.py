@@ -98,10 +98,10 @@ def test_invalid_rules_list_every_violation(api: TestClient) -> None:
     assert [(v["path"], v["type"]) for v in response.json()["violations"]] == [
         ("start.where[0].property", "unknown_property"),
         ("start.where[1].op", "bad_operator"),
-        ("start.where[2].value", "value_type"),
+        ("start.where[2].value", "int_type"),
         ("start.where[3].op", "bad_operator"),
         ("hops[0].types", "impossible_path"),
-        ("hops[1].types", "unknown_type"),
+        ("hops[1].types[0]", "unknown_type"),
         ("hops[1].node.label", "unknown_label"),
     ]
     assert api.post("/v1/query", json={"start": {}, "hops": [{}] * 5}).status_code == 422
@@ -123,5 +123,5 @@ def test_injection_attempts_are_rejected_or_inert(api: TestClient, clean_graph: 
     response = api.post("/v1/query", json=inert)
     assert response.status_code == 200 and response.json()["count"] == 0
     by_id = {"start": {"id": "r:ur5' OR true //"}}
-    assert api.post("/v1/query", json=by_id).json()["count"] == 0
+    assert api.post("/v1/query", json=by_id).status_code == 422  # ids follow the node-id pattern
     assert count_graph(clean_graph) == (3, 0)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from services.extraction.spec_sheet import header_unit, parse_mapping, parse_spec_sheet
-from services.ingest.csv_reader import CsvRejected
 from services.ontology import get_ontology
+from services.ontology.violations import ViolationError
 
 MAPPING = """
 label: Resource
@@ -46,11 +46,11 @@ def test_rows_resolve_to_known_nodes() -> None:
 
 def test_bad_cells_and_mappings_name_their_path() -> None:
     ontology = get_ontology()
-    with pytest.raises(CsvRejected) as bad:
+    with pytest.raises(ViolationError) as bad:
         parse_spec_sheet(
             SHEET.replace("22.0462", "heavy").replace("1.3", "5 kg"), parse_mapping(MAPPING, ontology), ontology
         )
     assert [v.path for v in bad.value.violations] == ["spec_sheet.csv[1].Payload (lb)", "spec_sheet.csv[1].Reach [m]"]
-    with pytest.raises(CsvRejected) as unknown:
+    with pytest.raises(ViolationError) as unknown:
         parse_mapping("label: Resource\ncolumns: {Model: colour}", ontology)
     assert unknown.value.violations[0].path == "mapping.columns.Model"
