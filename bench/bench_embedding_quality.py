@@ -156,10 +156,7 @@ def write(results: dict[str, Any], args: argparse.Namespace, argv: Sequence[str]
         "benchmark": "embedding_quality",
         "command": "python bench/bench_embedding_quality.py " + " ".join(argv or sys.argv[1:]),
         "config": {
-            **EmbeddingConfig(
-                epochs=args.epochs, dim=args.dim, batch_size=args.batch_size, margin=args.margin,
-                inductive_weight=args.inductive_weight,
-            ).to_dict(),  # fmt: skip
+            **EmbeddingConfig(epochs=args.epochs, dim=args.dim, batch_size=args.batch_size).to_dict(),
             "seeds": args.seeds,
         },
         "baseline": {
@@ -187,8 +184,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--batch-size", type=int, default=1000, help="Triples per step, both models (PyG TransE example: 1000)."
     )
-    parser.add_argument("--margin", type=float, default=1.0, help="TransE margin of our model (the baseline's).")
-    parser.add_argument("--inductive-weight", type=float, default=1.0, help="Our inductive consistency loss weight.")
     parser.add_argument("--cells", type=int, default=40, help="Robot cells of the generated IKG (150 edges each).")
     parser.add_argument("--datasets", nargs="+", default=["nations", "ikg_seed", "ikg_generated"])
     parser.add_argument("--out", type=Path, default=RESULTS)
@@ -204,10 +199,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 data, test, known = ikg_split(load_seed_ikg(), seed)
             else:
                 data, test, known = ikg_split(load_generated_ikg(args.cells), seed)
-            config = EmbeddingConfig(
-                seed=seed, epochs=args.epochs, dim=args.dim, batch_size=args.batch_size, margin=args.margin,
-                inductive_weight=args.inductive_weight,
-            )  # fmt: skip
+            config = EmbeddingConfig(seed=seed, epochs=args.epochs, dim=args.dim, batch_size=args.batch_size)
             ours.append(run_ours(data, test, known, config))
             base.append(
                 run_pyg_transe(

@@ -31,7 +31,7 @@ class EmbeddingConfig:
     id_dropout: float = 0.3
     """Probability of hiding a node's free vector in a training step, so the encoder also
     learns to embed a node from features and neighbours alone (the inductive case)."""
-    inductive_weight: float = 0.0
+    inductive_weight: float = 1.0
     """Weight of the inductive consistency loss 1 - cos(alone_i, z_i): the encoder's output
     for a node seen alone (features only, no neighbours, no free vector) is pulled towards
     its full embedding, so a bare text or a new object lands where its kind lives."""
@@ -43,7 +43,7 @@ class EmbeddingConfig:
     lr: float = 0.01
     """Adam learning rate."""
     weight_decay: float = 0.0
-    margin: float = 0.5
+    margin: float = 1.0
     """TransE margin gamma of the ranking loss max(0, gamma + d(h,r,t) - d(h',r,t'))."""
     negatives: int = 4
     """Corrupted triples per positive (head or tail replaced uniformly at random)."""
