@@ -7,7 +7,9 @@ Re-posting a batch is a no-op that reports every item as unchanged.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterator
+import asyncio
+from collections.abc import Awaitable, Callable, Iterator
+from dataclasses import dataclass, field
 from typing import Any, TypeVar
 
 from neo4j import AsyncManagedTransaction
@@ -15,7 +17,7 @@ from neo4j.exceptions import ConstraintError
 
 from services.graph.client import GraphClient
 from services.graph.queries import named
-from services.ingest.models import IngestBatch, IngestResult, WriteCounts
+from services.ingest.models import IngestBatch, IngestResult
 from services.ingest.validation import PreparedBatch, validate_batch, validate_references
 from services.ontology import Ontology
 from services.ontology.violations import BATCH_REJECTED, Violation, ViolationError
@@ -31,7 +33,8 @@ _STATEMENTS = [
         "ingest/merge_edges",
     )
 ]
-# A concurrent request may create an id between our existence check and our CREATE.
+# A concurrent request may create an id between our existence check and our CREATE, or
+# delete an endpoint between our look-up and our edge.
 _CONCURRENT_CREATE_ATTEMPTS = 3
 
 
@@ -60,26 +63,38 @@ async def ingest(
     limit = max_items if max_items is not None else client.settings.ingest_max_items
     if batch.size > limit:
         raise BatchTooLarge(batch.size, limit)
-    prepared, violations = validate_batch(batch, ontology)
     size = batch_size or client.settings.ingest_batch_size
-    referenced = sorted({n.id for n in batch.nodes} | prepared.external_ids)
+    # Validation is CPU work in Python and the look-up of referenced nodes is work in
+    # Neo4j: run them at the same time (a worker thread; the look-up needs only the ids).
+    validation = asyncio.ensure_future(asyncio.to_thread(validate_batch, batch, ontology))
+    referenced = sorted(referenced_ids(batch))
 
     async def work(tx: AsyncManagedTransaction) -> IngestResult:
         # The graph-side checks run even when the batch already has violations, so the
         # client gets every problem at once; raising here rolls the transaction back.
-        existing = await _existing_labels(tx, client, referenced)
-        problems = violations + validate_references(batch, ontology, prepared, existing)
+        existing = await _existing(tx, client, referenced)
+        prepared, violations = await validation
+        problems = violations + validate_references(batch, ontology, prepared, existing.labels)
         if problems:
             raise rejected(problems)
-        return await write_prepared(tx, client, prepared, size, existing.keys())
+        return await write_prepared(in_transaction(tx), client, prepared, size, existing)
 
     for attempt in range(1, _CONCURRENT_CREATE_ATTEMPTS + 1):
         try:
             return await client.write(work)
-        except ConstraintError:
+        except (ConstraintError, EndpointVanished):
             if attempt == _CONCURRENT_CREATE_ATTEMPTS:
                 raise
     raise AssertionError("unreachable")
+
+
+def referenced_ids(batch: IngestBatch) -> set[str]:
+    """Every id the batch names: its nodes and both ends of its edges."""
+    ids = {n.id for n in batch.nodes}
+    for edge in batch.edges:
+        ids.add(edge.source)
+        ids.add(edge.target)
+    return ids
 
 
 def rejected(violations: list[Violation]) -> ViolationError:
@@ -95,55 +110,112 @@ def rejected(violations: list[Violation]) -> ViolationError:
     return ViolationError(ordered, title=BATCH_REJECTED, detail=f"{len(ordered)} violation(s); nothing was written")
 
 
-async def _existing_labels(tx: AsyncManagedTransaction, client: GraphClient, ids: list[str]) -> dict[str, str]:
-    labels: dict[str, str] = {}
+@dataclass
+class Existing:
+    """What the transaction found for the ids a batch references."""
+
+    labels: dict[str, str] = field(default_factory=dict)
+    """Ontology label of each id that exists (``""`` if it has none)."""
+    refs: dict[str, Any] = field(default_factory=dict)
+    """Neo4j's internal id of each such node, valid for the rest of this transaction."""
+
+
+async def _existing(tx: AsyncManagedTransaction, client: GraphClient, ids: list[str]) -> Existing:
+    found = Existing()
     statement = client.queries.get("ingest/existing_nodes")
     for chunk in _chunks(ids, 20_000):
         result = await tx.run(statement, ids=chunk)
         async for record in result:
-            found = record["labels"]
-            labels[record["id"]] = found[0] if found else ""
-    return labels
+            labels = record["labels"]
+            found.labels[record["id"]] = labels[0] if labels else ""
+            found.refs[record["id"]] = record["ref"]
+    return found
+
+
+class EndpointVanished(RuntimeError):
+    """An edge endpoint seen by this transaction was deleted by another one before the edge
+    was written; the whole transaction is retried (and then reports a dangling reference)."""
+
+
+RunStatement = Callable[[str, list[dict[str, Any]]], Awaitable[dict[str, Any]]]
+"""Runs one statement with ``$rows`` bound to a chunk and returns its single summary row."""
+
+
+def in_transaction(tx: AsyncManagedTransaction) -> RunStatement:
+    """Every statement in the one transaction ``tx`` (the service's path)."""
+
+    async def run(statement: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
+        record = await (await tx.run(statement, rows=rows)).single(strict=True)
+        return record.data()
+
+    return run
 
 
 async def write_prepared(
-    tx: AsyncManagedTransaction,
+    run: RunStatement,
     client: GraphClient,
     prepared: PreparedBatch,
     batch_size: int,
-    existing: Collection[str],
+    existing: Existing,
 ) -> IngestResult:
-    """Nodes first (edges MATCH their endpoints), each label/type in ``batch_size`` chunks.
+    """Nodes first, then edges, each label/type in ``batch_size`` chunks.
 
     Rows for ids this transaction found absent are CREATEd, as are edges touching such a
     node; only the rest go through MERGE and the unchanged check. A concurrent writer that
     creates one of these ids first makes CREATE fail on the unique constraint, and the
-    caller retries the whole transaction, which then sees the node as existing."""
+    caller retries the whole transaction, which then sees the node as existing.
+
+    Endpoints are resolved once: the node statements and the existence look-up return
+    each node's internal id, and the edge statements MATCH on it (a direct record
+    access) instead of seeking the unique ``id`` index twice per edge, which took most of
+    the edge statements' time (profile in the README's Performance section).
+
+    ``run`` decides the transaction boundaries: the service passes :func:`in_transaction`
+    (everything in one); ``ingest_per_item`` passes one transaction per chunk with
+    ``batch_size=1``, so the per-item baseline runs exactly these statements."""
     result = IngestResult()
+    refs = dict(existing.refs)
     new_ids: set[str] = set()
     for label, rows in sorted(prepared.node_rows.items()):
-        fresh = [row for row in rows if row["id"] not in existing]
+        fresh = [row for row in rows if row["id"] not in existing.labels]
         new_ids.update(row["id"] for row in fresh)
-        await _run_chunks(
-            tx, client.queries.render("ingest/create_nodes", label=label), fresh, batch_size, result.nodes
-        )
-        known = [row for row in rows if row["id"] in existing]
-        await _run_chunks(tx, client.queries.render("ingest/merge_nodes", label=label), known, batch_size, result.nodes)
+        known = [row for row in rows if row["id"] in existing.labels]
+        for name, part in (("ingest/create_nodes", fresh), ("ingest/merge_nodes", known)):
+            statement = client.queries.render(name, label=label)
+            for chunk in _chunks(part, batch_size):
+                summary = await run(statement, chunk)
+                refs.update(summary.pop("refs"))
+                result.nodes.add(summary)
     for rel_type, rows in sorted(prepared.edge_rows.items()):
-        fresh = [row for row in rows if row["source"] in new_ids or row["target"] in new_ids]
-        await _run_chunks(
-            tx, client.queries.render("ingest/create_edges", rel_type=rel_type), fresh, batch_size, result.edges
-        )
-        known = [row for row in rows if row["source"] not in new_ids and row["target"] not in new_ids]
-        await _run_chunks(
-            tx, client.queries.render("ingest/merge_edges", rel_type=rel_type), known, batch_size, result.edges
-        )
+        resolved = [{"s": refs[row["source"]], "t": refs[row["target"]], "props": row["props"]} for row in rows]
+        touches_new = [row["source"] in new_ids or row["target"] in new_ids for row in rows]
+        fresh = [r for r, new in zip(resolved, touches_new, strict=True) if new]
+        known = [r for r, new in zip(resolved, touches_new, strict=True) if not new]
+        for name, part in (("ingest/create_edges", fresh), ("ingest/merge_edges", known)):
+            statement = client.queries.render(name, rel_type=rel_type)
+            for chunk in _chunks(part, batch_size):
+                summary = await run(statement, chunk)
+                if sum(summary.values()) != len(chunk):
+                    raise EndpointVanished(f"{len(chunk) - sum(summary.values())} {rel_type} endpoint(s) vanished")
+                result.edges.add(summary)
     return result
 
 
-async def _run_chunks(
-    tx: AsyncManagedTransaction, statement: str, rows: list[dict[str, Any]], batch_size: int, counts: WriteCounts
-) -> None:
-    for chunk in _chunks(rows, batch_size):
-        record = await (await tx.run(statement, rows=chunk)).single(strict=True)
-        counts.add(record.data())
+async def ingest_per_item(client: GraphClient, batch: IngestBatch, *, ontology: Ontology | None = None) -> IngestResult:
+    """The same work as :func:`ingest`, but one write transaction per item: the baseline of
+    ``bench_ingest_throughput``. Validation and the reference check are those of
+    :func:`ingest`; every node and edge then runs the very statement the batched path picks
+    for it (``CREATE`` for absent rows), as a one-row ``UNWIND`` in its own transaction.
+    Not atomic, so not for the API."""
+    ontology = ontology or client.queries.ontology
+    prepared, violations = validate_batch(batch, ontology)
+    referenced = sorted({n.id for n in batch.nodes} | prepared.external_ids)
+    existing = await client.write(lambda tx: _existing(tx, client, referenced))
+    problems = violations + validate_references(batch, ontology, prepared, existing.labels)
+    if problems:
+        raise rejected(problems)
+
+    async def own_transaction(statement: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
+        return await client.write(lambda tx: in_transaction(tx)(statement, rows))
+
+    return await write_prepared(own_transaction, client, prepared, 1, existing)
