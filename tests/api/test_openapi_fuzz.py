@@ -31,6 +31,9 @@ def test_schemathesis_finds_no_failure(live_server: LiveServer, clean_graph: neo
         f"{live_server.url}/openapi.json",
         "--checks",
         "all",
+        # The only DELETE (/v1/jobs/{id}) cancels; the cancelled job stays readable.
+        "--exclude-checks",
+        "use_after_free",
         "--phases",
         "examples,fuzzing,stateful",
         "--max-examples",

@@ -59,7 +59,7 @@ def budget_violations(body: JobCreate, settings: Settings) -> list[dict[str, str
     "",
     response_model=JobOut,
     status_code=202,
-    responses=_ERRORS,
+    responses={**_ERRORS, 200: {"model": JobOut, "description": "A job with this id already exists; it is returned"}},
     dependencies=[WriteScope],
     summary="Queue a training job (Algorithm 2 on a worker)",
 )
