@@ -92,24 +92,14 @@ class TrainingOptions(BaseModel):
         return _check_train_overrides(value)
 
 
-class TrainingSpec(BaseModel):
-    """Environment (EnvConfig fields) and training overrides (TrainConfig fields)."""
-
-    model_config = ConfigDict(extra="forbid")
+class TrainingSpec(TrainingOptions):
+    """Environment (EnvConfig fields) plus the training options (TrainConfig overrides)."""
 
     env: dict[str, Any] = Field(
         default_factory=dict,
         description="EnvConfig fields (n_arms, action_mode, tolerance, obs_radius, reward weights, layout, ...); "
         "omitted ones keep the trained-and-measured defaults.",
         examples=[{"n_arms": 4, "action_mode": "task"}],
-    )
-    train: dict[str, Any] = Field(
-        default_factory=dict,
-        description="Algorithm 2 hyper-parameters (learning_rate, batch_size, gamma, tau, eval_every, ...).",
-        examples=[{"learning_starts": 200, "batch_size": 64}],
-    )
-    final_eval_episodes: int = Field(
-        default=20, ge=1, le=1_000, description="Deterministic evaluation episodes behind the Policy's success_rate."
     )
 
     @field_validator("env")
@@ -120,11 +110,6 @@ class TrainingSpec(BaseModel):
             raise ValueError(f"unknown or not settable environment fields {unknown}")
         env_config(value)  # types and ranges (raises ValidationError / ValueError)
         return value
-
-    @field_validator("train")
-    @classmethod
-    def _check_train(cls, value: dict[str, Any]) -> dict[str, Any]:
-        return _check_train_overrides(value)
 
     def env_config(self) -> EnvConfig:
         return env_config(self.env)
