@@ -112,16 +112,18 @@ def sample_targets(
     """One target per arm under ``rules``.
 
     ``contested``: with probability ``crossing_rate`` the set is redrawn until two
-    straight paths (from the current flanges) cross, otherwise until none does, so
-    the share of crossing episodes is the stated rate.
+    straight paths (from the current flanges) cross; otherwise each target is drawn so
+    that its path crosses none already placed. Crossings are common in the shared
+    region, so a whole-set redraw would rarely find a crossing-free set of four; the
+    per-target rule makes the share of crossing episodes the stated rate.
     """
     if rules.distribution == "spread" or len(shoulders) < 2:
         return _draw_set(rng, rules, shoulders, base_positions, workspace_low, workspace_high)
-    want_crossing = bool(rng.uniform() < rules.crossing_rate)
+    if not rng.uniform() < rules.crossing_rate:
+        return _draw_set(rng, rules, shoulders, base_positions, workspace_low, workspace_high, avoid_from=flanges)
     targets = _draw_set(rng, rules, shoulders, base_positions, workspace_low, workspace_high)
     for _ in range(_MAX_SET_DRAWS):
-        crossing = crossing_pairs(flanges, targets, rules.crossing_distance) > 0
-        if crossing == want_crossing:
+        if crossing_pairs(flanges, targets, rules.crossing_distance) > 0:
             break
         targets = _draw_set(rng, rules, shoulders, base_positions, workspace_low, workspace_high)
     return targets
@@ -134,7 +136,10 @@ def _draw_set(
     base_positions: FloatArray,
     lo: FloatArray,
     hi: FloatArray,
+    avoid_from: FloatArray | None = None,
 ) -> FloatArray:
+    """Targets one arm at a time; with ``avoid_from`` (the flanges), a target whose
+    straight path crosses an earlier arm's path is rejected."""
     n = len(shoulders)
     targets = np.zeros((n, 3))
     for i in range(n):
@@ -143,11 +148,17 @@ def _draw_set(
             p = _shell_point(rng, shoulders[i], rules)
             if not _admissible(p, i, others, targets, rules, shoulders, base_positions, lo, hi):
                 continue
+            if avoid_from is not None and _crosses_earlier(avoid_from, targets, i, p, rules.crossing_distance):
+                continue
             targets[i] = p
             break
         else:  # pragma: no cover - extremely crowded custom layouts
             targets[i] = shoulders[i] + np.array([0.0, 0.0, rules.min_radius])
     return targets
+
+
+def _crosses_earlier(flanges: FloatArray, targets: FloatArray, i: int, p: FloatArray, distance: float) -> bool:
+    return any(_segment_distance(flanges[i], p, flanges[j], targets[j]) < distance for j in range(i))
 
 
 def _shell_point(rng: np.random.Generator, centre: FloatArray, rules: TargetRules) -> FloatArray:
