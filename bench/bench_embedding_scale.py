@@ -1,10 +1,12 @@
 """Training cost of GCN + TransE against graph size: seconds per epoch and peak memory
 at 10k, 100k and 1M edges of generated IKGs (robot cells of 50 nodes and 150 edges,
-``bench_ingest_throughput``'s deterministic generator), 1 torch thread, default config.
+``bench_ingest_throughput``'s deterministic generator), default config, torch threads
+from ``--threads`` (default: the ``embedding_torch_threads`` setting; the target is on
+2 cores, so the README row runs ``--threads 2``).
 
 Each size runs in its own process, so its peak resident memory (ru_maxrss) is its own.
 
-    .venv/bin/python bench/bench_embedding_scale.py    # bench/results/embedding_scale.json + .png
+    .venv/bin/python bench/bench_embedding_scale.py --threads 2   # bench/results/embedding_scale.json + .png
 """
 
 from __future__ import annotations
@@ -22,13 +24,14 @@ from typing import Any
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 sys.path.insert(0, str(REPO / "bench"))
+from services.core.settings import get_settings  # noqa: E402
 RESULTS = REPO / "bench" / "results" / "embedding_scale.json"
 PLOT = REPO / "bench" / "results" / "embedding_scale.png"
 EDGES_PER_CELL = 150
 TARGET_S_PER_EPOCH_AT_100K = 1.0
 
 
-def measure(edges: int, epochs: int) -> dict[str, Any]:
+def measure(edges: int, epochs: int, threads: int) -> dict[str, Any]:
     import numpy as np
     import torch
     from bench_embedding_quality import load_generated_ikg
@@ -36,7 +39,7 @@ def measure(edges: int, epochs: int) -> dict[str, Any]:
     from services.embedding.config import EmbeddingConfig
     from services.embedding.train import train
 
-    torch.set_num_threads(1)
+    torch.set_num_threads(threads)
     t0 = time.perf_counter()
     data = load_generated_ikg(max(1, edges // EDGES_PER_CELL))
     generate_s = time.perf_counter() - t0
@@ -79,7 +82,7 @@ def pyg_transe_epoch(data: Any, batch_size: int = 1000) -> dict[str, float]:
     return {"seconds_per_epoch": time.perf_counter() - wall, "cpu_seconds_per_epoch": time.process_time() - cpu}
 
 
-def plot(rows: list[dict[str, Any]], path: Path) -> None:
+def plot(rows: list[dict[str, Any]], path: Path, threads: int) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -92,7 +95,7 @@ def plot(rows: list[dict[str, Any]], path: Path) -> None:
     ax[0].loglog(x, [r["pyg_transe"]["seconds_per_epoch"] for r in rows], "x--", label="PyG TransE, wall")
     ax[0].axhline(TARGET_S_PER_EPOCH_AT_100K, color="grey", ls="--", lw=1, label="1 s target (at 100k)")
     ax[0].set_xlabel("edges")
-    ax[0].set_ylabel("seconds per epoch (1 thread)")
+    ax[0].set_ylabel(f"seconds per epoch ({threads} torch threads)")
     ax[0].legend()
     ax[1].loglog(x, [r["peak_rss_mb"] for r in rows], "s-", color="C1")
     ax[1].set_xlabel("edges")
@@ -102,13 +105,13 @@ def plot(rows: list[dict[str, Any]], path: Path) -> None:
     fig.savefig(path, dpi=110)
 
 
-def write(rows: list[dict[str, Any]], argv: Sequence[str] | None, planned: list[int]) -> None:
+def write(rows: list[dict[str, Any]], argv: Sequence[str] | None, planned: list[int], threads: int) -> None:
     """Results so far (written after every size, so a long 1M run cannot lose the others)."""
     at_100k = next((r for r in rows if abs(r["edges"] - 100_000) < 1000), None)
     payload = {
         "benchmark": "embedding_scale",
         "command": "python bench/bench_embedding_scale.py " + " ".join(argv or sys.argv[1:]),
-        "threads": 1,
+        "threads": threads,
         "rows": rows,
         "planned_edges": planned,
         "target": {
@@ -119,7 +122,7 @@ def write(rows: list[dict[str, Any]], argv: Sequence[str] | None, planned: list[
     }
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     RESULTS.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    plot(rows, PLOT)
+    plot(rows, PLOT, threads)
     print(f"wrote {RESULTS} and {PLOT}", flush=True)
 
 
@@ -127,16 +130,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--edges", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
     parser.add_argument("--epochs", type=int, default=3, help="Epochs timed per size (the median is reported).")
+    parser.add_argument("--threads", type=int, default=get_settings().embedding_torch_threads, help="torch threads.")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
     if args.one is not None:
-        print(json.dumps(measure(args.one, args.epochs)))
+        print(json.dumps(measure(args.one, args.epochs, args.threads)))
         return 0
     rows = []
     for edges in args.edges:
         epochs = args.epochs if edges < 1_000_000 else 1
         out = subprocess.run(
-            [sys.executable, __file__, "--one", str(edges), "--epochs", str(epochs)],
+            [sys.executable, __file__, "--one", str(edges), "--epochs", str(epochs), "--threads", str(args.threads)],
             check=True,
             capture_output=True,
             text=True,
@@ -148,7 +152,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"{r['peak_rss_mb']:.0f} MB",
             flush=True,
         )
-        write(rows, argv, args.edges)
+        write(rows, argv, args.edges, args.threads)
     return 0
 
 

@@ -17,6 +17,8 @@ Head, Eq. 2: a vector ``e_r`` per relationship type, distance ``||h + e_r - t||_
 
 from __future__ import annotations
 
+import warnings
+
 import torch
 import torch.nn.functional as F
 from torch import nn
@@ -36,8 +38,8 @@ class GCNTransE(nn.Module):
             nn.init.normal_(self.node_vectors.weight, std=0.1)
         widths = [config.hidden] * config.layers + [config.dim]
         self.convs = nn.ModuleList(
-            # Normalisation D~^-1/2 A~ D~^-1/2 is computed once per graph (propagation()),
-            # not once per layer and step.
+            # Normalisation D~^-1/2 A~ D~^-1/2 is computed once per graph
+            # (normalised_adjacency()), not once per layer and step.
             GCNConv(widths[i], widths[i + 1], add_self_loops=False, normalize=False)
             for i in range(config.layers)
         )
@@ -52,14 +54,14 @@ class GCNTransE(nn.Module):
         node_index: torch.Tensor | None = None,
         id_dropout: float = 0.0,
         edge_weight: torch.Tensor | None = None,
-        propagation: tuple[torch.Tensor, torch.Tensor] | None = None,
+        propagation: torch.Tensor | None = None,
     ) -> torch.Tensor:
         """Unit-norm entity embeddings for the nodes of ``x``.
 
         ``node_index[i]`` is the training index of row ``i`` (its free vector), or -1 for
         a node the model never saw (features and neighbours only). ``edge_weight`` (1 per
         edge by default) lets a subgraph carry each boundary node's true degree.
-        ``propagation`` is a precomputed :func:`propagation` of the same graph."""
+        ``propagation`` is a precomputed :func:`normalised_adjacency` of the same graph."""
         if propagation is None:
             propagation = normalised_adjacency(edge_index, edge_weight, x.shape[0])
         h = self.project(x)
@@ -71,7 +73,7 @@ class GCNTransE(nn.Module):
             h = h + self.node_vectors(ids) * known.unsqueeze(1).to(h.dtype)
         h0 = h
         for i, conv in enumerate(self.convs):
-            h = conv(h, propagation[0], propagation[1])
+            h = conv(h, propagation)
             if i < len(self.convs) - 1:
                 h = F.relu(h)
         if self.skip is not None:
@@ -91,13 +93,31 @@ def undirected(edge_index: torch.Tensor) -> torch.Tensor:
     return torch.cat([edge_index, edge_index.flip(0)], dim=1)
 
 
-def normalised_adjacency(
-    edge_index: torch.Tensor, edge_weight: torch.Tensor | None, num_nodes: int
-) -> tuple[torch.Tensor, torch.Tensor]:
-    """Edges and weights of D~^-1/2 (A + I) D~^-1/2 (Eq. 1): PyG's ``gcn_norm``, which
-    keeps an existing self-loop's weight (how a cut subgraph carries true degrees)."""
+def normalised_adjacency(edge_index: torch.Tensor, edge_weight: torch.Tensor | None, num_nodes: int) -> torch.Tensor:
+    """D~^-1/2 (A + I) D~^-1/2 of Eq. 1 as a sparse CSR matrix.
+
+    The weights are PyG's ``gcn_norm``, which keeps an existing self-loop's weight (how
+    a cut subgraph carries true degrees). As a matrix, each GCN layer is one sparse-dense
+    product instead of per-edge messages gathered and scattered: about 5x faster at 100k
+    edges (``bench/bench_embedding_scale.py``)."""
     from torch_geometric.nn.conv.gcn_conv import gcn_norm
 
     index, weight = gcn_norm(edge_index, edge_weight, num_nodes, add_self_loops=True)
     assert weight is not None
-    return index, weight
+    # Row i of the matrix aggregates into node i: the transposed adjacency GCNConv expects.
+    return sparse_matrix(index.flip(0), weight, num_nodes)
+
+
+def identity_adjacency(num_nodes: int) -> torch.Tensor:
+    """Every node alone with its unit self-loop: the encoder's features-only view."""
+    loops = torch.arange(num_nodes)
+    return sparse_matrix(torch.stack([loops, loops]), torch.ones(num_nodes), num_nodes)
+
+
+def sparse_matrix(index: torch.Tensor, values: torch.Tensor, num_nodes: int) -> torch.Tensor:
+    """(n, n) CSR matrix with ``values`` at ``index``; duplicate entries are summed, as
+    message passing over a multigraph sums parallel edges."""
+    coo = torch.sparse_coo_tensor(index, values, (num_nodes, num_nodes), check_invariants=False).coalesce()
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message="Sparse CSR tensor support is in beta")
+        return coo.to_sparse_csr()

@@ -16,7 +16,7 @@ import torch
 
 from services.embedding.config import EmbeddingConfig
 from services.embedding.features import FeatureSpace
-from services.embedding.model import GCNTransE, normalised_adjacency, undirected
+from services.embedding.model import GCNTransE, identity_adjacency, normalised_adjacency, undirected
 
 Progress = Callable[[int, float], None]
 """Called after every epoch with (epoch, mean loss)."""
@@ -126,6 +126,12 @@ def corrupt(triples: torch.Tensor, num_nodes: int, negatives: int, generator: to
     return repeated
 
 
+def rows(z: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
+    """``z[index]`` by ``index_select``, whose backward is a plain ``index_add`` rather
+    than advanced indexing's sort-then-accumulate (a third of an epoch at 100k edges)."""
+    return z.index_select(0, index)
+
+
 def train(
     data: GraphData,
     config: EmbeddingConfig,
@@ -144,8 +150,7 @@ def train(
     triples = torch.as_tensor(data.triples, dtype=torch.long).reshape(-1, 3)
     edge_index = undirected(triples[:, [0, 2]].t().contiguous())
     propagation = normalised_adjacency(edge_index, None, data.num_nodes)
-    loops = torch.arange(data.num_nodes)
-    alone_propagation = (torch.stack([loops, loops]), torch.ones(data.num_nodes))
+    alone_propagation = identity_adjacency(data.num_nodes)
     node_index = torch.arange(data.num_nodes)
     model = GCNTransE(features.dim, data.num_nodes, len(data.relations), config)
     optimiser = torch.optim.Adam(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
@@ -162,8 +167,8 @@ def train(
             negative = corrupt(batch, data.num_nodes, config.negatives, generator)
             optimiser.zero_grad()
             z = model.encode(x, edge_index, node_index, id_dropout=config.id_dropout, propagation=propagation)
-            positive_d = model.distance(z[batch[:, 0]], batch[:, 1], z[batch[:, 2]])
-            negative_d = model.distance(z[negative[:, 0]], negative[:, 1], z[negative[:, 2]])
+            positive_d = model.distance(rows(z, batch[:, 0]), batch[:, 1], rows(z, batch[:, 2]))
+            negative_d = model.distance(rows(z, negative[:, 0]), negative[:, 1], rows(z, negative[:, 2]))
             loss = torch.relu(config.margin + positive_d.repeat(config.negatives) - negative_d).mean()
             if config.inductive_weight > 0.0:
                 alone = model.encode(x, edge_index, None, propagation=alone_propagation)
