@@ -25,6 +25,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 sys.path.insert(0, str(REPO / "bench"))
 from services.core.settings import get_settings  # noqa: E402
+
 RESULTS = REPO / "bench" / "results" / "embedding_scale.json"
 PLOT = REPO / "bench" / "results" / "embedding_scale.png"
 EDGES_PER_CELL = 150
