@@ -13,7 +13,7 @@ from typing import Any
 
 from services.ingest.models import IngestBatch
 from services.ontology import Ontology
-from services.ontology.validation import label_model, relationship_model, validate_properties
+from services.ontology.validation import label_model, relationship_model, validate_properties_many
 from services.ontology.violations import Violation, VType, unknown_label, unknown_type
 
 
@@ -31,27 +31,56 @@ class PreparedBatch:
 def validate_batch(batch: IngestBatch, ontology: Ontology) -> tuple[PreparedBatch, list[Violation]]:
     prepared = PreparedBatch()
     violations: list[Violation] = []
+    first_seen = _node_pass(batch, ontology, prepared, violations)
+    _edge_pass(batch, ontology, prepared, violations, first_seen)
+    _lock_order(prepared)
+    return prepared, violations
+
+
+def _node_pass(
+    batch: IngestBatch, ontology: Ontology, prepared: PreparedBatch, violations: list[Violation]
+) -> dict[str, int]:
+    """Duplicates and labels per node, then the properties of each label in one call."""
     first_seen: dict[str, int] = {}
+    by_label: dict[str, list[int]] = {}
     for i, node in enumerate(batch.nodes):
-        loc = ("nodes", i)
         if node.id in first_seen:
-            violations.append(
-                Violation(
-                    (*loc, "id"), f"duplicate id {node.id!r} (first at nodes[{first_seen[node.id]}])", VType.DUPLICATE
-                )
-            )
+            message = f"duplicate id {node.id!r} (first at nodes[{first_seen[node.id]}])"
+            violations.append(Violation(("nodes", i, "id"), message, VType.DUPLICATE))
             continue
         first_seen[node.id] = i
         if node.label not in ontology.labels:
-            violations.append(unknown_label((*loc, "label"), node.label, ontology.labels))
+            violations.append(unknown_label(("nodes", i, "label"), node.label, ontology.labels))
             continue
-        props, errors = validate_properties(label_model(node.label, ontology), node.properties, (*loc, "properties"))
-        violations.extend(errors)
         prepared.batch_labels[node.id] = node.label
-        if not errors:
-            prepared.node_rows.setdefault(node.label, []).append({"id": node.id, "props": props})
+        by_label.setdefault(node.label, []).append(i)
+    nodes = batch.nodes
+    for label, indexes in by_label.items():
+        checked = validate_properties_many(
+            label_model(label, ontology),
+            [nodes[i].properties for i in indexes],
+            [("nodes", i, "properties") for i in indexes],
+            ontology,
+        )
+        rows = prepared.node_rows.setdefault(label, [])
+        for i, (props, errors) in zip(indexes, checked, strict=True):
+            violations.extend(errors)
+            if not errors:
+                rows.append({"id": nodes[i].id, "props": props})
+    return first_seen
 
+
+def _edge_pass(
+    batch: IngestBatch,
+    ontology: Ontology,
+    prepared: PreparedBatch,
+    violations: list[Violation],
+    first_seen: dict[str, int],
+) -> None:
+    """Duplicates, types and endpoint labels per edge, then the properties of each type in one call."""
     seen_edges: dict[tuple[str, str, str], int] = {}
+    by_type: dict[str, list[int]] = {}
+    batch_labels = prepared.batch_labels
     for i, edge in enumerate(batch.edges):
         loc = ("edges", i)
         key = (edge.source, edge.type, edge.target)
@@ -64,26 +93,30 @@ def validate_batch(batch: IngestBatch, ontology: Ontology) -> tuple[PreparedBatc
         if edge.type not in ontology.relationships:
             violations.append(unknown_type((*loc, "type"), edge.type, ontology.relationships))
             continue
-        props, errors = validate_properties(
-            relationship_model(edge.type, ontology), edge.properties, (*loc, "properties")
-        )
-        violations.extend(errors)
+        by_type.setdefault(edge.type, []).append(i)
         spec = ontology.relationship(edge.type)
         for end, node_id, allowed in (
             ("source", edge.source, spec.from_labels),
             ("target", edge.target, spec.to_labels),
         ):
-            label = prepared.batch_labels.get(node_id)
+            label = batch_labels.get(node_id)
             if label is None and node_id not in first_seen:
                 prepared.external_ids.add(node_id)
             elif label is not None and label not in allowed:
                 violations.append(_endpoint_violation((*loc, end), edge.type, end, node_id, label, allowed))
-        if not errors:
-            prepared.edge_rows.setdefault(edge.type, []).append(
-                {"source": edge.source, "target": edge.target, "props": props}
-            )
-    _lock_order(prepared)
-    return prepared, violations
+    edges = batch.edges
+    for rel_type, indexes in by_type.items():
+        checked = validate_properties_many(
+            relationship_model(rel_type, ontology),
+            [edges[i].properties for i in indexes],
+            [("edges", i, "properties") for i in indexes],
+            ontology,
+        )
+        rows = prepared.edge_rows.setdefault(rel_type, [])
+        for i, (props, errors) in zip(indexes, checked, strict=True):
+            violations.extend(errors)
+            if not errors:
+                rows.append({"source": edges[i].source, "target": edges[i].target, "props": props})
 
 
 def _lock_order(prepared: PreparedBatch) -> None:

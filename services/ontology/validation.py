@@ -6,10 +6,12 @@ whole batch in one round trip (the API answers 422 and writes nothing).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import lru_cache
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, NotRequired
 
-from pydantic import BaseModel, ConfigDict, Field, Strict, ValidationError, create_model
+from pydantic import BaseModel, ConfigDict, Field, Strict, TypeAdapter, ValidationError, create_model
+from typing_extensions import TypedDict
 
 from services.core.limits import MAX_LIST_ITEMS, MAX_STRING_CHARS
 from services.ontology.model import Ontology, PropertySpec, get_ontology
@@ -23,6 +25,7 @@ __all__ = [
     "python_type",
     "relationship_model",
     "validate_properties",
+    "validate_properties_many",
 ]
 
 INT64_MIN = -(2**63)
@@ -85,6 +88,28 @@ def _models(ontology: Ontology) -> tuple[dict[str, type[BaseModel]], dict[str, t
     return labels, rels
 
 
+def _list_adapter(model_name: str, specs: dict[str, PropertySpec]) -> TypeAdapter[list[dict[str, Any]]]:
+    """The same fields as :func:`_build_model` as a ``TypedDict``: a list of them validates
+    in one call inside pydantic-core and comes back as plain dicts with absent keys absent
+    (what ``model_dump(exclude_none=True)`` gives), with no Python work per item."""
+    fields = {name: python_type(s) if s.required else NotRequired[python_type(s)] for name, s in specs.items()}
+    make_typed_dict: Any = TypedDict  # built at run time from the ontology
+    typed = make_typed_dict(model_name, fields)
+    typed.__pydantic_config__ = ConfigDict(extra="forbid")
+    adapter: TypeAdapter[list[dict[str, Any]]] = TypeAdapter(list[typed])  # type: ignore[valid-type]
+    return adapter
+
+
+@lru_cache(maxsize=4)
+def _list_adapters(
+    ontology: Ontology,
+) -> dict[type[BaseModel], TypeAdapter[list[dict[str, Any]]]]:
+    labels, rels = _models(ontology)
+    adapters = {labels[n]: _list_adapter(f"{n}Row", s.properties) for n, s in ontology.labels.items()}
+    adapters.update({rels[n]: _list_adapter(f"{n}Row", s.properties) for n, s in ontology.relationships.items()})
+    return adapters
+
+
 def label_model(label: str, ontology: Ontology | None = None) -> type[BaseModel]:
     return _models(ontology or get_ontology())[0][label]
 
@@ -111,6 +136,23 @@ def validate_properties(
     if violations:
         return {}, violations
     return parsed.model_dump(exclude_none=True), []
+
+
+def validate_properties_many(
+    model: type[BaseModel], items: Sequence[dict[str, Any]], locs: Sequence[Loc], ontology: Ontology
+) -> list[tuple[dict[str, Any], list[Violation]]]:
+    """:func:`validate_properties` of many property maps of one label or type, with the
+    same results. A valid list is checked in one pydantic-core call (the ingest of 50k
+    items spent most of its validation time in per-item Python calls); if any item
+    fails, every item goes through :func:`validate_properties`, so the violations and
+    their messages are exactly those of the per-item path."""
+    adapter = _list_adapters(ontology).get(model)
+    if adapter is not None:
+        try:
+            return [(row, []) for row in adapter.validate_python(items)]
+        except ValidationError:
+            pass
+    return [validate_properties(model, props, loc) for props, loc in zip(items, locs, strict=True)]
 
 
 def pydantic_violations(exc: ValidationError, loc: Loc = ()) -> list[Violation]:
