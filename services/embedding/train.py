@@ -106,6 +106,7 @@ def fit_features(data: GraphData, config: EmbeddingConfig, label_vocabulary: Seq
         text_buckets=config.text_buckets,
         ngram=config.ngram,
         use_text=config.use_text,
+        text_encoder=config.text_encoder,
     )
 
 
