@@ -11,7 +11,7 @@ install: .venv/.installed
 
 .venv/.installed: pyproject.toml uv.lock
 	@command -v uv >/dev/null 2>&1 || python3 -m pip install --quiet "uv==$(UV_VERSION)"
-	uv sync --frozen
+	uv sync --frozen --group bench
 	@touch $@
 
 REDIS_PORT = $$($(PY) -c 'from urllib.parse import urlparse; from services.core.settings import get_settings; print(urlparse(get_settings().redis_url).port or 6379)')

@@ -7,17 +7,15 @@ import asyncio
 
 import neo4j
 import numpy as np
-import pytest
 from fastapi.testclient import TestClient
 
+from services import embedding
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.graph.client import GraphClient
 from services.policies.complement import complement, representative
 from services.policies.seed import register_committed
 from services.seed.loader import seed_files
-
-embedding = pytest.importorskip("services.embedding", reason="the embedding service is not in this tree yet")
 
 OLD = {
     "nodes": [
