@@ -7,7 +7,9 @@ MERGE (n:IkgNode {id: row.id})
 WITH n, row,
      n._ikg_new IS NOT NULL AS created,
      all(k IN keys(row.props) WHERE n[k] = row.props[k]) AS same
-SET n:{{label}}, n += row.props
+SET n:{{label}}, n += row.props,
+    // Changed features: the stored embedding is out of date until a refresh.
+    n.embedding_version = CASE WHEN created OR same THEN n.embedding_version END
 REMOVE n._ikg_new
 RETURN sum(CASE WHEN created THEN 1 ELSE 0 END) AS created,
        sum(CASE WHEN NOT created AND NOT same THEN 1 ELSE 0 END) AS updated,

@@ -201,9 +201,40 @@ def test_new_node_after_ingest_is_embedded_then_refreshed(
         return before, vectors, computed, hypothetical, result, after, found, stored
 
     before, vectors, computed, hypothetical, result, after, found, stored = run(with_client(settings, work))
-    assert before.stale_nodes == 1 and computed == {"object:new_bolt"}
-    assert result.stale_before == 1 and result.refreshed >= 2  # the node and task:unscrew at least
+    # The new node, and task:unscrew, whose neighbourhood (GCN input) gained an edge.
+    assert before.stale_nodes == 2 and computed == {"object:new_bolt"}
+    assert result.stale_before == 2 and result.refreshed >= 2
     assert after.stale_nodes == 0
     assert np.allclose(stored["object:new_bolt"]["embedding"], vectors["object:new_bolt"], atol=1e-5)
     assert not np.allclose(hypothetical, vectors["object:new_bolt"])  # its neighbour matters
     assert found.version == model.version and found.hits
+
+
+def test_property_edit_and_edge_deletion_make_nodes_stale_until_refresh(
+    sync_driver: neo4j.Driver, neo4j_settings: Any, tmp_path: Any
+) -> None:
+    """Changed features (an ingest that updates a property) and a changed neighbourhood
+    (an edge deleted by any writer, here plain Cypher) both make the embedding stale."""
+    settings = neo4j_settings.model_copy(update={"var_dir": tmp_path})
+    seed_and_train(sync_driver, settings)
+    records, _, _ = sync_driver.execute_query(
+        "MATCH (a:Task)-[r]-(b:IkgNode) WHERE a.id <> 'task:unscrew' AND b.id <> 'task:unscrew' "
+        "RETURN a.id AS a, b.id AS b, elementId(r) AS r ORDER BY a, b LIMIT 1"
+    )
+    a, b, rel = records[0]["a"], records[0]["b"], records[0]["r"]
+    named, _, _ = sync_driver.execute_query("MATCH (t:Task {id: 'task:unscrew'}) RETURN t.name AS name")
+    props = {"name": named[0]["name"], "description": "Loosen every cover screw"}
+    edit = IngestBatch.model_validate({"nodes": [{"id": "task:unscrew", "label": "Task", "properties": props}]})
+
+    async def work(client: GraphClient) -> Any:
+        await ingest(client, edit)
+        after_edit = await store.stale_ids(client, version=(await current_model(client)).version, page_size=100)
+        await client.write(lambda tx: tx.run("MATCH ()-[r]-() WHERE elementId(r) = $r DELETE r", r=rel))
+        after_delete = await store.stale_ids(client, version=(await current_model(client)).version, page_size=100)
+        result = await refresh(client, settings)
+        return after_edit, after_delete, result, await status(client)
+
+    after_edit, after_delete, result, final = run(with_client(settings, work))
+    assert after_edit == ["task:unscrew"]
+    assert sorted(after_delete) == sorted(["task:unscrew", a, b])
+    assert result.stale_before == 3 and final.stale_nodes == 0
