@@ -167,8 +167,7 @@ async def refresh(settings: Settings) -> dict[str, Any]:
     try:
         report = await analytics.refresh(client, damping=settings.decomposition_damping)
         graph = await analytics.load_graph(client)
-        rows = await client.read_named("decomposition/analytics_nodes")
-        config_ids = [str(r["id"]) for r in rows if str(r["id"]).startswith("config:")]
+        config_ids = [i for i in graph.ids if i.startswith("config:")]
         local_rows = await client.read_named("decomposition/neighbourhood", ids=config_ids, fanout=50, max_edges=5000)
         local = analytics.EdgeList.from_rows(local_rows, config_ids)
         return {"refresh": report.__dict__, "graph": graph, "config_ids": config_ids, "local": local}

@@ -14,7 +14,7 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 from services.graph.client import GraphClient
 
@@ -175,10 +175,21 @@ def structural_distance(d: float, scale: float) -> float:
 
 
 async def load_graph(client: GraphClient) -> EdgeList:
-    """The whole IKG as an undirected weighted edge list."""
-    nodes = await client.read_named("decomposition/analytics_nodes")
-    edges = await client.read_named("decomposition/analytics_edges")
-    return EdgeList.from_rows(edges, [str(r["id"]) for r in nodes])
+    """The whole IKG as an undirected weighted edge list, read page by page
+    (``IKG_DECOMPOSITION_PAGE_SIZE`` nodes and their outgoing edges per read)."""
+    page_size = client.settings.decomposition_page_size
+    ids: list[str] = []
+    edges: list[dict[str, Any]] = []
+    after: str | None = None
+    while True:
+        rows = await client.read_named("decomposition/analytics_nodes", after=after, limit=page_size)
+        page = [str(r["id"]) for r in rows]
+        if page:
+            edges.extend(await client.read_named("decomposition/analytics_edges", ids=page))
+            ids.extend(page)
+            after = page[-1]
+        if len(page) < page_size:
+            return EdgeList.from_rows(edges, ids)
 
 
 @dataclass
