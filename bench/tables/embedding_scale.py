@@ -33,6 +33,8 @@ def render(results_dir: Path) -> str:
         table(header, rows)
         + f"\nTarget ≤ {target['seconds_per_epoch_at_100k']:.0f} s per epoch at 100k edges: {verdict}. "
         + (f"Not measured in the time available: {', '.join(f'{e:,}' for e in missing)} edges. " if missing else "")
-        + "1 torch thread; curve in [bench/results/embedding_scale.png](bench/results/embedding_scale.png). "
+        + f"{data.get('threads', 1)} torch thread(s) on 2 cores; an epoch above "
+        + "`batch_size` edges takes several steps, each encoding the whole graph, hence the jump to 1M. "
+        + "Curve in [bench/results/embedding_scale.png](bench/results/embedding_scale.png). "
         + f"Reproduce: `.venv/bin/python {data['command'].removeprefix('python ').strip()}`\n"
     )

@@ -99,6 +99,10 @@ class GraphClient:
             # managed transactions with exponential back-off, for at most this long.
             max_transaction_retry_time=settings.neo4j_retry_time_s,
             max_connection_pool_size=50,
+            # id() is deprecated in 5.x but the fastest endpoint handle within one ingest
+            # transaction (an integer, not elementId's string); its notice on every ingest
+            # statement would flood the log, and the server need not compute it.
+            notifications_disabled_classifications=[neo4j.NotificationDisabledClassification.DEPRECATION],
         )
         self._schema_ready = False
         self._schema_checked_at = 0.0
