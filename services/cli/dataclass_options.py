@@ -88,6 +88,9 @@ class OptionGroup:
     """Fields that get no option (nested configs, free-form dicts, ...)."""
     flags: Mapping[str, str] = field(default_factory=dict)
     """Field -> the flag to use instead of the generated one (e.g. ``--arms``)."""
+    default_from: str | None = None
+    """Where an option left out comes from, when not the dataclass default (e.g. "the
+    policy artifact's"): shown in the help instead of the dataclass value."""
 
     def _fields(self) -> list[dataclasses.Field[Any]]:
         return [f for f in dataclasses.fields(self.cls) if f.init and f.name not in self.skip]
@@ -100,6 +103,7 @@ class OptionGroup:
             annotation, extra = _cli_type(hints[f.name])
             default = f.default if f.default is not dataclasses.MISSING else None
             shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
+            shown = self.default_from or shown
             flag = self.flags.get(f.name, "--" + (self.prefix + f.name).replace("_", "-"))
             decls = [flag] if annotation is not bool else [f"{flag}/--no-{flag[2:]}"]
             option = typer.Option(None, *decls, help=f"{docs.get(f.name, '')} (default: {shown})", **extra)

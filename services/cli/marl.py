@@ -7,6 +7,7 @@ and its help text live in those dataclasses.
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 import json
 import os
@@ -26,7 +27,9 @@ ENV_OPTIONS = OptionGroup(
     skip=frozenset({"layout", "seed", "extra"}),
     flags={"n_arms": "--arms"},
 )
-"""Environment options shared by ``train``, ``eval`` and ``baseline``."""
+"""Environment options shared by ``train`` and ``baseline``."""
+EVAL_ENV_OPTIONS = dataclasses.replace(ENV_OPTIONS, default_from="the policy artifact's")
+"""The same options for ``eval``, where a left-out option keeps the artifact's recorded value."""
 TRAIN_OPTIONS = OptionGroup(
     TrainConfig,
     skip=frozenset({"env"}),
@@ -119,7 +122,7 @@ _EVAL_EXTRA = [
 
 
 @app.command("eval")
-@with_options(EVAL_OPTIONS, ENV_OPTIONS, extra=_EVAL_EXTRA)
+@with_options(EVAL_OPTIONS, EVAL_ENV_OPTIONS, extra=_EVAL_EXTRA)
 def eval_cmd(**values: Any) -> None:
     """Deterministic evaluation on seeded episodes never used in training.
 
@@ -132,7 +135,7 @@ def eval_cmd(**values: Any) -> None:
     from services.sim.scene import LayoutSpec
 
     ev = EvalConfig(**EVAL_OPTIONS.changes(values))
-    overrides = ENV_OPTIONS.changes(values)
+    overrides = EVAL_ENV_OPTIONS.changes(values)
     arms = overrides.pop("n_arms", None)
     shuffle = values["shuffle_seed"]
     layout = None
