@@ -8,10 +8,13 @@ dangling reference or a disallowed endpoint pair is caught before anything is wr
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
-from services.ingest.models import IngestBatch
+from pydantic import BaseModel
+
+from services.ingest.models import EdgeIn, IngestBatch, NodeIn
 from services.ontology import Ontology
 from services.ontology.validation import label_model, relationship_model, validate_properties_many
 from services.ontology.violations import Violation, VType, unknown_label, unknown_type
@@ -56,17 +59,10 @@ def _node_pass(
         by_label.setdefault(node.label, []).append(i)
     nodes = batch.nodes
     for label, indexes in by_label.items():
-        checked = validate_properties_many(
-            label_model(label, ontology),
-            [nodes[i].properties for i in indexes],
-            [("nodes", i, "properties") for i in indexes],
-            ontology,
-        )
         rows = prepared.node_rows.setdefault(label, [])
-        for i, (props, errors) in zip(indexes, checked, strict=True):
-            violations.extend(errors)
-            if not errors:
-                rows.append({"id": nodes[i].id, "props": props})
+        items = [nodes[i] for i in indexes]
+        for i, props in _valid_properties(label_model(label, ontology), "nodes", indexes, items, ontology, violations):
+            rows.append({"id": nodes[i].id, "props": props})
     return first_seen
 
 
@@ -106,17 +102,28 @@ def _edge_pass(
                 violations.append(_endpoint_violation((*loc, end), edge.type, end, node_id, label, allowed))
     edges = batch.edges
     for rel_type, indexes in by_type.items():
-        checked = validate_properties_many(
-            relationship_model(rel_type, ontology),
-            [edges[i].properties for i in indexes],
-            [("edges", i, "properties") for i in indexes],
-            ontology,
-        )
         rows = prepared.edge_rows.setdefault(rel_type, [])
-        for i, (props, errors) in zip(indexes, checked, strict=True):
-            violations.extend(errors)
-            if not errors:
-                rows.append({"source": edges[i].source, "target": edges[i].target, "props": props})
+        model = relationship_model(rel_type, ontology)
+        for i, props in _valid_properties(model, "edges", indexes, [edges[i] for i in indexes], ontology, violations):
+            rows.append({"source": edges[i].source, "target": edges[i].target, "props": props})
+
+
+def _valid_properties(
+    model: type[BaseModel],
+    section: str,
+    indexes: list[int],
+    items: Sequence[NodeIn | EdgeIn],
+    ontology: Ontology,
+    violations: list[Violation],
+) -> Iterator[tuple[int, dict[str, Any]]]:
+    """``(batch index, normalised properties)`` of the items of one label or type whose
+    properties are valid, checked in one call; the others' violations go to ``violations``."""
+    locs = [(section, i, "properties") for i in indexes]
+    checked = validate_properties_many(model, [item.properties for item in items], locs, ontology)
+    for i, (props, errors) in zip(indexes, checked, strict=True):
+        violations.extend(errors)
+        if not errors:
+            yield i, props
 
 
 def _lock_order(prepared: PreparedBatch) -> None:
