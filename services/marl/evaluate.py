@@ -177,7 +177,9 @@ def eval_env_config(
     overrides: dict[str, Any] | None = None,
 ) -> EnvConfig:
     base = EnvConfig.from_dict(meta_env)
-    cfg = base.with_(n_arms=n_arms, layout=layout, seed=None)
+    # A policy trained on randomised layouts is judged on the layout asked for (compact
+    # unless ``layout`` is given), not on fresh random draws.
+    cfg = base.with_(n_arms=n_arms, layout=layout, seed=None, layout_randomisation=False)
     if tolerance is not None:
         cfg = cfg.with_(tolerance=tolerance)
     if overrides:

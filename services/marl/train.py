@@ -148,7 +148,8 @@ def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | Non
     if config.eval_every > 0:
         if config.target_success_rate is not None:
             run.stopper = StopOnTeamSuccess(target=config.target_success_rate, max_collision=config.max_collision_rate)
-        eval_cfg = config.env.with_(seed=None)
+        # Judged on the compact layout even when training draws random ones (the headline).
+        eval_cfg = config.env.with_(seed=None, layout_randomisation=False)
         run.evaluator = TeamEvalCallback(
             lambda: MultiUR5Env(eval_cfg),
             episodes=config.eval_episodes,

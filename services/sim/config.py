@@ -9,6 +9,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field, replace
 from typing import Any, Literal
 
+import numpy as np
+
 from services.sim.scene import LayoutSpec
 from services.sim.targets import TargetRules
 
@@ -97,6 +99,18 @@ class EnvConfig:
     """Minimum target height above the table (m)."""
     init_noise: float = 0.15
     """Uniform noise (rad) on the initial joint angles (pan gets 3x this)."""
+    layout_randomisation: bool = False
+    """Draw a new layout at every reset (``LayoutSpec.randomised``): the compact polygon
+    with a random neighbour spacing, each base moved and turned at random. The paper's
+    flexibility when the layout changes; ignored when ``layout`` is given."""
+    layout_spacing_min: float = 0.8
+    """Smallest neighbour spacing (m) of a randomised layout."""
+    layout_spacing_max: float = 1.2
+    """Largest neighbour spacing (m) of a randomised layout."""
+    layout_jitter: float = 0.1
+    """Largest base displacement (m, each horizontal axis) of a randomised layout."""
+    layout_yaw_jitter: float = 3.141592653589793
+    """Largest base rotation (rad) away from facing the cell centre (pi: any yaw)."""
     seed: int | None = None
     """Seed used by the first ``reset()`` without an explicit seed."""
     extra: dict[str, Any] = field(default_factory=dict)
@@ -111,6 +125,15 @@ class EnvConfig:
         if layout.n_arms != self.n_arms:
             raise ValueError(f"layout has {layout.n_arms} arms, config says {self.n_arms}")
         return layout
+
+    def random_layout(self, rng: np.random.Generator) -> LayoutSpec:
+        return LayoutSpec.randomised(
+            self.n_arms,
+            rng,
+            spacing=(self.layout_spacing_min, self.layout_spacing_max),
+            jitter=self.layout_jitter,
+            yaw_jitter=self.layout_yaw_jitter,
+        )
 
     def target_rules(self) -> TargetRules:
         contested = self.target_distribution == "contested"

@@ -70,19 +70,15 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self.config = config or EnvConfig()
         cfg = self.config
         self.render_mode = render_mode
-        self.layout = cfg.resolved_layout()
         self.n = cfg.n_arms
         self.possible_agents = [f"ur5_{i}" for i in range(self.n)]
         self.agents: list[str] = []
-        self.model = build_spec(self.layout, timestep=cfg.physics_dt).compile()
-        self.data = mujoco.MjData(self.model)
+        self._build(cfg.resolved_layout())
         self.tolerance = cfg.tolerance
         self._substeps = cfg.substeps
-        self._index_model()
         self._obs_space = spaces.Box(-np.inf, np.inf, shape=(obs_size(cfg),), dtype=np.float32)
         self._act_space = spaces.Box(-1.0, 1.0, shape=(action_size(cfg.action_mode),), dtype=np.float32)
         self._rng = np.random.default_rng(cfg.seed)
-        self._jac = np.zeros((3, self.model.nv))
         self._step = 0
         self._hold = 0
         self._prev_dist = np.zeros(self.n)
@@ -100,6 +96,14 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         return self._act_space
 
     # ------------------------------------------------------------ model index
+    def _build(self, layout: LayoutSpec) -> None:
+        """Compile the scene of ``layout`` (a few ms: cheap enough to redo every episode)."""
+        self.layout = layout
+        self.model = build_spec(layout, timestep=self.config.physics_dt).compile()
+        self.data = mujoco.MjData(self.model)
+        self._jac = np.zeros((3, self.model.nv))
+        self._index_model()
+
     def _index_model(self) -> None:
         m = self.model
         n = self.n
@@ -147,6 +151,8 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
     ) -> tuple[dict[str, FloatArray], dict[str, dict[str, Any]]]:
         if seed is not None:
             self._rng = np.random.default_rng(seed)
+        if self.config.layout_randomisation and self.config.layout is None:
+            self._build(self.config.random_layout(self._rng))
         m, d = self.model, self.data
         for _ in range(50):
             mujoco.mj_resetData(m, d)

@@ -78,6 +78,28 @@ class LayoutSpec:
             yaws.append(_wrap(ang + math.pi))
         return cls(base_positions=tuple(positions), base_yaws=tuple(yaws))
 
+    @classmethod
+    def randomised(
+        cls,
+        n_arms: int,
+        rng: np.random.Generator,
+        *,
+        spacing: tuple[float, float] = (0.8, 1.2),
+        jitter: float = 0.1,
+        yaw_jitter: float = math.pi,
+    ) -> LayoutSpec:
+        """A layout drawn from ``rng``: :meth:`compact` with a neighbour spacing uniform in
+        ``spacing``, every base moved up to ``jitter`` m along x and y and turned up to
+        ``yaw_jitter`` rad from facing the centre (training on changing layouts)."""
+        base = cls.compact(n_arms, spacing=float(rng.uniform(*spacing)))
+        moves = rng.uniform(-jitter, jitter, size=(n_arms, 2))
+        turns = rng.uniform(-yaw_jitter, yaw_jitter, size=n_arms)
+        positions = tuple(
+            (float(x + dx), float(y + dy), z) for (x, y, z), (dx, dy) in zip(base.base_positions, moves, strict=True)
+        )
+        yaws = tuple(_wrap(float(y + t)) for y, t in zip(base.base_yaws, turns, strict=True))
+        return cls(base_positions=positions, base_yaws=yaws)
+
     def shuffled(self, seed: int, jitter: float = 0.1) -> LayoutSpec:
         """A perturbed copy: bases moved up to ``jitter`` m and rotated at random.
 

@@ -236,3 +236,20 @@ def test_precision_term_pays_for_converging() -> None:
     env.model.site_pos[env.target_ids] = env.targets
     _, rew, _, _, _ = env.step({"ur5_0": np.zeros(6)})
     assert rew["ur5_0"] == 0.0
+
+
+def test_layout_randomisation_draws_a_new_scene_each_reset_and_is_seeded() -> None:
+    cfg = EnvConfig(n_arms=3, layout_randomisation=True)
+    a, b = MultiUR5Env(cfg), MultiUR5Env(cfg)
+    a.reset(seed=3)
+    first = a.layout
+    b.reset(seed=3)
+    assert b.layout == first and np.array_equal(a.targets, b.targets)
+    a.reset(seed=4)
+    assert a.layout != first and a.layout != LayoutSpec.compact(3)
+    np.testing.assert_allclose(a.model.body("ur5_0/base").pos, a.layout.base_positions[0], atol=1e-9)
+    obs, *_ = a.step({agent: np.zeros(3) for agent in a.agents})
+    assert set(obs) == set(a.agents)
+    fixed = MultiUR5Env(cfg.with_(layout=LayoutSpec.compact(3)))
+    fixed.reset(seed=4)
+    assert fixed.layout == LayoutSpec.compact(3)  # an explicit layout is kept

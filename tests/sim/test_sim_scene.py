@@ -53,3 +53,14 @@ def test_cli_export(tmp_path: Path) -> None:
     result = CliRunner().invoke(app, ["export", "--arms", "2", "--out", str(out)])
     assert result.exit_code == 0, result.output
     assert mujoco.MjModel.from_xml_path(str(out)).nu == 12
+
+
+def test_randomised_layout_is_seeded_and_within_its_ranges() -> None:
+    draws = [LayoutSpec.randomised(4, np.random.default_rng(s), spacing=(0.8, 1.2), jitter=0.1) for s in (1, 1, 2)]
+    assert draws[0] == draws[1] and draws[0] != draws[2]
+    for layout in draws:
+        xy = np.array(layout.base_positions)[:, :2]
+        neighbours = np.linalg.norm(xy - np.roll(xy, -1, axis=0), axis=1)
+        # spacing 0.8-1.2 m, each end moved at most 0.1 m along x and y
+        assert np.all((neighbours > 0.8 - 0.3) & (neighbours < 1.2 + 0.3))
+        assert all(-np.pi <= y <= np.pi for y in layout.base_yaws)
