@@ -6,6 +6,7 @@ an individual term, a group term and a penalty term.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field, replace
 from typing import Any, Literal
 
@@ -109,7 +110,7 @@ class EnvConfig:
     """Largest neighbour spacing (m) of a randomised layout."""
     layout_jitter: float = 0.1
     """Largest base displacement (m, each horizontal axis) of a randomised layout."""
-    layout_yaw_jitter: float = 3.141592653589793
+    layout_yaw_jitter: float = math.pi
     """Largest base rotation (rad) away from facing the cell centre (pi: any yaw)."""
     seed: int | None = None
     """Seed used by the first ``reset()`` without an explicit seed."""
