@@ -115,7 +115,8 @@ def status() -> None:
 
 @app.command()
 def refresh() -> None:
-    """Embed the nodes added since training (and their neighbours) without retraining."""
+    """Re-embed the stale nodes (added, edited, or with edges added or removed since their
+    embedding) and their neighbours, without retraining."""
     from services.core.settings import get_settings
     from services.embedding.service import refresh as run_refresh
     from services.graph.client import GraphClient
@@ -130,7 +131,7 @@ def refresh() -> None:
             await client.close()
 
     result = asyncio.run(run())
-    typer.echo(f"model v{result.version}: {result.stale_before} new nodes, {result.refreshed} embeddings refreshed")
+    typer.echo(f"model v{result.version}: {result.stale_before} stale nodes, {result.refreshed} embeddings refreshed")
 
 
 @app.command("eval")

@@ -53,11 +53,14 @@ embeddings back::
 
     result = await refresh(client, settings, node_ids=ingested_ids)   # RefreshResult
 
-It re-embeds nodes with no current embedding, the given ids and their neighbours.
+It re-embeds the stale nodes (no embedding from the current model, properties changed
+by an ingest, or a degree that differs from the one stored with the embedding, i.e. an
+edge added or deleted by any writer), the given ids, and their neighbours.
 
 Pure parts (no Neo4j): ``train.train(GraphData, EmbeddingConfig)``,
 ``evaluate.link_prediction`` (filtered, both directions, realistic ties) and
-``features.FeatureSpace`` (label one-hot + hashed n-grams + normalised numbers).
+``features.FeatureSpace`` (label one-hot + hashed n-grams or MiniLM text features, per
+``EmbeddingConfig.text_encoder``, + normalised numbers).
 """
 
 from importlib import import_module

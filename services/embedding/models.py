@@ -97,5 +97,10 @@ class EmbeddingModelOut(BaseModel):
 
 class EmbeddingStatusOut(BaseModel):
     model: EmbeddingModelOut | None = Field(description="The current model; null before the first training.")
-    stale_nodes: int = Field(description="Nodes with no embedding from the current model (added since it was trained).")
+    stale_nodes: int = Field(
+        description=(
+            "Nodes whose embedding is missing or out of date: added, edited, or with edges"
+            " added or removed since it was computed."
+        )
+    )
     detail: str | None = None

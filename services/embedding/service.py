@@ -521,9 +521,10 @@ async def maxprob_search(
 async def refresh(
     client: GraphClient, settings: Settings, *, node_ids: Sequence[str] = (), model: ModelInfo | None = None
 ) -> RefreshResult:
-    """After an ingest: (re)embed the nodes without a current embedding, the given
-    ``node_ids`` (e.g. the ones an ingest updated) and their neighbours, whose GCN
-    neighbourhood changed, with the current weights (no retraining), and write them back."""
+    """After an ingest: (re)embed the stale nodes (``embedding/stale_nodes``: no current
+    embedding, properties changed by an ingest, or a degree other than the stored one),
+    the given ``node_ids`` and their neighbours, whose GCN neighbourhood changed, with
+    the current weights (no retraining), and write them back."""
     model = model or await current_model(client)
     torch.set_num_threads(settings.embedding_torch_threads)
     trained = load_trained(model)

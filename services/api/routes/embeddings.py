@@ -17,8 +17,9 @@ router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[R
     responses={401: {"description": "No or unknown API key"}, 503: {"description": "Neo4j is unavailable"}},
 )
 async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
-    """`model` is null before the first training; `stale_nodes` counts the nodes that have
-    no embedding from the current model (added since it was trained, not yet refreshed)."""
+    """`model` is null before the first training; `stale_nodes` counts the nodes whose
+    embedding is missing or out of date (added, edited, or with edges added or removed
+    since it was computed) until `ikg embed refresh` runs."""
     from services.embedding import service, store  # torch is imported on first use
 
     try:
