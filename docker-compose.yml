@@ -30,6 +30,9 @@ services:
       NEO4J_server_memory_heap_max__size: "${IKG_NEO4J_HEAP:-1G}"
       # A server-side bound on every transaction (the service also sets its own, shorter ones).
       NEO4J_db_transaction_timeout: "120s"
+      # Keep-alive only while streaming, as the local launcher does: no receive-timeout hint,
+      # so the driver does not wrap every socket read in a timer (the service bounds each call).
+      NEO4J_server_bolt_connection__keep__alive__for__requests: "STREAMING"
     volumes:
       - neo4j_data:/data
       - neo4j_logs:/logs

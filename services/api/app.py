@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
@@ -64,6 +65,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         except GraphUnavailable:
             # Start anyway: /readyz reports it and the schema is applied on first use.
             log.warning("Neo4j is not reachable at start-up; will retry on first request")
+        settle_heap()
         yield
         await client.close()
 
@@ -118,6 +120,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(extraction.router)
     app.include_router(quality.router)
     return app
+
+
+GC_THRESHOLDS = (10_000, 50, 100)
+"""Collector thresholds while serving (CPython's defaults are 700, 10, 10)."""
+
+
+def settle_heap() -> None:
+    """Take what start-up loaded out of the garbage collector's sight, and collect less often.
+
+    The app holds about 150k long-lived objects once imported (FastAPI, pydantic, the driver,
+    MuJoCo for the policy specs). A full collection walks them all, about 50 ms here, and
+    under load such pauses set the tail: freezing them and raising the thresholds took the
+    p99 of ``GET /v1/nodes/{id}`` at 8 connections from 62 to 15 ms
+    (``bench/bench_read_throughput.py``). Request garbage is still collected, just in
+    larger, cheaper batches."""
+    gc.collect()
+    gc.freeze()
+    gc.set_threshold(*GC_THRESHOLDS)
 
 
 def _make_celery(settings: Settings) -> Celery:

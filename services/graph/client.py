@@ -57,6 +57,11 @@ _UNAVAILABLE = (
     AuthError,
     ConnectionError,
 )
+_CLIENT_GRACE_S = 5.0
+"""How long past a call's own timeout and retries the client still waits for an answer. The
+server's transaction timeout fires first; this bound catches a Neo4j that stopped answering
+at all, since the driver's sockets carry no read timeout (see the launcher's keep-alive)."""
+_POINT_READ_FIRST_BACKOFF_S = 0.05
 PING = named("system/ping")
 STORE_ID = named("system/store_id")
 _TIMEOUT_CODES = ("Neo.ClientError.Transaction.TransactionTimedOut",)
@@ -117,8 +122,15 @@ class GraphClient:
         await self.driver.close()
 
     async def _guard(self, work: Callable[[], Awaitable[T]], timeout_s: float) -> T:
+        deadline = timeout_s + self.settings.neo4j_retry_time_s + _CLIENT_GRACE_S
         try:
-            return await work()
+            async with asyncio.timeout(deadline) as bound:
+                return await work()
+        except TimeoutError:
+            if not bound.expired():
+                raise
+            log.warning("Neo4j gave no answer within %.1f s", deadline)
+            raise GraphTimeout(timeout_s) from None
         except _UNAVAILABLE as exc:
             # After an outage the store may be a different one: check the schema again.
             self._schema_ready = False
@@ -172,6 +184,39 @@ class GraphClient:
     async def read_named(self, name: str, /, **params: Any) -> list[dict[str, Any]]:
         """Run the named statement ``cypher/<name>.cypher`` (no placeholders) and return its rows."""
         return await self._read(self.queries.get(name), params)
+
+    async def read_point(self, name: str, /, **params: Any) -> list[dict[str, Any]]:
+        """Run the named look-up by key (a few rows at most, such as one node by id) as one
+        auto-commit statement: RUN and PULL go out together and come back in one round trip,
+        with no BEGIN or COMMIT, about half the driver's CPU per read of a managed
+        transaction (``bench/bench_read_throughput.py``). Errors the driver marks retryable
+        are retried with exponential back-off for at most ``IKG_NEO4J_RETRY_TIME_S``, as a
+        managed transaction would. Not for open-ended reads: those stay in
+        :meth:`read_named`'s managed transaction."""
+        statement = self.queries.get(name)
+        timeout = self.settings.neo4j_read_timeout_s
+
+        async def once() -> list[dict[str, Any]]:
+            async with self.driver.session(
+                database=self.settings.neo4j_database, default_access_mode=neo4j.READ_ACCESS
+            ) as session:
+                result = await session.run(neo4j.Query(statement, timeout=timeout), params)
+                return [record.data() async for record in result]
+
+        async def run() -> list[dict[str, Any]]:
+            await self.ensure_schema()
+            give_up = time.monotonic() + self.settings.neo4j_retry_time_s
+            backoff = _POINT_READ_FIRST_BACKOFF_S
+            while True:
+                try:
+                    return await once()
+                except (neo4j.exceptions.Neo4jError, neo4j.exceptions.DriverError) as exc:
+                    if is_timeout(exc) or not exc.is_retryable() or time.monotonic() + backoff > give_up:
+                        raise
+                await asyncio.sleep(backoff)
+                backoff *= 2
+
+        return await self._guard(run, timeout)
 
     async def read_cypher(self, statement: str, /, **params: Any) -> list[dict[str, Any]]:
         """Run a statement assembled from allow-listed parts (``QueryLibrary.render`` or the

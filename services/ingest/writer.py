@@ -146,7 +146,9 @@ def in_transaction(tx: AsyncManagedTransaction) -> RunStatement:
 
     async def run(statement: str, rows: list[dict[str, Any]]) -> dict[str, Any]:
         record = await (await tx.run(statement, rows=rows)).single(strict=True)
-        return record.data()
+        # Raw values: the summary holds only counts and [id, internal id] pairs, so the
+        # recursive transform of record.data() would only copy up to 20k lists per chunk.
+        return dict(record.items())
 
     return run
 

@@ -34,7 +34,7 @@ class BadCursor(ValueError):
 
 
 async def get(client: GraphClient, *, node_id: str) -> NodeOut:
-    rows = await client.read_named(GET_NODE, id=node_id)
+    rows = await client.read_point(GET_NODE, id=node_id)
     if not rows:
         raise NodeNotFound(node_id)
     return NodeOut(**rows[0])

@@ -5,6 +5,9 @@ an unreachable Neo4j is 'unavailable'."""
 from __future__ import annotations
 
 import asyncio
+import os
+import signal
+import time
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -17,8 +20,9 @@ from neo4j.exceptions import ConstraintError
 
 from services.api.app import create_app
 from services.core.settings import Settings
-from services.graph.client import GraphBusy, GraphClient, GraphTimeout
+from services.graph.client import _CLIENT_GRACE_S, GraphBusy, GraphClient, GraphTimeout
 from services.graph.queries import CYPHER_DIR, QueryFileError, QueryLibrary, declared
+from services.nodes.service import GET_NODE
 
 # Runs far longer than any timeout used here, matches nothing, and reads no data.
 SLOW = "UNWIND range(1, 400000000) AS x WITH x WHERE x < 0 RETURN count(x) AS n"
@@ -163,3 +167,55 @@ def test_real_constraint_error_reaches_the_writer_retry(neo4j_settings: Settings
             await client.close()
 
     run(scenario())
+
+
+def test_point_read_returns_the_row_and_retries_a_dropped_connection(
+    neo4j_settings: Settings, clean_graph: neo4j.Driver
+) -> None:
+    """``read_point`` is an auto-commit statement, so the driver does not retry it: the client
+    does. Cutting the pooled TCP connections under the driver (as a network drop would) must
+    cost the caller nothing."""
+    clean_graph.execute_query("CREATE (:IkgNode:Task {id: 't1', name: 'drill'})")
+
+    async def scenario() -> tuple[list[dict[str, object]], list[dict[str, object]]]:
+        client = GraphClient(neo4j_settings)
+        try:
+            first = await client.read_point(GET_NODE, id="t1")
+            for connections in client.driver._pool.connections.values():
+                for connection in connections:
+                    connection.socket._writer.transport.abort()
+            return first, await client.read_point(GET_NODE, id="t1")
+        finally:
+            await client.close()
+
+    first, after_drop = run(scenario())
+    assert first == after_drop == [{"id": "t1", "label": "Task", "properties": {"id": "t1", "name": "drill"}}]
+
+
+def test_a_neo4j_that_stops_answering_is_a_timeout(neo4j_settings: Settings, clean_graph: neo4j.Driver) -> None:
+    """The driver's sockets carry no read timeout (the launcher's keep-alive setting), so the
+    client bounds every call itself: with Neo4j frozen (SIGSTOP) a read ends as a 504-kind
+    GraphTimeout shortly after its timeout plus the grace, instead of hanging."""
+    from services.neo4j_local import launcher
+
+    settings = neo4j_settings.model_copy(update={"neo4j_read_timeout_s": 0.5, "neo4j_retry_time_s": 0.0})
+    pid = launcher.status(settings).pid
+    assert pid is not None, "the test Neo4j is started by the launcher"
+
+    async def scenario() -> float:
+        client = GraphClient(settings)
+        try:
+            await client.read_point(GET_NODE, id="warm-the-pool")
+            os.kill(pid, signal.SIGSTOP)
+            try:
+                started = time.monotonic()
+                with pytest.raises(GraphTimeout):
+                    await client.read_point(GET_NODE, id="t1")
+                return time.monotonic() - started
+            finally:
+                os.kill(pid, signal.SIGCONT)
+        finally:
+            await client.close()
+
+    waited = run(scenario())
+    assert 0.5 <= waited <= 0.5 + _CLIENT_GRACE_S + 2.0

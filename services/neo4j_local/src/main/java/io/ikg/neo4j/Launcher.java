@@ -99,6 +99,12 @@ public final class Launcher {
                 .setConfig(BoltConnector.listen_address, new SocketAddress(args.boltHost(), args.boltPort()))
                 .setConfig(BoltConnector.advertised_address, new SocketAddress(args.boltHost(), args.boltPort()))
                 .setConfig(BoltConnector.encryption_level, BoltConnector.EncryptionLevel.DISABLED)
+                // Keep-alive NOOPs only while a result streams (not between requests). With ALL,
+                // the default, the server hints a receive timeout to the driver, which then
+                // wraps every socket read in its own timer task: about a quarter of the Python
+                // driver's CPU per point read (bench/bench_read_throughput.py). The service
+                // bounds each call itself instead (GraphClient, IKG_NEO4J_READ_TIMEOUT_S).
+                .setConfig(BoltConnector.connection_keep_alive_type, BoltConnector.KeepAliveRequestType.STREAMING)
                 .setConfig(HttpConnector.enabled, false)
                 .setConfig(HttpsConnector.enabled, false)
                 // Server-side routing would open a second listener (port 7688); a single local
