@@ -27,7 +27,10 @@ services:
     environment:
       NEO4J_AUTH: "neo4j/${IKG_NEO4J_PASSWORD:-changethis-please}"
       # No plugins: the service only uses built-in Cypher and vector indexes.
-      NEO4J_server_memory_heap_max__size: "${IKG_NEO4J_HEAP:-1G}"
+      # 4G as the local launcher: with 1G, young collections took about 4 CPU-seconds per
+      # 400k ingested items (transaction state lives on the heap), with 4G under 1.
+      NEO4J_server_memory_heap_initial__size: "${IKG_NEO4J_HEAP:-4G}"
+      NEO4J_server_memory_heap_max__size: "${IKG_NEO4J_HEAP:-4G}"
       # A server-side bound on every transaction (the service also sets its own, shorter ones).
       NEO4J_db_transaction_timeout: "120s"
       # Keep-alive only while streaming, as the local launcher does: no receive-timeout hint,

@@ -50,10 +50,12 @@ PAGE_CACHE = "512m"
 
 JVM_FLAGS: tuple[str, ...] = (
     # Heap: Bolt buffers, query plans, and transaction state (ON_HEAP by default, with Neo4j's
-    # transaction memory pool capped at a fraction of this heap). 1 GiB is ample for ingests of
-    # ~50k items; a small -Xms keeps the footprint low on a 24 GiB machine shared with training.
-    "-Xms256m",
-    "-Xmx1g",
+    # transaction memory pool capped at a fraction of this heap). Ingesting the 400k items of
+    # bench_ingest_throughput's graph, G1 spent about 4 CPU-s in young collections with a
+    # 1 GiB heap and under 1 s with 4 GiB, and the ingest ran ~15 % faster (A/B in one run).
+    # A fixed size: no resizing pauses.
+    "-Xms4g",
+    "-Xmx4g",
     # G1 is the collector Neo4j is tuned and supported on.
     "-XX:+UseG1GC",
     # Size GC threads, the common ForkJoin pool and Netty's event loops for the 2 cores we have,
