@@ -8,7 +8,7 @@ dangling reference or a disallowed endpoint pair is caught before anything is wr
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -31,12 +31,24 @@ class PreparedBatch:
     """Edge endpoints that are not nodes of this batch: they must already exist."""
 
 
-def validate_batch(batch: IngestBatch, ontology: Ontology) -> tuple[PreparedBatch, list[Violation]]:
+NodesChecked = Callable[[PreparedBatch, bool], None]
+"""Called between the passes with the batch so far (its node rows final and sorted) and
+whether the nodes had violations."""
+
+
+def validate_batch(
+    batch: IngestBatch, ontology: Ontology, on_nodes: NodesChecked | None = None
+) -> tuple[PreparedBatch, list[Violation]]:
+    """Both passes; ``on_nodes`` lets the caller write the nodes while the edges are checked.
+    The edge pass only adds to ``edge_rows`` and ``external_ids`` after that call."""
     prepared = PreparedBatch()
     violations: list[Violation] = []
     first_seen = _node_pass(batch, ontology, prepared, violations)
+    _lock_order(prepared.node_rows, key=lambda row: row["id"])
+    if on_nodes is not None:
+        on_nodes(prepared, bool(violations))
     _edge_pass(batch, ontology, prepared, violations, first_seen)
-    _lock_order(prepared)
+    _lock_order(prepared.edge_rows, key=lambda row: (row["source"], row["target"]))
     return prepared, violations
 
 
@@ -126,14 +138,12 @@ def _valid_properties(
             yield i, props
 
 
-def _lock_order(prepared: PreparedBatch) -> None:
+def _lock_order(groups: dict[str, list[dict[str, Any]]], key: Callable[[dict[str, Any]], Any]) -> None:
     """Rows sorted by id: concurrent batches over the same ids then take Neo4j's locks in
     the same order whatever order the client sent, so one waits for the other instead of
     both deadlocking (two ingests of the same items in opposite orders)."""
-    for rows in prepared.node_rows.values():
-        rows.sort(key=lambda row: row["id"])
-    for rows in prepared.edge_rows.values():
-        rows.sort(key=lambda row: (row["source"], row["target"]))
+    for rows in groups.values():
+        rows.sort(key=key)
 
 
 def validate_references(

@@ -64,20 +64,42 @@ async def ingest(
     if batch.size > limit:
         raise BatchTooLarge(batch.size, limit)
     size = batch_size or client.settings.ingest_batch_size
-    # Validation is CPU work in Python and the look-up of referenced nodes is work in
-    # Neo4j: run them at the same time (a worker thread; the look-up needs only the ids).
-    validation = asyncio.ensure_future(asyncio.to_thread(validate_batch, batch, ontology))
+    # Validation is CPU work in Python and the statements are work in Neo4j: overlap them.
+    # A worker thread checks the nodes while Neo4j looks up the referenced ids (which needs
+    # only the ids), then the edges while Neo4j writes the nodes.
+    loop = asyncio.get_running_loop()
+    nodes_checked: asyncio.Future[tuple[PreparedBatch, bool]] = loop.create_future()
+
+    def settle(result: tuple[PreparedBatch, bool]) -> None:
+        if not nodes_checked.done():  # the request may have been cancelled meanwhile
+            nodes_checked.set_result(result)
+
+    def on_nodes(prepared: PreparedBatch, had_violations: bool) -> None:
+        loop.call_soon_threadsafe(settle, (prepared, had_violations))
+
+    validation = asyncio.ensure_future(asyncio.to_thread(validate_batch, batch, ontology, on_nodes))
     referenced = sorted(referenced_ids(batch))
 
     async def work(tx: AsyncManagedTransaction) -> IngestResult:
         # The graph-side checks run even when the batch already has violations, so the
-        # client gets every problem at once; raising here rolls the transaction back.
+        # client gets every problem at once; raising here rolls the transaction back,
+        # nodes written meanwhile included.
         existing = await _existing(tx, client, referenced)
+        run = in_transaction(tx)
+        written = None
+        # The node pass ends first; if validation fails before it, `await validation` raises.
+        await asyncio.wait((nodes_checked, validation), return_when=asyncio.FIRST_COMPLETED)
+        if nodes_checked.done():
+            nodes, node_violations = nodes_checked.result()
+            if not node_violations:
+                written = await write_nodes(run, client, nodes, size, existing)
         prepared, violations = await validation
         problems = violations + validate_references(batch, ontology, prepared, existing.labels)
         if problems:
             raise rejected(problems)
-        return await write_prepared(in_transaction(tx), client, prepared, size, existing)
+        if written is None:
+            written = await write_nodes(run, client, prepared, size, existing)
+        return await write_edges(run, client, prepared, size, written)
 
     for attempt in range(1, _CONCURRENT_CREATE_ATTEMPTS + 1):
         try:
@@ -148,7 +170,7 @@ def in_transaction(tx: AsyncManagedTransaction) -> RunStatement:
         record = await (await tx.run(statement, rows=rows)).single(strict=True)
         # Raw values: the summary holds only counts and [id, internal id] pairs, so the
         # recursive transform of record.data() would only copy up to 20k lists per chunk.
-        return dict(record.items())
+        return dict(zip(record.keys(), record.values(), strict=True))
 
     return run
 
@@ -175,19 +197,44 @@ async def write_prepared(
     ``run`` decides the transaction boundaries: the service passes :func:`in_transaction`
     (everything in one); ``ingest_per_item`` passes one transaction per chunk with
     ``batch_size=1``, so the per-item baseline runs exactly these statements."""
-    result = IngestResult()
-    refs = dict(existing.refs)
-    new_ids: set[str] = set()
+    written = await write_nodes(run, client, prepared, batch_size, existing)
+    return await write_edges(run, client, prepared, batch_size, written)
+
+
+@dataclass
+class NodesWritten:
+    """What the node statements leave for the edge statements of the same transaction."""
+
+    result: IngestResult
+    refs: dict[str, Any]
+    """Internal id of every node the batch references (written now or found existing)."""
+    new_ids: set[str]
+    """Ids created by this transaction: their edges cannot exist yet, so they are CREATEd."""
+
+
+async def write_nodes(
+    run: RunStatement, client: GraphClient, prepared: PreparedBatch, batch_size: int, existing: Existing
+) -> NodesWritten:
+    """The node half of :func:`write_prepared`."""
+    written = NodesWritten(IngestResult(), dict(existing.refs), set())
     for label, rows in sorted(prepared.node_rows.items()):
         fresh = [row for row in rows if row["id"] not in existing.labels]
-        new_ids.update(row["id"] for row in fresh)
+        written.new_ids.update(row["id"] for row in fresh)
         known = [row for row in rows if row["id"] in existing.labels]
         for name, part in (("ingest/create_nodes", fresh), ("ingest/merge_nodes", known)):
             statement = client.queries.render(name, label=label)
             for chunk in _chunks(part, batch_size):
                 summary = await run(statement, chunk)
-                refs.update(summary.pop("refs"))
-                result.nodes.add(summary)
+                written.refs.update(summary.pop("refs"))
+                written.result.nodes.add(summary)
+    return written
+
+
+async def write_edges(
+    run: RunStatement, client: GraphClient, prepared: PreparedBatch, batch_size: int, written: NodesWritten
+) -> IngestResult:
+    """The edge half of :func:`write_prepared`; returns the counts of both halves."""
+    refs, new_ids, result = written.refs, written.new_ids, written.result
     for rel_type, rows in sorted(prepared.edge_rows.items()):
         resolved = [{"s": refs[row["source"]], "t": refs[row["target"]], "props": row["props"]} for row in rows]
         touches_new = [row["source"] in new_ids or row["target"] in new_ids for row in rows]

@@ -101,6 +101,20 @@ def test_every_violation_is_listed_and_nothing_written(api: TestClient, clean_gr
     assert count_graph(clean_graph) == (0, 0)
 
 
+def test_an_edge_violation_rolls_back_the_nodes_written_meanwhile(api: TestClient, clean_graph: neo4j.Driver) -> None:
+    """Nodes are written while the edges are still being checked (the writer overlaps the two);
+    a violation found in the edge pass must still leave nothing behind."""
+    batch = copy.deepcopy(BATCH)
+    batch["edges"][0]["properties"] = {"weight": "heavy"}
+    response = api.post("/v1/ingest", json=batch)
+    assert response.status_code == 422
+    assert [(v["path"], v["type"]) for v in response.json()["violations"]] == [
+        ("edges[0].properties.weight", "float_type")
+    ]
+    assert count_graph(clean_graph) == (0, 0)
+    assert api.post("/v1/ingest", json=BATCH).status_code == 200
+
+
 def test_references_to_existing_nodes_are_checked(api: TestClient, clean_graph: neo4j.Driver) -> None:
     api.post("/v1/ingest", json=BATCH)
     follow_up = {
