@@ -30,6 +30,7 @@ from services.marl.callbacks import ProgressCallback
 from services.marl.config import EvalConfig, TrainConfig
 from services.marl.evaluate import evaluate
 from services.marl.train import train
+from services.sim.config import EnvConfig
 from services.sim.scene import LayoutSpec
 
 FINAL_EVAL_OPTIONS = OptionGroup(EvalConfig, prefix="final_")
@@ -58,11 +59,12 @@ EXTRA = [
 ]
 
 
-def flexibility(policy: Path, ev: EvalConfig, distribution: str) -> list[dict[str, Any]]:
-    """The policy, unchanged, on other arm counts and on unseen 4-arm layouts."""
+def flexibility(policy: Path, ev: EvalConfig, distribution: str, trained_arms: int) -> list[dict[str, Any]]:
+    """The policy, unchanged, on other arm counts (the headline's 4 included when it was
+    trained on another count) and on unseen 4-arm layouts."""
     rows = []
     overrides = {"target_distribution": distribution}
-    for n in FLEX_ARMS:
+    for n in sorted({*FLEX_ARMS, EnvConfig().n_arms} - {trained_arms}):
         rows.append(evaluate(policy, n_arms=n, episodes=ev.episodes, seed=ev.seed, env_overrides=overrides).to_dict())
     for s in UNSEEN_LAYOUTS:
         layout = LayoutSpec.compact(4).shuffled(s)
@@ -124,7 +126,7 @@ def main(**values: Any) -> None:
     }
     print(json.dumps({d: (r["success_rate"], r["collision_rate"]) for d, r in finals.items()}), flush=True)
     if values["flex"]:
-        out["flexibility"] = flexibility(result.artifact_path, ev, cfg.env.target_distribution)
+        out["flexibility"] = flexibility(result.artifact_path, ev, cfg.env.target_distribution, cfg.env.n_arms)
         for row in out["flexibility"]:
             print(row["n_arms"], row["layout"], row["success_rate"], row["collision_rate"], flush=True)
     if values["json_out"] is not None:

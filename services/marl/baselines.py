@@ -76,7 +76,7 @@ class ScriptedIKController:
         env = self.env
         out: dict[str, FloatArray] = {}
         dt = 1.0 / env.config.control_hz
-        for i, agent in enumerate(env.possible_agents):
+        for i, agent in enumerate(env.possible_agents[: env.n]):
             delta = self.goals[i] - env.data.qpos[env.qadr[i]]
             peak = float(np.max(np.abs(delta)))
             # Synchronised: every joint arrives together; the slowest sets the pace.
@@ -142,7 +142,7 @@ class CylindricalPController:
         return cmd
 
     def __call__(self, obs: Obs) -> dict[str, FloatArray]:
-        return {a: self.command(i, obs[a]) for i, a in enumerate(self.env.possible_agents) if a in obs}
+        return {a: self.command(i, obs[a]) for i, a in enumerate(self.env.possible_agents[: self.env.n]) if a in obs}
 
 
 class PrioritisedController(CylindricalPController):
@@ -183,7 +183,7 @@ class PrioritisedController(CylindricalPController):
         env = self.env
         pts = env.link_points()
         out: dict[str, FloatArray] = {}
-        for k, agent in enumerate(env.possible_agents):
+        for k, agent in enumerate(env.possible_agents[: env.n]):
             if agent not in obs:
                 continue
             blocked = False

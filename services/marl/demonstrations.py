@@ -48,7 +48,8 @@ def add_demonstrations(
             done = False
             while not done:
                 acts = ctrl({a: obs[i] for i, a in enumerate(venv.agent_ids)})
-                action = np.stack([acts[a] for a in venv.agent_ids]).astype(np.float32)
+                idle = np.zeros(venv.action_space.shape or (), dtype=np.float32)  # arms sitting out
+                action = np.stack([acts.get(a, idle) for a in venv.agent_ids]).astype(np.float32)
                 stepped, rewards, dones, infos = venv.step(action)
                 next_obs = np.asarray(stepped)
                 done = bool(dones[0])
@@ -62,7 +63,7 @@ def add_demonstrations(
             for o, nxt, a, r, d, inf in episode:
                 buffer.add(o, nxt, a, r, d, inf)
             stored += 1
-            transitions += len(episode) * venv.num_envs
+            transitions += sum(bool(info.get("active", True)) for step in episode for info in step[5])
     finally:
         venv.close()
     return {

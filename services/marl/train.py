@@ -38,7 +38,7 @@ from services.marl.callbacks import (
 from services.marl.config import TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.plots import plot_learning_curves
-from services.marl.vec_env import AgentSlotVecEnv
+from services.marl.vec_env import ActiveSlotReplayBuffer, AgentSlotVecEnv
 from services.sim.env import MultiUR5Env
 
 DEMO_SEED_OFFSET = 1_000_000
@@ -102,6 +102,8 @@ def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
         ent_coef=config.ent_coef,
         target_entropy=config.target_entropy if config.target_entropy is not None else "auto",
         policy_kwargs={"net_arch": list(config.net_arch)},
+        # Only when episodes may leave slots idle: the default buffer keeps past runs exact.
+        replay_buffer_class=ActiveSlotReplayBuffer if config.env.min_arms is not None else None,
         tensorboard_log=tb,
         seed=config.seed,
         device=config.device,

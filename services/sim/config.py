@@ -104,6 +104,10 @@ class EnvConfig:
     """Draw a new layout at every reset (``LayoutSpec.randomised``): the compact polygon
     with a random neighbour spacing, each base moved and turned at random. The paper's
     flexibility when the layout changes; ignored when ``layout`` is given."""
+    min_arms: int | None = None
+    """With ``layout_randomisation``: draw each episode's arm count uniformly from
+    ``min_arms`` to ``n_arms`` (agents ``ur5_0`` up to the count play, the rest sit the
+    episode out). ``None``: always ``n_arms``."""
     layout_spacing_min: float = 0.8
     """Smallest neighbour spacing (m) of a randomised layout."""
     layout_spacing_max: float = 1.2
@@ -128,8 +132,13 @@ class EnvConfig:
         return layout
 
     def random_layout(self, rng: np.random.Generator) -> LayoutSpec:
+        n_arms = self.n_arms
+        if self.min_arms is not None:
+            if not 1 <= self.min_arms <= self.n_arms:
+                raise ValueError(f"min_arms must be in 1..n_arms ({self.n_arms}), not {self.min_arms}")
+            n_arms = int(rng.integers(self.min_arms, self.n_arms + 1))
         return LayoutSpec.randomised(
-            self.n_arms,
+            n_arms,
             rng,
             spacing=(self.layout_spacing_min, self.layout_spacing_max),
             jitter=self.layout_jitter,

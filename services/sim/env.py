@@ -97,8 +97,10 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
 
     # ------------------------------------------------------------ model index
     def _build(self, layout: LayoutSpec) -> None:
-        """Compile the scene of ``layout`` (a few ms: cheap enough to redo every episode)."""
+        """Compile the scene of ``layout`` (a few ms: cheap enough to redo every episode).
+        Its arm count may be below ``n_arms`` (``EnvConfig.min_arms``): the first agents play."""
         self.layout = layout
+        self.n = layout.n_arms
         self.model = build_spec(layout, timestep=self.config.physics_dt).compile()
         self.data = mujoco.MjData(self.model)
         self._jac = np.zeros((3, self.model.nv))
@@ -170,10 +172,10 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         m.site_pos[self.target_ids] = self.targets
         mujoco.mj_kinematics(m, d)
         mujoco.mj_comPos(m, d)
-        self.agents = self.possible_agents[:]
+        self.agents = self.possible_agents[: self.n]
         self._step = 0
         self._hold = 0
-        self._first_reach[:] = -1
+        self._first_reach = np.full(self.n, -1, dtype=np.int64)
         self._prev_dist = self._distances()
         obs = self._observe()
         infos = {a: {"distance": float(self._prev_dist[i])} for i, a in enumerate(self.agents)}
@@ -212,7 +214,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         cfg = self.config
         m, d = self.model, self.data
         act = np.zeros((self.n, self._act_space.shape[0]))
-        for i, agent in enumerate(self.possible_agents):
+        for i, agent in enumerate(self.possible_agents[: self.n]):
             if agent in actions:
                 act[i] = np.clip(np.asarray(actions[agent], dtype=np.float64), -1.0, 1.0)
         self._apply_action(act)
@@ -398,7 +400,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         }
         parts = [own[f.name] for f in OWN_FIELDS]
         obs = np.concatenate([*parts, neigh.reshape(n, -1)], axis=1).astype(np.float32)
-        return {agent: obs[i] for i, agent in enumerate(self.possible_agents)}
+        return {agent: obs[i] for i, agent in enumerate(self.possible_agents[: self.n])}
 
     # ---------------------------------------------------------------- render
     def render(self) -> Any:

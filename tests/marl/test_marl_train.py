@@ -254,3 +254,14 @@ def test_periodic_eval_drives_early_stop(tmp_path: Path) -> None:
     assert result.timesteps == 200
     assert result.eval_success_rate is not None
     assert len(result.eval_curve) == 1
+
+
+def test_training_with_arm_counts_drawn_per_episode(tmp_path: Path) -> None:
+    """``min_arms``: 2 or 3 arms per episode on randomised layouts, demonstrations included
+    (counted by the playing arms' transitions); the policy then runs on 4 arms."""
+    env = EnvConfig().with_(n_arms=3, min_arms=2, layout_randomisation=True, target_distribution="spread")
+    result = train(tiny(tmp_path / "run", env=env, demo_episodes=1, demo_controller="cylindrical"))
+    demos = result.demonstrations
+    assert demos is not None and demos["episodes_stored"] == 1 and demos["transitions"] > 0
+    report = evaluate(result.artifact_path, n_arms=4, episodes=2, seed=10_000)
+    assert len(report.to_dict()["per_arm_reach_rate"]) == 4

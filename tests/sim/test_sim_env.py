@@ -253,3 +253,20 @@ def test_layout_randomisation_draws_a_new_scene_each_reset_and_is_seeded() -> No
     fixed = MultiUR5Env(cfg.with_(layout=LayoutSpec.compact(3)))
     fixed.reset(seed=4)
     assert fixed.layout == LayoutSpec.compact(3)  # an explicit layout is kept
+
+
+def test_min_arms_draws_each_episodes_arm_count_and_the_first_agents_play() -> None:
+    cfg = EnvConfig(n_arms=5, min_arms=2, layout_randomisation=True, horizon=3)
+    env = MultiUR5Env(cfg)
+    assert env.possible_agents == [f"ur5_{i}" for i in range(5)]
+    counts = set()
+    for seed in range(12):
+        obs, infos = env.reset(seed=seed)
+        counts.add(env.n)
+        assert env.layout.n_arms == env.n and 2 <= env.n <= 5
+        assert env.agents == env.possible_agents[: env.n] == list(obs) == list(infos)
+        obs, rew, term, trunc, info = env.step({a: np.zeros(3) for a in env.possible_agents})
+        assert list(obs) == list(rew) == list(info) == env.possible_agents[: env.n]
+    assert counts == {2, 3, 4, 5}
+    with pytest.raises(ValueError, match="min_arms"):
+        MultiUR5Env(cfg.with_(min_arms=6)).reset(seed=0)
