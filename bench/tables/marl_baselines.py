@@ -42,6 +42,6 @@ def render(results_dir: Path) -> str:
     ]
     return (
         table(header, rows) + f"\n{ev['episodes']} episodes each, seeds {ev['seed']}+, 4 arms. Reproduce: "
-        "`python bench/bench_baselines.py` (all rows) or one row with "
+        "`.venv/bin/python bench/bench_baselines.py` (all rows) or one row with "
         "`ikg marl baseline --kind KIND --target-distribution TARGETS --json`.\n"
     )

@@ -24,4 +24,4 @@ def render(results_dir: Path) -> str:
     ]
     header = ["arms", "action mode", "env agent-steps/s", "raw `mj_step` agent-steps/s", "overhead (raw/env)"]
     steps = data["rows"][0]["control_steps"]
-    return table(header, rows) + f"\nReproduce: `python bench/bench_env_throughput.py --steps {steps}`.\n"
+    return table(header, rows) + f"\nReproduce: `.venv/bin/python bench/bench_env_throughput.py --steps {steps}`.\n"

@@ -1,8 +1,9 @@
 """README table: the policies, unchanged, on other arm counts and on unseen layouts.
 
 Reads ``learning_random_layout_s0.json`` (``bench_learning.py --layout-randomisation
---flex``) and ``flexibility_contested_s0.json`` (``bench_flexibility.py`` on the
-fixed-layout seed-0 headline policy).
+--flex``), ``learning_random_arms_s0.json`` (the same with ``--arms 5 --min-arms 2``: 2 to 5
+arms drawn per episode) and ``flexibility_contested_s0.json`` (``bench_flexibility.py`` on
+the fixed-layout seed-0 headline policy).
 """
 
 from __future__ import annotations
@@ -33,36 +34,57 @@ def _hard(row: dict[str, Any] | None) -> str:
     return "n/a" if not hard else f"{pct(hard['success_rate'])} of {hard['episodes']:.0f}"
 
 
+def _rows_of(result: dict[str, Any]) -> dict[tuple[int, str], dict[str, Any]]:
+    return {_key(r): r for r in [result["final_eval"], *result.get("flexibility", [])]}
+
+
+def _zero_shot_met(rows: dict[tuple[int, str], dict[str, Any]]) -> bool:
+    others = [r for k, r in rows.items() if k != (4, "compact")]
+    return bool(others) and all(r["success_rate"] >= TARGET for r in others)
+
+
+def _reproduce(result: dict[str, Any], name: str, extra: str) -> str:
+    cfg = result["train_config"]
+    return (
+        f"`.venv/bin/python bench/bench_learning.py --seed 0 --demo-episodes {cfg['demo_episodes']}{extra} "
+        f"--layout-randomisation --flex --budget-cpu-s {result['budget']['cpu_s']:.0f} "
+        f"--budget-wall-s {result['budget']['wall_s']:.0f} --out var/runs/{name.removeprefix('learning_')} "
+        f"--json bench/results/{name}.json`"
+    )
+
+
 def render(results_dir: Path) -> str:
     randomised = load(results_dir, "learning_random_layout_s0")
+    arms = load(results_dir, "learning_random_arms_s0")
     fixed = load(results_dir, "flexibility_contested_s0")
-    ours = {_key(r): r for r in [randomised["final_eval"], *randomised.get("flexibility", [])]}
+    ours, mixed = _rows_of(randomised), _rows_of(arms)
     theirs = {_key(r): r for r in fixed["rows"]}
     rows = []
-    for key in sorted(set(ours) | set(theirs), key=lambda k: (k[1] != "compact", k[0], k[1])):
+    for key in sorted(set(ours) | set(mixed) | set(theirs), key=lambda k: (k[1] != "compact", k[0], k[1])):
         n, layout = key
         name = f"{n} arms, {'compact' if layout == 'compact' else 'unseen layout ' + layout.split(':')[-1]}"
-        rows.append([name, _cell(theirs.get(key)), _cell(ours.get(key)), _hard(ours.get(key))])
-    zero_shot = [r for k, r in ours.items() if k != (4, "compact")]
-    met = bool(zero_shot) and all(r["success_rate"] >= TARGET for r in zero_shot)
-    cfg = randomised["train_config"]
-    env = cfg["env"]
+        rows.append([name, _cell(theirs.get(key)), _cell(ours.get(key)), _hard(ours.get(key)), _cell(mixed.get(key))])
+    env, arms_env = randomised["train_config"]["env"], arms["train_config"]["env"]
     header = [
         "setting (contested targets)",
         "fixed-layout policy, seed 0: success / collisions",
         "layout-randomised policy, seed 0: success / collisions",
-        "randomised: success on hard episodes",
+        "layout-randomised: success on hard episodes",
+        f"layouts and {arms_env['min_arms']}-{arms_env['n_arms']} arms randomised, seed 0: success / collisions",
     ]
+    status = {True: "met", False: "**missed**"}
     return (
         table(header, rows)
-        + f"\nTarget ≥ {TARGET:.0%} success zero-shot on every other setting: {'met' if met else '**missed**'}. "
+        + f"\nTarget ≥ {TARGET:.0%} success zero-shot on every other setting: "
+        + f"{status[_zero_shot_met(ours)]} by the layout-randomised policy, "
+        + f"{status[_zero_shot_met(mixed)]} by the one that also saw 2-5 arms. "
         + f"Training layouts: spacing {env['layout_spacing_min']}-{env['layout_spacing_max']} m, base jitter "
-        + f"±{env['layout_jitter']} m, yaw ±{env['layout_yaw_jitter']:.2f} rad, {env['n_arms']} arms per episode; "
-        + f"{randomised['train']['timesteps']:,} transitions. Unseen layouts: `LayoutSpec.compact(4).shuffled(s)`. "
+        + f"±{env['layout_jitter']} m, yaw ±{env['layout_yaw_jitter']:.2f} rad; {env['n_arms']} arms per episode "
+        + f"({randomised['train']['timesteps']:,} transitions), or {arms_env['min_arms']} to {arms_env['n_arms']} "
+        + f"drawn per episode ({arms['train']['timesteps']:,} transitions). "
+        + "Unseen layouts: `LayoutSpec.compact(4).shuffled(s)`. "
         + f"{randomised['eval_config']['episodes']} episodes per setting, seeds {randomised['eval_config']['seed']}+. "
-        + "Reproduce: `python bench/bench_learning.py --seed 0 --demo-episodes "
-        + f"{cfg['demo_episodes']} --layout-randomisation --flex --budget-cpu-s {randomised['budget']['cpu_s']:.0f} "
-        + f"--budget-wall-s {randomised['budget']['wall_s']:.0f} --out var/runs/random_layout_s0 "
-        + "--json bench/results/learning_random_layout_s0.json` and "
+        + f"Reproduce: {_reproduce(randomised, 'learning_random_layout_s0', '')}, "
+        + f"{_reproduce(arms, 'learning_random_arms_s0', ' --arms 5 --min-arms 2')} and "
         + f"`{fixed['command'].replace('python ', '.venv/bin/python ', 1)}`\n"
     )

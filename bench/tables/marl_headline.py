@@ -28,7 +28,7 @@ def _command(run: dict[str, Any]) -> str:
     cfg = run["train_config"]
     budget = run["budget"]
     parts = [
-        "python bench/bench_learning.py",
+        ".venv/bin/python bench/bench_learning.py",
         f"--seed {cfg['seed']}",
         f"--demo-episodes {cfg['demo_episodes']}",
         f"--budget-cpu-s {budget['cpu_s']:.0f}",
@@ -130,7 +130,7 @@ def render(results_dir: Path) -> str:
             + "\n".join(_command(r) for r in runs)
             + "\n```\n"
             + "\nThe `spread`-trained row: `ikg marl eval --policy bench/results/policies/ur5x4"
-            " --target-distribution contested --json`; the baseline rows: `python bench/bench_baselines.py`.\n"
+            " --target-distribution contested --json`; the baseline rows: `.venv/bin/python bench/bench_baselines.py`.\n"
         )
     else:
         text += "\nNo headline run has been recorded yet.\n"

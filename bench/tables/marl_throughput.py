@@ -44,5 +44,5 @@ def render(results_dir: Path) -> str:
     ]
     return (
         table(header, rows) + f"\nEvery row learns from the same {data['transitions']} agent transitions. Reproduce: "
-        f"`python bench/bench_training_throughput.py --transitions {data['transitions']} --variants`.\n"
+        f"`.venv/bin/python bench/bench_training_throughput.py --transitions {data['transitions']} --variants`.\n"
     )
