@@ -132,9 +132,9 @@ def settle_heap() -> None:
     The app holds about 150k long-lived objects once imported (FastAPI, pydantic, the driver,
     MuJoCo for the policy specs). A full collection walks them all, about 50 ms here, and
     under load such pauses set the tail: freezing them and raising the thresholds took the
-    p99 of ``GET /v1/nodes/{id}`` at 8 connections from 62 to 15 ms
-    (``bench/bench_read_throughput.py``). Request garbage is still collected, just in
-    larger, cheaper batches."""
+    p99 of ``GET /v1/nodes/{id}`` at 8 connections from 62 to 15 ms (one A/B run under
+    the load of ``bench/bench_read_throughput.py``). Request garbage is still collected,
+    just in larger, cheaper batches."""
     gc.collect()
     gc.freeze()
     gc.set_threshold(*GC_THRESHOLDS)
