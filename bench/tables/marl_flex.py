@@ -53,6 +53,18 @@ def _reproduce(result: dict[str, Any], name: str, extra: str) -> str:
     )
 
 
+def _transitions(train: dict[str, Any]) -> str:
+    """Slot-steps, and the transitions actually stored when some arms sat episodes out."""
+    stored = train.get("stored_transitions")
+    shown = f"{train['timesteps']:,} vector-slot steps"
+    return shown if stored is None else f"{shown}, {stored:,} transitions stored with the demonstrations"
+
+
+def _arm_options(result: dict[str, Any]) -> str:
+    cfg = result["train_config"]
+    return f" --arms {cfg['env']['n_arms']} --min-arms {cfg['env']['min_arms']} --timesteps {cfg['total_timesteps']}"
+
+
 def render(results_dir: Path) -> str:
     randomised = load(results_dir, "learning_random_layout_s0")
     arms = load(results_dir, "learning_random_arms_s0")
@@ -81,10 +93,10 @@ def render(results_dir: Path) -> str:
         + f"Training layouts: spacing {env['layout_spacing_min']}-{env['layout_spacing_max']} m, base jitter "
         + f"±{env['layout_jitter']} m, yaw ±{env['layout_yaw_jitter']:.2f} rad; {env['n_arms']} arms per episode "
         + f"({randomised['train']['timesteps']:,} transitions), or {arms_env['min_arms']} to {arms_env['n_arms']} "
-        + f"drawn per episode ({arms['train']['timesteps']:,} transitions). "
+        + f"drawn per episode ({_transitions(arms['train'])}). "
         + "Unseen layouts: `LayoutSpec.compact(4).shuffled(s)`. "
         + f"{randomised['eval_config']['episodes']} episodes per setting, seeds {randomised['eval_config']['seed']}+. "
         + f"Reproduce: {_reproduce(randomised, 'learning_random_layout_s0', '')}, "
-        + f"{_reproduce(arms, 'learning_random_arms_s0', ' --arms 5 --min-arms 2')} and "
+        + f"{_reproduce(arms, 'learning_random_arms_s0', _arm_options(arms))} and "
         + f"`{fixed['command'].replace('python ', '.venv/bin/python ', 1)}`\n"
     )

@@ -130,7 +130,8 @@ def render(results_dir: Path) -> str:
             + "\n".join(_command(r) for r in runs)
             + "\n```\n"
             + "\nThe `spread`-trained row: `ikg marl eval --policy bench/results/policies/ur5x4"
-            " --target-distribution contested --json`; the baseline rows: `.venv/bin/python bench/bench_baselines.py`.\n"
+            " --target-distribution contested --json`; the baseline rows: "
+            "`.venv/bin/python bench/bench_baselines.py`.\n"
         )
     else:
         text += "\nNo headline run has been recorded yet.\n"

@@ -66,6 +66,9 @@ class TrainResult:
     eval_curve: list[dict[str, float]] = field(default_factory=list)
     curve_png: Path | None = None
     demonstrations: dict[str, Any] | None = None
+    stored_transitions: int | None = None
+    """Transitions in the replay buffer at the end (demonstrations included, at most its
+    capacity): below ``timesteps`` when some agents sat episodes out (``min_arms``)."""
 
     def to_dict(self) -> dict[str, Any]:
         data = asdict(self)
@@ -198,6 +201,7 @@ def summarise(
     last = run.evaluator.last_report if run.evaluator is not None else None
     reached_at = run.stopper.reached_at if run.stopper is not None else None
     steps = int(model.num_timesteps)
+    buffer = model.replay_buffer
     return TrainResult(
         artifact_path=Path(),
         timesteps=steps,
@@ -215,6 +219,7 @@ def summarise(
         curve=run.monitor.rows,
         eval_curve=run.evaluator.rows if run.evaluator is not None else [],
         demonstrations=demos,
+        stored_transitions=None if buffer is None else buffer.size() * buffer.n_envs,
     )
 
 
