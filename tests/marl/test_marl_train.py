@@ -263,6 +263,7 @@ def test_training_with_arm_counts_drawn_per_episode(tmp_path: Path) -> None:
     result = train(tiny(tmp_path / "run", env=env, demo_episodes=1, demo_controller="cylindrical"))
     demos = result.demonstrations
     assert demos is not None and demos["episodes_stored"] == 1 and demos["transitions"] > 0
-    assert result.stored_transitions is not None and 0 < result.stored_transitions < result.timesteps + demos["transitions"]
+    stored = result.stored_transitions
+    assert stored is not None and 0 < stored < result.timesteps + demos["transitions"]  # idle slots stored nothing
     report = evaluate(result.artifact_path, n_arms=4, episodes=2, seed=10_000)
     assert len(report.to_dict()["per_arm_reach_rate"]) == 4
