@@ -122,15 +122,24 @@ class GraphClient:
         await self.driver.close()
 
     async def _guard(self, work: Callable[[], Awaitable[T]], timeout_s: float) -> T:
+        """``work`` with Neo4j's errors translated, within the client deadline: past it the
+        call is a :class:`GraphTimeout`, however the driver reacted to being cancelled
+        (re-raised, turned into a connection error, or returned what it had)."""
         deadline = timeout_s + self.settings.neo4j_retry_time_s + _CLIENT_GRACE_S
         try:
             async with asyncio.timeout(deadline) as bound:
-                return await work()
-        except TimeoutError:
+                result = await self._translated(work, timeout_s)
+        except (TimeoutError, GraphUnavailable):
             if not bound.expired():
                 raise
+        if bound.expired():
             log.warning("Neo4j gave no answer within %.1f s", deadline)
-            raise GraphTimeout(timeout_s) from None
+            raise GraphTimeout(timeout_s)
+        return result
+
+    async def _translated(self, work: Callable[[], Awaitable[T]], timeout_s: float) -> T:
+        try:
+            return await work()
         except _UNAVAILABLE as exc:
             # After an outage the store may be a different one: check the schema again.
             self._schema_ready = False

@@ -5,6 +5,7 @@ an unreachable Neo4j is 'unavailable'."""
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import os
 import signal
 import time
@@ -192,6 +193,21 @@ def test_point_read_returns_the_row_and_retries_a_dropped_connection(
     assert first == after_drop == [{"id": "t1", "label": "Task", "properties": {"id": "t1", "name": "drill"}}]
 
 
+def _all_threads_stopped(pid: int, within_s: float = 5.0) -> bool:
+    """SIGSTOP reaches every thread of a busy JVM only as each is next scheduled: wait for
+    all of them (state T in /proc) before relying on the process being silent."""
+    deadline = time.monotonic() + within_s
+    while time.monotonic() < deadline:
+        states = set()
+        for stat in Path(f"/proc/{pid}/task").glob("*/stat"):
+            with contextlib.suppress(OSError):
+                states.add(stat.read_text().rsplit(")", 1)[1].split()[0])
+        if states and states <= {"T", "t"}:
+            return True
+        time.sleep(0.05)
+    return False
+
+
 def test_a_neo4j_that_stops_answering_is_a_timeout(neo4j_settings: Settings, clean_graph: neo4j.Driver) -> None:
     """The driver's sockets carry no read timeout (the launcher's keep-alive setting), so the
     client bounds every call itself: with Neo4j frozen (SIGSTOP) a read ends as a 504-kind
@@ -208,6 +224,7 @@ def test_a_neo4j_that_stops_answering_is_a_timeout(neo4j_settings: Settings, cle
             await client.read_point(GET_NODE, id="warm-the-pool")
             os.kill(pid, signal.SIGSTOP)
             try:
+                assert _all_threads_stopped(pid), "the test Neo4j did not stop"
                 started = time.monotonic()
                 with pytest.raises(GraphTimeout):
                     await client.read_point(GET_NODE, id="t1")
