@@ -101,8 +101,8 @@ public final class Launcher {
                 .setConfig(BoltConnector.encryption_level, BoltConnector.EncryptionLevel.DISABLED)
                 // Keep-alive NOOPs only while a result streams (not between requests). With ALL,
                 // the default, the server hints a receive timeout to the driver, which then
-                // wraps every socket read in its own timer task: about a quarter of the Python
-                // driver's CPU per point read (bench/bench_read_throughput.py). The service
+                // wraps every socket read in its own timer task: 10-30 % of the Python driver's
+                // CPU per point read in most A/B runs. The service
                 // bounds each call itself instead (GraphClient, IKG_NEO4J_READ_TIMEOUT_S).
                 .setConfig(BoltConnector.connection_keep_alive_type, BoltConnector.KeepAliveRequestType.STREAMING)
                 .setConfig(HttpConnector.enabled, false)
