@@ -8,6 +8,9 @@
 * ``prioritised``: the cylindrical law, but arms move in a fixed priority order and an
   arm holds still while any higher-priority arm's links are within ``clearance`` of its
   own. Slow but safe: it shows the price of not coordinating.
+* ``planned``: not a controller but a look-ahead planner (``services.marl.planner``):
+  it simulates the prioritised rule under every priority order and two clearances
+  before the episode and plays the best. Privileged; the demonstrator.
 
 Each baseline names the action mode it commands (``BASELINE_MODES``); the harness builds
 the environment in that mode and records it in the result.
@@ -16,7 +19,7 @@ the environment in that mode and records it in the result.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import mujoco
@@ -37,6 +40,7 @@ BASELINE_MODES: dict[str, ActionMode] = {
     "cartesian": "task",
     "cylindrical": "cylindrical",
     "prioritised": "cylindrical",
+    "planned": "cylindrical",
 }
 """Baseline kind -> the action mode it commands."""
 
@@ -148,14 +152,18 @@ class CylindricalPController:
 class PrioritisedController(CylindricalPController):
     """Cylindrical P-control in priority order with a clearance rule.
 
-    Arm ``k`` (priority = index) moves to its target only while every higher-priority
-    arm's link points are at least ``clearance`` from its own; otherwise it backs off
-    toward its start position and waits there (higher-priority arms never yield).
+    Arm ``k`` moves to its target only while every higher-priority arm's link points are
+    at least ``clearance`` from its own; otherwise it backs off toward its start position
+    and waits there (higher-priority arms never yield). ``order`` lists the arms from the
+    highest priority down (default: by index).
     """
 
-    def __init__(self, env: MultiUR5Env, *, clearance: float = 0.25, **gains: float) -> None:
+    def __init__(
+        self, env: MultiUR5Env, *, clearance: float = 0.25, order: Sequence[int] | None = None, **gains: float
+    ) -> None:
         super().__init__(env, **gains)
         self.clearance = clearance
+        self.order = None if order is None else tuple(order)
         self._home = np.zeros((env.n, 3))
 
     def reset(self) -> None:
@@ -182,12 +190,14 @@ class PrioritisedController(CylindricalPController):
     def __call__(self, obs: Obs) -> dict[str, FloatArray]:
         env = self.env
         pts = env.link_points()
+        order = self.order if self.order is not None else tuple(range(env.n))
         out: dict[str, FloatArray] = {}
-        for k, agent in enumerate(env.possible_agents[: env.n]):
+        for rank, k in enumerate(order):
+            agent = env.possible_agents[k]
             if agent not in obs:
                 continue
             blocked = False
-            for j in range(k):
+            for j in order[:rank]:
                 gap = np.linalg.norm(pts[k][:, None, :] - pts[j][None, :, :], axis=2).min()
                 if gap < self.clearance:
                     blocked = True
@@ -202,5 +212,13 @@ BASELINES: dict[str, Callable[[MultiUR5Env], Any]] = {
     "cartesian": CartesianPController,
     "cylindrical": CylindricalPController,
     "prioritised": PrioritisedController,
+    "planned": lambda env: _planner().PlannedController(env),
 }
 """Baseline kind -> controller factory."""
+
+
+def _planner() -> Any:
+    """``services.marl.planner`` builds on this module, so it is imported on use."""
+    from services.marl import planner
+
+    return planner

@@ -22,6 +22,7 @@ import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback, EventCallback
 
 if TYPE_CHECKING:
+    from services.marl.config import CurriculumMetric
     from services.marl.evaluate import EvalReport
     from services.sim.env import MultiUR5Env
 
@@ -124,12 +125,16 @@ class TeamEpisodeMonitor(EventCallback):
 
 class ToleranceCurriculum(BaseCallback):
     """Child of :class:`TeamEpisodeMonitor`: shrinks the reach tolerance (10 -> 2 cm)
-    by ``factor`` whenever the parent's rolling success reaches ``threshold``."""
+    by ``factor`` whenever the parent's rolling ``metric`` (team success or per-arm
+    reach) reaches ``threshold``."""
 
     parent: TeamEpisodeMonitor
 
-    def __init__(self, *, start: float, final: float, factor: float, threshold: float) -> None:
+    def __init__(
+        self, *, start: float, final: float, factor: float, threshold: float, metric: CurriculumMetric = "success"
+    ) -> None:
         super().__init__()
+        self.metric = metric
         self.final = final
         self.factor = factor
         self.threshold = threshold
@@ -146,7 +151,8 @@ class ToleranceCurriculum(BaseCallback):
 
     def _on_step(self) -> bool:
         if self.tolerance > self.final and self.parent.full:
-            if self.parent.success_rate >= self.threshold:
+            rate = self.parent.success_rate if self.metric == "success" else self.parent.reach_rate
+            if rate >= self.threshold:
                 shrunk = max(self.final, self.tolerance * self.factor)
                 self._set(self.final if shrunk < self.final * 1.05 else shrunk)
         return True

@@ -4,9 +4,11 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from services.sim.config import EnvConfig
+
+CurriculumMetric = Literal["success", "reach"]
 
 
 @dataclass(frozen=True)
@@ -69,7 +71,13 @@ class TrainConfig:
     curriculum_factor: float = 0.7
     """Tolerance multiplier applied each time the success threshold is met."""
     curriculum_threshold: float = 0.8
-    """Rolling success rate at which the tolerance shrinks."""
+    """Rolling rate (of ``curriculum_metric``) at which the tolerance shrinks."""
+    curriculum_metric: CurriculumMetric = "success"
+    """What the curriculum watches: ``success`` (team episodes) or ``reach`` (the share
+    of arms within tolerance when the episode ends). On ``contested`` targets the team
+    rate stalls below the threshold while crossings are unsolved, and the tolerance with
+    it (7 cm after 400k transitions); precision is each arm's own skill, so ``reach``
+    lets it shrink."""
     success_window: int = 50
     """Team episodes in the rolling success / collision statistics."""
     target_success_rate: float | None = 0.97

@@ -146,6 +146,7 @@ def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | Non
             final=final_tol,
             factor=config.curriculum_factor,
             threshold=config.curriculum_threshold,
+            metric=config.curriculum_metric,
         )
     monitor = TeamEpisodeMonitor(config.success_window, every=config.report_every, callback=curriculum)
     updates = UpdateCounter(learning_starts=config.learning_starts, gradient_steps=config.gradient_steps)

@@ -77,6 +77,10 @@ class EnvConfig:
     (the paper's 85 cm observation radius)."""
     n_neighbour_points: int = 16
     """Fixed number of observed neighbour points (padded), so one policy fits any N."""
+    n_neighbour_arms: int = 0
+    """Slots for the arms with the nearest bases: their flange, target and flange
+    velocity (``services.sim.observation.ARM_FIELDS``), zero padded. 0: off, the
+    observation of the policies trained before it existed."""
     target_distribution: TargetDistribution = "contested"
     """``contested``: targets in the region shared with another arm, only
     ``contested_min_separation`` apart, ``crossing_rate`` of the episodes with crossing

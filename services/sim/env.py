@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import math
+from dataclasses import dataclass
 from typing import Any
 
 import mujoco
@@ -19,7 +20,7 @@ from numpy.typing import NDArray
 from pettingzoo import ParallelEnv
 
 from services.sim.config import ActionMode, EnvConfig
-from services.sim.observation import OWN_FIELDS, POSITION_SCALE, obs_size_for
+from services.sim.observation import ARM_WIDTH, OWN_FIELDS, POSITION_SCALE, obs_size_for
 from services.sim.rewards import reward_terms
 from services.sim.scene import LayoutSpec, build_spec
 from services.sim.targets import Difficulty, difficulty, sample_targets
@@ -48,18 +49,38 @@ POINTS_PER_ARM = _CAPSULE_WITH_ENDS * 3 + (len(POINT_GEOMS) - _CAPSULE_WITH_ENDS
 
 def obs_size(config: EnvConfig) -> int:
     """Observation length: own features plus 4 numbers per neighbour point slot."""
-    return obs_size_for(config.n_neighbour_points)
+    return obs_size_for(config.n_neighbour_points, config.n_neighbour_arms)
 
 
 def action_size(mode: ActionMode) -> int:
     return 6 if mode == "joint" else 3
 
 
+_STATE = mujoco.mjtState.mjSTATE_INTEGRATION
+"""Everything ``mj_step`` reads (positions, speeds, controls, warm start): restoring it
+makes the following steps bit-identical."""
+
+
+@dataclass(frozen=True)
+class EnvSnapshot:
+    """A point of an episode to come back to (look-ahead planning on the same env)."""
+
+    physics: FloatArray
+    step: int
+    hold: int
+    prev_dist: FloatArray
+    prev_flanges: FloatArray
+    first_reach: NDArray[np.int64]
+    agents: tuple[str, ...]
+    tolerance: float
+
+
 class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[misc]
     """N UR5 arms, agents ``ur5_0 .. ur5_{N-1}``, each reaching target ``target_i``.
 
     Observation of agent i: the fields of ``services.sim.observation.OWN_FIELDS`` in
-    its own base frame, then ``n_neighbour_points`` slots ``(x, y, z, valid)`` of the
+    its own base frame, then ``n_neighbour_arms`` slots of the arms with the nearest
+    bases (``ARM_FIELDS``), then ``n_neighbour_points`` slots ``(x, y, z, valid)`` of the
     other arms' link points within ``obs_radius`` of its shoulder, nearest first.
     Reward: the paper's three terms, ``services.sim.rewards``.
     """
@@ -85,6 +106,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self._first_reach = np.full(self.n, -1, dtype=np.int64)
         self._rules = cfg.target_rules()
         self._start_flanges = np.zeros((self.n, 3))
+        self._prev_flanges = np.zeros((self.n, 3))
 
     # ----------------------------------------------------------------- spaces
     @functools.cache  # noqa: B019 - spaces must be the same object
@@ -138,6 +160,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self._shoulder_up = np.array([0.0, 0.0, DH_D[0]])
         self._act_flat = self.act_ids.ravel()
         self._lam2_eye = self.config.dls_damping**2 * np.eye(3)
+        self._neighbour_arms = self._nearest_bases(self.config.n_neighbour_arms)
         centroid = self.base_pos[:, :2].mean(axis=0)
         self.outward = np.zeros(n)
         for i in range(n):
@@ -146,6 +169,16 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
                 out = np.array([-1.0, 0.0])  # single arm: face along -x, UR's zero pose
             local = self.base_rot[i, :2, :2].T @ out
             self.outward[i] = math.atan2(local[1], local[0])
+
+    def _nearest_bases(self, k: int) -> NDArray[np.int64]:
+        """Per arm, the ``k`` other arms with the nearest bases (-1 pads), fixed for the
+        episode so a slot keeps its arm."""
+        gaps = np.linalg.norm(self.base_pos[:, None, :2] - self.base_pos[None, :, :2], axis=2)
+        np.fill_diagonal(gaps, np.inf)
+        order = np.argsort(gaps, axis=1, kind="stable")[:, : max(0, min(k, self.n - 1))]
+        out = np.full((self.n, k), -1, dtype=np.int64)
+        out[:, : order.shape[1]] = order
+        return out
 
     # ------------------------------------------------------------------ reset
     def reset(
@@ -168,6 +201,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             if not self._arm_contacts()[0].any():
                 break
         self._start_flanges = self.data.site_xpos[self.flange_ids].copy()
+        self._prev_flanges = self._start_flanges.copy()
         self.targets = self._sample_targets()
         m.site_pos[self.target_ids] = self.targets
         mujoco.mj_kinematics(m, d)
@@ -180,6 +214,34 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         obs = self._observe()
         infos = {a: {"distance": float(self._prev_dist[i])} for i, a in enumerate(self.agents)}
         return obs, infos
+
+    def snapshot(self) -> EnvSnapshot:
+        """The episode's state now; :meth:`restore` returns to it (same layout only)."""
+        physics = np.empty(mujoco.mj_stateSize(self.model, _STATE))
+        mujoco.mj_getState(self.model, self.data, physics, _STATE)
+        return EnvSnapshot(
+            physics=physics,
+            step=self._step,
+            hold=self._hold,
+            prev_dist=self._prev_dist.copy(),
+            prev_flanges=self._prev_flanges.copy(),
+            first_reach=self._first_reach.copy(),
+            agents=tuple(self.agents),
+            tolerance=self.tolerance,
+        )
+
+    def restore(self, snap: EnvSnapshot) -> None:
+        mujoco.mj_setState(self.model, self.data, snap.physics, _STATE)
+        mujoco.mj_forward(self.model, self.data)
+        self._step, self._hold, self.tolerance = snap.step, snap.hold, snap.tolerance
+        self._prev_dist = snap.prev_dist.copy()
+        self._prev_flanges = snap.prev_flanges.copy()
+        self._first_reach = snap.first_reach.copy()
+        self.agents = list(snap.agents)
+
+    def observe(self) -> dict[str, FloatArray]:
+        """Every playing agent's observation of the current state."""
+        return self._observe()
 
     def set_tolerance(self, tolerance: float) -> None:
         """Curriculum hook: change the reach tolerance from the next step on."""
@@ -252,6 +314,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         terminated = success or (cfg.collision_termination and any_collision)
         truncated = (not terminated) and self._step >= cfg.horizon
         obs = self._observe(pts)
+        self._prev_flanges = self.data.site_xpos[self.flange_ids].copy()
         agents = self.agents
         rewards = {a: float(reward[i]) for i, a in enumerate(self.possible_agents) if a in agents}
         terms = {a: terminated for a in agents}
@@ -399,8 +462,35 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             "time_left": np.full((n, 1), 1.0 - self._step / cfg.horizon),
         }
         parts = [own[f.name] for f in OWN_FIELDS]
-        obs = np.concatenate([*parts, neigh.reshape(n, -1)], axis=1).astype(np.float32)
+        arms = self._observe_arms(scale)
+        obs = np.concatenate([*parts, arms, neigh.reshape(n, -1)], axis=1).astype(np.float32)
         return {agent: obs[i] for i, agent in enumerate(self.possible_agents[: self.n])}
+
+    def _observe_arms(self, scale: float) -> FloatArray:
+        """The neighbour-arm slots (``ARM_FIELDS``) of every agent, shape (N, K * width)."""
+        idx = self._neighbour_arms
+        k = idx.shape[1]
+        out = np.zeros((self.n, k, ARM_WIDTH))
+        if k == 0:
+            empty: FloatArray = out.reshape(self.n, 0)
+            return empty
+        flanges = self.data.site_xpos[self.flange_ids]
+        velocity = (flanges - self._prev_flanges) * self.config.control_hz / self.config.max_flange_speed
+        valid = idx >= 0
+        safe = np.where(valid, idx, 0)
+        rot_t = self.base_rot.transpose(0, 2, 1)[:, None]  # world -> observer's base frame
+
+        def local(points: FloatArray) -> FloatArray:
+            return np.asarray(np.einsum("nkij,nkj->nki", rot_t, points))
+
+        base = self.base_pos[:, None, :]
+        out[..., 0:3] = local(flanges[safe] - base) * scale
+        out[..., 3:6] = local(self.targets[safe] - base) * scale
+        out[..., 6:9] = local(velocity[safe])
+        out[..., 9] = 1.0
+        out[~valid] = 0.0
+        flat: FloatArray = out.reshape(self.n, -1)
+        return flat
 
     # ---------------------------------------------------------------- render
     def render(self) -> Any:

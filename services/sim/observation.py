@@ -38,6 +38,17 @@ OWN_FIELDS: tuple[ObsField, ...] = (
 NEIGHBOUR_WIDTH = 4
 """Each neighbour slot is ``(x, y, z, valid)`` of another arm's link point."""
 
+ARM_FIELDS: tuple[ObsField, ...] = (
+    ObsField("flange", 3, "its flange position"),
+    ObsField("target", 3, "its target position"),
+    ObsField("velocity", 3, "its flange velocity / max_flange_speed"),
+    ObsField("valid", 1, "1 if the slot holds an arm"),
+)
+"""One neighbour-arm slot (``EnvConfig.n_neighbour_arms``), in the observer's base frame.
+Ha et al. (CoRL 2020) let each arm observe its neighbours' goals: without them, which
+arm should wait for which is not observable."""
+ARM_WIDTH = sum(f.width for f in ARM_FIELDS)
+
 
 def _slices() -> dict[str, slice]:
     out: dict[str, slice] = {}
@@ -53,21 +64,33 @@ OBS: dict[str, slice] = _slices()
 OWN_OBS = sum(f.width for f in OWN_FIELDS)
 
 
-def obs_size_for(n_neighbour_points: int) -> int:
-    """Observation length: own features plus 4 numbers per neighbour point slot."""
-    return OWN_OBS + NEIGHBOUR_WIDTH * n_neighbour_points
+def obs_size_for(n_neighbour_points: int, n_neighbour_arms: int = 0) -> int:
+    """Observation length: own features, ``ARM_WIDTH`` numbers per neighbour-arm slot and
+    4 per neighbour point slot."""
+    return OWN_OBS + ARM_WIDTH * n_neighbour_arms + NEIGHBOUR_WIDTH * n_neighbour_points
 
 
-def layout_table(n_neighbour_points: int) -> list[dict[str, object]]:
-    """The layout as JSON rows (name, start, stop, doc), neighbours last."""
+def layout_table(n_neighbour_points: int, n_neighbour_arms: int = 0) -> list[dict[str, object]]:
+    """The layout as JSON rows (name, start, stop, doc): own fields, arm slots, points."""
     rows: list[dict[str, object]] = [
         {"name": f.name, "start": OBS[f.name].start, "stop": OBS[f.name].stop, "doc": f.doc} for f in OWN_FIELDS
     ]
+    points_start = OWN_OBS + ARM_WIDTH * n_neighbour_arms
+    if n_neighbour_arms:
+        fields = ", ".join(f"{f.name} ({f.width})" for f in ARM_FIELDS)
+        rows.append(
+            {
+                "name": "neighbour_arms",
+                "start": OWN_OBS,
+                "stop": points_start,
+                "doc": f"{n_neighbour_arms} slots of the arms with the nearest bases: {fields}, zero padded",
+            }
+        )
     rows.append(
         {
             "name": "neighbours",
-            "start": OWN_OBS,
-            "stop": obs_size_for(n_neighbour_points),
+            "start": points_start,
+            "stop": obs_size_for(n_neighbour_points, n_neighbour_arms),
             "doc": f"{n_neighbour_points} slots (x, y, z, valid) of other arms' link points "
             "within the observation radius of the shoulder, nearest first, zero padded",
         }

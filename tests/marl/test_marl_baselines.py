@@ -15,6 +15,7 @@ from services.marl.baselines import (
     cylindrical_to_task,
 )
 from services.marl.evaluate import run_episodes
+from services.marl.planner import CLEARANCES, PlannedController, candidate_orders
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 from services.sim.ik import solve_position_ik
@@ -88,3 +89,30 @@ def test_cylindrical_command_converts_to_the_same_task_velocity() -> None:
     radial = flange[:2] / np.linalg.norm(flange[:2])
     assert np.allclose(act[:2], 0.1 * radial, atol=1e-6)
     assert act[2] == pytest.approx(-0.2)
+
+
+def test_candidate_orders_cover_every_order_or_a_seeded_sample() -> None:
+    rng = np.random.default_rng(0)
+    assert len(set(candidate_orders(4, 24, rng))) == 24
+    sample = candidate_orders(5, 10, rng)
+    assert sample[0] == (0, 1, 2, 3, 4) and len(set(sample)) == 10
+    assert all(sorted(o) == list(range(5)) for o in sample)
+
+
+def test_planner_picks_an_order_the_index_rule_misses_and_plays_what_it_simulated() -> None:
+    env = MultiUR5Env(EnvConfig(n_arms=4, action_mode="cylindrical"))
+    obs, _ = env.reset(seed=25)
+    before = env.data.qpos.copy()
+    planner = PlannedController(env)
+    planner.reset()
+    assert np.array_equal(env.data.qpos, before)  # the look-ahead left no trace
+    chosen = planner.chosen
+    assert chosen is not None and chosen.success and chosen.order != (0, 1, 2, 3)
+    assert not planner._simulate((0, 1, 2, 3), max(CLEARANCES)).success
+    env.reset(seed=25)
+    planner.reset()
+    steps, info = 0, {}
+    while env.agents:
+        obs, _, _, _, infos = env.step(planner(obs))
+        info, steps = infos["ur5_0"], steps + 1
+    assert info["team_success"] and steps == chosen.steps

@@ -145,6 +145,24 @@ def test_monitor_feeds_its_curriculum_child_and_windows_per_tolerance() -> None:
     assert [t for _, t in curriculum.history] == [0.1, 0.05]
 
 
+def test_reach_metric_shrinks_the_tolerance_while_the_team_still_fails() -> None:
+    curriculum = ToleranceCurriculum(start=0.1, final=0.02, factor=0.5, threshold=0.75, metric="reach")
+    monitor = TeamEpisodeMonitor(4, every=1, callback=curriculum)
+    venv = _FakeVecEnv()
+    quiet = type("L", (), {"record": lambda self, *a, **k: None})()
+    model = type("M", (), {"num_timesteps": 0, "get_env": lambda self: venv, "logger": quiet})()
+    for cb in (monitor, curriculum):
+        cb.model = model  # type: ignore[assignment]
+    curriculum._on_training_start()
+    # Three of four arms reach, one fails: the team never succeeds, reach is 0.75.
+    arms = [{"team_success": False, "reached": True}] * 3 + [{"team_success": False, "reached": False}]
+    for _ in range(4):
+        monitor.locals = {"dones": np.array([True]), "infos": arms}
+        monitor._on_step()
+    assert monitor.success_rate == 0.0 or not monitor.full
+    assert venv.tolerance == pytest.approx(0.05)
+
+
 def test_demonstrations_fill_the_replay_buffer_with_successful_episodes() -> None:
     cfg = EnvConfig(n_arms=2, target_distribution="spread")
     env = MultiUR5Env(cfg)

@@ -270,3 +270,28 @@ def test_min_arms_draws_each_episodes_arm_count_and_the_first_agents_play() -> N
     assert counts == {2, 3, 4, 5}
     with pytest.raises(ValueError, match="min_arms"):
         MultiUR5Env(cfg.with_(min_arms=6)).reset(seed=0)
+
+
+def test_restoring_a_snapshot_replays_the_episode_bit_for_bit() -> None:
+    env = MultiUR5Env(EnvConfig(n_arms=3, n_neighbour_arms=2))
+    env.reset(seed=5)
+    rng = np.random.default_rng(0)
+    actions = [{a: rng.uniform(-1, 1, 3) for a in env.possible_agents} for _ in range(40)]
+    for act in actions[:5]:
+        env.step(act)
+    snap = env.snapshot()
+
+    def play() -> list[tuple[np.ndarray, float]]:
+        out = []
+        for act in actions[5:]:
+            if not env.agents:
+                break
+            obs, rewards, *_ = env.step(act)
+            out.append((obs["ur5_0"].copy(), rewards["ur5_0"]))
+        return out
+
+    first = play()
+    env.restore(snap)
+    second = play()
+    assert len(first) == len(second) > 0
+    assert all(np.array_equal(a, b) and r == s for (a, r), (b, s) in zip(first, second, strict=True))

@@ -6,7 +6,7 @@ import numpy as np
 
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env, obs_size
-from services.sim.observation import OBS, OWN_OBS, POSITION_SCALE, layout_table
+from services.sim.observation import ARM_WIDTH, OBS, OWN_OBS, POSITION_SCALE, layout_table
 
 
 def test_layout_slices_match_the_observation() -> None:
@@ -22,3 +22,26 @@ def test_layout_slices_match_the_observation() -> None:
     rows = layout_table(env.config.n_neighbour_points)
     assert rows[-1]["start"] == OWN_OBS and rows[-1]["stop"] == x.shape[0]
     assert [r["stop"] for r in rows[:-1]] == [r["start"] for r in rows[1:]]
+
+
+def test_neighbour_arm_slots_carry_the_neighbours_own_target_and_motion() -> None:
+    cfg = EnvConfig(n_arms=3, n_neighbour_arms=3)
+    env = MultiUR5Env(cfg)
+    obs, _ = env.reset(seed=4)
+    rows = layout_table(cfg.n_neighbour_points, cfg.n_neighbour_arms)
+    arms = next(r for r in rows if r["name"] == "neighbour_arms")
+    assert [r["stop"] for r in rows[:-1]] == [r["start"] for r in rows[1:]]
+    assert rows[-1]["stop"] == obs["ur5_0"].shape[0] == obs_size(cfg)
+    slots = obs["ur5_0"][arms["start"] : arms["stop"]].reshape(3, ARM_WIDTH)  # type: ignore[misc]
+    assert slots[:, -1].tolist() == [1.0, 1.0, 0.0]  # two other arms, one padded slot
+    assert np.all(slots[2] == 0.0) and np.all(slots[:, 6:9] == 0.0)  # at rest after reset
+    j = int(env._neighbour_arms[0, 0])
+    world_target = env.base_rot[0] @ (slots[0, 3:6] * POSITION_SCALE) + env.base_pos[0]
+    assert np.allclose(world_target, env.targets[j], atol=1e-5)
+    before = env.data.site_xpos[env.flange_ids[j]].copy()
+    obs, *_ = env.step({a: np.full(3, 0.5) for a in env.agents})
+    moved = env.data.site_xpos[env.flange_ids[j]] - before
+    slots = obs["ur5_0"][arms["start"] : arms["stop"]].reshape(3, ARM_WIDTH)  # type: ignore[misc]
+    velocity = env.base_rot[0] @ slots[0, 6:9] * cfg.max_flange_speed
+    assert np.allclose(velocity, moved * cfg.control_hz, atol=1e-4)
+    assert np.linalg.norm(velocity) > 0.05
