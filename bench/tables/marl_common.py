@@ -7,6 +7,7 @@ import statistics
 from pathlib import Path
 from typing import Any
 
+LEARNING_SCRIPT = ".venv/bin/python bench/bench_learning.py"
 HEADLINE_GLOB = "learning_contested_s*.json"
 """One JSON per training seed of the 4-arm contested headline (``bench/bench_learning.py``)."""
 
@@ -31,3 +32,37 @@ def mean_spread(values: list[float]) -> str:
         return "n/a"
     spread = statistics.stdev(values) if len(values) > 1 else 0.0
     return f"{100 * statistics.mean(values):.0f} +- {100 * spread:.0f} %"
+
+
+def learning_command(run: dict[str, Any], json_name: str, *, flex: bool = False) -> str:
+    """The ``bench_learning.py`` command that reproduces ``run``: every recorded setting
+    that differs from today's ``TrainConfig`` / ``EnvConfig`` default, generated through
+    the CLI's own option groups, so it cannot drift from the data or from the defaults."""
+    from services.cli.marl import ENV_OPTIONS, TRAIN_OPTIONS
+    from services.marl.config import TrainConfig
+    from services.sim.config import EnvConfig
+
+    recorded = TrainConfig.from_dict(run["train_config"]).to_dict()
+    own = {k: v for k, v in recorded.items() if k not in {"env", "seed", "out_dir"}}
+    args = [f"--seed {recorded['seed']}"]
+    args += _pairs(TRAIN_OPTIONS.arguments(own, base=TrainConfig()))
+    args += _pairs(ENV_OPTIONS.arguments(recorded["env"], base=EnvConfig()))
+    if flex:
+        args.append("--flex")
+    budget = run["budget"]
+    args.append(f"--budget-cpu-s {budget['cpu_s']:.0f}")
+    if budget.get("wall_s") is not None:
+        args.append(f"--budget-wall-s {budget['wall_s']:.0f}")
+    args += [f"--out {recorded['out_dir']}", f"--json bench/results/{json_name}.json"]
+    return " ".join([LEARNING_SCRIPT, *args])
+
+
+def _pairs(args: list[str]) -> list[str]:
+    """``["--a", "1", "--flag"]`` -> ``["--a 1", "--flag"]``."""
+    out: list[str] = []
+    for arg in args:
+        if out and not arg.startswith("--"):
+            out[-1] += f" {arg}"
+        else:
+            out.append(arg)
+    return out

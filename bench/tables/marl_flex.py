@@ -13,10 +13,10 @@ from typing import Any
 
 try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
     from tables.common import load, table
-    from tables.marl_common import pct
+    from tables.marl_common import learning_command, pct
 except ImportError:
     from bench.tables.common import load, table
-    from bench.tables.marl_common import pct
+    from bench.tables.marl_common import learning_command, pct
 
 TARGET = 0.85
 
@@ -43,14 +43,8 @@ def _zero_shot_met(rows: dict[tuple[int, str], dict[str, Any]]) -> bool:
     return bool(others) and all(r["success_rate"] >= TARGET for r in others)
 
 
-def _reproduce(result: dict[str, Any], name: str, extra: str) -> str:
-    cfg = result["train_config"]
-    return (
-        f"`.venv/bin/python bench/bench_learning.py --seed 0 --demo-episodes {cfg['demo_episodes']}{extra} "
-        f"--layout-randomisation --flex --budget-cpu-s {result['budget']['cpu_s']:.0f} "
-        f"--budget-wall-s {result['budget']['wall_s']:.0f} --out var/runs/{name.removeprefix('learning_')} "
-        f"--json bench/results/{name}.json`"
-    )
+def _reproduce(result: dict[str, Any], name: str) -> str:
+    return f"`{learning_command(result, name, flex=True)}`"
 
 
 def _transitions(train: dict[str, Any]) -> str:
@@ -58,11 +52,6 @@ def _transitions(train: dict[str, Any]) -> str:
     stored = train.get("stored_transitions")
     shown = f"{train['timesteps']:,} vector-slot steps"
     return shown if stored is None else f"{shown}, {stored:,} transitions stored with the demonstrations"
-
-
-def _arm_options(result: dict[str, Any]) -> str:
-    cfg = result["train_config"]
-    return f" --arms {cfg['env']['n_arms']} --min-arms {cfg['env']['min_arms']} --timesteps {cfg['total_timesteps']}"
 
 
 def render(results_dir: Path) -> str:
@@ -96,7 +85,7 @@ def render(results_dir: Path) -> str:
         + f"drawn per episode ({_transitions(arms['train'])}). "
         + "Unseen layouts: `LayoutSpec.compact(4).shuffled(s)`. "
         + f"{randomised['eval_config']['episodes']} episodes per setting, seeds {randomised['eval_config']['seed']}+. "
-        + f"Reproduce: {_reproduce(randomised, 'learning_random_layout_s0', '')}, "
-        + f"{_reproduce(arms, 'learning_random_arms_s0', _arm_options(arms))} and "
+        + f"Reproduce: {_reproduce(randomised, 'learning_random_layout_s0')}, "
+        + f"{_reproduce(arms, 'learning_random_arms_s0')} and "
         + f"`{fixed['command'].replace('python ', '.venv/bin/python ', 1)}`\n"
     )

@@ -11,10 +11,10 @@ from typing import Any
 
 try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
     from tables.common import load, table
-    from tables.marl_common import headline_runs, mean_spread, num, pct
+    from tables.marl_common import headline_runs, learning_command, mean_spread, num, pct
 except ImportError:
     from bench.tables.common import load, table
-    from bench.tables.marl_common import headline_runs, mean_spread, num, pct
+    from bench.tables.marl_common import headline_runs, learning_command, mean_spread, num, pct
 
 
 def _to90(run: dict[str, Any]) -> str:
@@ -22,24 +22,6 @@ def _to90(run: dict[str, Any]) -> str:
     if steps is None:
         return "not reached"
     return f"{steps / 1000:.0f}k / {run['cpu_s_to_90pct_eval_success'] / 60:.1f} CPU-min"
-
-
-def _command(run: dict[str, Any]) -> str:
-    cfg = run["train_config"]
-    budget = run["budget"]
-    parts = [
-        ".venv/bin/python bench/bench_learning.py",
-        f"--seed {cfg['seed']}",
-        f"--demo-episodes {cfg['demo_episodes']}",
-        f"--budget-cpu-s {budget['cpu_s']:.0f}",
-    ]
-    if budget.get("wall_s") is not None:
-        parts.append(f"--budget-wall-s {budget['wall_s']:.0f}")
-    parts += [
-        f"--out var/runs/contested_s{cfg['seed']}",
-        f"--json bench/results/learning_contested_s{cfg['seed']}.json",
-    ]
-    return " ".join(parts)
 
 
 def render(results_dir: Path) -> str:
@@ -127,7 +109,7 @@ def render(results_dir: Path) -> str:
             f"\nFinal evaluation: {ev['episodes']} deterministic episodes, seeds {ev['seed']}+, 4 arms,"
             ' contested targets ("same policy on spread": success / collisions on the spread'
             " distribution, same seeds). Reproduce each seed's row:\n\n```bash\n"
-            + "\n".join(_command(r) for r in runs)
+            + "\n".join(learning_command(r, f"learning_contested_s{r['seed']}") for r in runs)
             + "\n```\n"
             + "\nThe `spread`-trained row: `ikg marl eval --policy bench/results/policies/ur5x4"
             " --target-distribution contested --json`; the baseline rows: "

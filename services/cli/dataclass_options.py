@@ -104,7 +104,7 @@ class OptionGroup:
             default = f.default if f.default is not dataclasses.MISSING else None
             shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
             shown = self.default_from or shown
-            flag = self.flags.get(f.name, "--" + (self.prefix + f.name).replace("_", "-"))
+            flag = self.flag(f.name)
             decls = [flag] if annotation is not bool else [f"{flag}/--no-{flag[2:]}"]
             option = typer.Option(None, *decls, help=f"{docs.get(f.name, '')} (default: {shown})", **extra)
             params.append(
@@ -116,6 +116,35 @@ class OptionGroup:
                 )
             )
         return params
+
+    def flag(self, name: str) -> str:
+        return self.flags.get(name, "--" + (self.prefix + name).replace("_", "-"))
+
+    def arguments(self, values: Mapping[str, Any], *, base: Any) -> list[str]:
+        """The command-line arguments that turn ``base`` (an instance) into ``values``
+        (field name -> value, as recorded in a result JSON): the inverse of
+        :meth:`changes`, so a "reproduce" command is generated, never written by hand."""
+        out: list[str] = []
+        for f in self._fields():
+            if f.name not in values:
+                continue
+            value, default = values[f.name], getattr(base, f.name)
+            if isinstance(default, tuple):
+                default = list(default)
+            if isinstance(default, Path):
+                default = str(default)
+            if value == default:
+                continue
+            flag = self.flag(f.name)
+            if isinstance(value, bool):
+                out.append(flag if value else f"--no-{flag[2:]}")
+            elif value is None:
+                raise ValueError(f"{f.name}: no option sets it back to None (default {default!r})")
+            elif isinstance(value, list | tuple):
+                out += [flag, ",".join(map(str, value))]
+            else:
+                out += [flag, str(value)]
+        return out
 
     def changes(self, values: Mapping[str, Any]) -> dict[str, Any]:
         """The fields the user set, by field name."""

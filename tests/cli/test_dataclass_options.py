@@ -18,6 +18,10 @@ class Demo:
     """Number of arms."""
     horizon: int = 75
     """Steps per episode."""
+    curriculum: bool = True
+    """Shrink the tolerance."""
+    net_arch: tuple[int, ...] = (128, 128)
+    """Hidden layers."""
 
 
 def _app(group: OptionGroup, seen: dict[str, Any]) -> typer.Typer:
@@ -45,3 +49,14 @@ def test_changes_are_only_the_options_given() -> None:
     result = CliRunner().invoke(_app(OptionGroup(Demo), seen), ["--horizon", "50"])
     assert result.exit_code == 0, result.output
     assert seen == {"horizon": 50}
+
+
+def test_arguments_reproduce_a_recorded_config_through_the_cli() -> None:
+    group = OptionGroup(Demo, flags={"arms": "--n-arms"})
+    recorded = {"arms": 5, "horizon": 75, "curriculum": False, "net_arch": [64, 64, 64]}
+    args = group.arguments(recorded, base=Demo())
+    assert args == ["--n-arms", "5", "--no-curriculum", "--net-arch", "64,64,64"]  # the default horizon is left out
+    seen: dict[str, Any] = {}
+    result = CliRunner().invoke(_app(group, seen), args)
+    assert result.exit_code == 0, result.output
+    assert seen == {"arms": 5, "curriculum": False, "net_arch": (64, 64, 64)}
