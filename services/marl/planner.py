@@ -116,4 +116,3 @@ class PlannedController:
 
     def __call__(self, obs: Obs) -> dict[str, FloatArray]:
         return self._play(obs)
-
