@@ -3,6 +3,7 @@
 Each baseline runs in its own action mode (``BASELINE_MODES``) with ``EvalConfig``'s
 episodes and seeds; every row records the whole resolved environment configuration.
 One row is what ``ikg marl baseline --kind K --target-distribution D --json`` prints.
+``--kinds`` re-runs some baselines and keeps the other rows of ``--out``.
 
     .venv/bin/python bench/bench_baselines.py --out bench/results/baselines.json
 """
@@ -34,18 +35,27 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--out", type=Path, default=Path("bench/results/baselines.json"))
     parser.add_argument("--arms", type=int, default=EnvConfig.n_arms)
+    parser.add_argument("--kinds", default=",".join(BASELINES), help="Comma-separated baselines to run.")
     args = parser.parse_args()
+    kinds = [k for k in args.kinds.split(",") if k]
+    unknown = sorted(set(kinds) - set(BASELINES))
+    if unknown:
+        parser.error(f"unknown baselines {unknown}; choose from {', '.join(BASELINES)}")
     ev = EvalConfig()
-    rows = []
+    fresh: dict[tuple[str, str], dict[str, Any]] = {}
     for distribution in DISTRIBUTIONS:
-        for kind in BASELINES:
+        for kind in kinds:
             row = run(kind, distribution, ev, args.arms)
-            rows.append(row)
+            fresh[distribution, kind] = row
             print(
                 f"{distribution:>9} {kind:>11}: success {row['success_rate']:.2f}"
                 f" collisions {row['collision_rate']:.2f}",
                 flush=True,
             )
+    kept = json.loads(args.out.read_text())["rows"] if args.out.exists() else []
+    by_key = {(r["env_config"]["target_distribution"], r["controller"]): r for r in kept} | fresh
+    order = [(d, k) for d in DISTRIBUTIONS for k in BASELINES]
+    rows = [by_key[key] for key in order if key in by_key]
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps({"benchmark": "baselines", "eval_config": ev.to_dict(), "rows": rows}, indent=2))
 

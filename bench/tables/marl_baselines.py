@@ -1,4 +1,4 @@
-"""README table: the four baselines on both target distributions (``baselines.json``)."""
+"""README table: the baselines on both target distributions (``baselines.json``)."""
 
 from __future__ import annotations
 
@@ -6,10 +6,10 @@ from pathlib import Path
 
 try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
     from tables.common import load, table
-    from tables.marl_common import num, pct
+    from tables.marl_common import baseline_label, num, pct
 except ImportError:
     from bench.tables.common import load, table
-    from bench.tables.marl_common import num, pct
+    from bench.tables.marl_common import baseline_label, num, pct
 
 
 def render(results_dir: Path) -> str:
@@ -20,7 +20,7 @@ def render(results_dir: Path) -> str:
         rows.append(
             [
                 env["target_distribution"],
-                r["controller"],
+                baseline_label(r["controller"]),
                 env["action_mode"],
                 pct(r["success_rate"]),
                 pct(r["collision_rate"]),

@@ -12,6 +12,15 @@ HEADLINE_GLOB = "learning_contested_s*.json"
 """One JSON per training seed of the 4-arm contested headline (``bench/bench_learning.py``)."""
 
 
+PRIVILEGED = frozenset({"planned"})
+"""Baselines that look ahead in the simulator (references and demonstrators, not
+decentralised controllers): labelled as such in the tables."""
+
+
+def baseline_label(controller: str) -> str:
+    return f"{controller} (privileged planner)" if controller in PRIVILEGED else controller
+
+
 def headline_runs(results_dir: Path) -> list[dict[str, Any]]:
     """Every headline seed found, by seed."""
     runs = [json.loads(p.read_text(encoding="utf-8")) for p in sorted(results_dir.glob(HEADLINE_GLOB))]

@@ -11,10 +11,10 @@ from typing import Any
 
 try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
     from tables.common import load, table
-    from tables.marl_common import headline_runs, learning_command, mean_spread, num, pct
+    from tables.marl_common import baseline_label, headline_runs, learning_command, mean_spread, num, pct
 except ImportError:
     from bench.tables.common import load, table
-    from bench.tables.marl_common import headline_runs, learning_command, mean_spread, num, pct
+    from bench.tables.marl_common import baseline_label, headline_runs, learning_command, mean_spread, num, pct
 
 
 def _to90(run: dict[str, Any]) -> str:
@@ -91,7 +91,7 @@ def render(results_dir: Path) -> str:
             continue
         rows.append(
             [
-                f"baseline: {b['controller']} ({b['env_config']['action_mode']} mode)",
+                f"baseline: {baseline_label(b['controller'])} ({b['env_config']['action_mode']} mode)",
                 "",
                 "",
                 "",

@@ -46,6 +46,9 @@ class TrainConfig:
     """Transitions per gradient step; larger because one step covers N agents' data."""
     gamma: float = 0.95
     """Discount; short horizon task so a short effective horizon (~20 steps)."""
+    n_steps: int = 1
+    """n-step returns (SB3's ``NStepReplayBuffer``): each update bootstraps ``n_steps``
+    transitions ahead, so the value of waiting for another arm reaches back faster."""
     tau: float = 0.01
     """Target-network Polyak factor (Algorithm 2 line 17)."""
     train_freq: int = 1

@@ -90,6 +90,8 @@ class RunCallbacks:
 
 def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
     """SAC with the configured hyper-parameters (Algorithm 2 lines 1-5)."""
+    if config.n_steps > 1 and config.env.min_arms is not None:
+        raise ValueError("n_steps > 1 needs every slot active (min_arms stores only active rows)")
     tb = str(config.out_dir / "tb") if config.tensorboard else None
     return SAC(
         "MlpPolicy",
@@ -100,6 +102,7 @@ def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
         batch_size=config.batch_size,
         tau=config.tau,
         gamma=config.gamma,
+        n_steps=config.n_steps,
         train_freq=config.train_freq,
         gradient_steps=config.gradient_steps,
         ent_coef=config.ent_coef,

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from stable_baselines3.common.buffers import ReplayBuffer
+from stable_baselines3.common.buffers import NStepReplayBuffer, ReplayBuffer
 from typer.testing import CliRunner
 
 from services.cli.marl import app
@@ -18,7 +18,8 @@ from services.marl.config import EvalConfig, TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.evaluate import evaluate
 from services.marl.onnx_export import export_onnx, onnx_actions
-from services.marl.train import TrainResult, train
+from services.marl.train import TrainResult, make_model, train
+from services.marl.vec_env import AgentSlotVecEnv
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 
@@ -285,3 +286,13 @@ def test_training_with_arm_counts_drawn_per_episode(tmp_path: Path) -> None:
     assert stored is not None and 0 < stored < result.timesteps + demos["transitions"]  # idle slots stored nothing
     report = evaluate(result.artifact_path, n_arms=4, episodes=2, seed=10_000)
     assert len(report.to_dict()["per_arm_reach_rate"]) == 4
+
+
+def test_n_step_returns_use_sb3s_n_step_buffer_and_train(tmp_path: Path) -> None:
+    cfg = tiny(tmp_path, n_steps=3, total_timesteps=300, checkpoint_every=0, tensorboard=False)
+    venv = AgentSlotVecEnv(MultiUR5Env(cfg.env.with_(seed=0)), seed=0)
+    buffer = make_model(cfg, venv).replay_buffer
+    assert isinstance(buffer, NStepReplayBuffer) and buffer.n_steps == 3 and buffer.gamma == cfg.gamma
+    assert train(cfg).timesteps >= 300
+    with pytest.raises(ValueError, match="n_steps"):
+        make_model(cfg.with_(env=cfg.env.with_(layout_randomisation=True, min_arms=1)), venv)
