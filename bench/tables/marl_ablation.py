@@ -1,0 +1,89 @@
+"""README table: what each change to the 4-arm contested training did, one seed each.
+
+Reads every ``learning_ablation_*.json`` (``bench/bench_learning.py``). The first row,
+``learning_ablation_0_*``, is the reference; every other row names the options that set
+it apart, generated from the recorded configurations.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
+    from tables.common import table
+    from tables.marl_common import learning_command, pct
+except ImportError:
+    from bench.tables.common import table
+    from bench.tables.marl_common import learning_command, pct
+
+GLOB = "learning_ablation_*.json"
+_SAME_EVERYWHERE = ("--seed", "--budget-cpu-s", "--budget-wall-s", "--out", "--json")
+
+
+def _options(run: dict[str, Any], name: str) -> list[str]:
+    """The run's options, without those that every row sets on its own (seed, budget, paths)."""
+    parts = learning_command(run, name).split(" --")[1:]
+    return ["--" + p for p in parts if not ("--" + p).startswith(_SAME_EVERYWHERE)]
+
+
+def _by_difficulty(final: dict[str, Any], level: str) -> str:
+    row = final.get("by_difficulty", {}).get(level)
+    return "n/a" if not row else f"{pct(row['success_rate'])} / {pct(row['collision_rate'])}"
+
+
+def _spread(run: dict[str, Any]) -> str:
+    spread = run["final_eval_by_distribution"]["spread"]
+    return f"{pct(spread['success_rate'])} / {pct(spread['collision_rate'])}"
+
+
+def render(results_dir: Path) -> str:
+    paths = sorted(results_dir.glob(GLOB))
+    if not paths:
+        return "No ablation run has been recorded yet.\n"
+    runs = [(p.stem, json.loads(p.read_text(encoding="utf-8"))) for p in paths]
+    reference = set(_options(runs[0][1], runs[0][0]))
+    rows = []
+    for name, run in runs:
+        final = run["final_eval"]
+        changed = [o for o in _options(run, name) if o not in reference]
+        dropped = [o for o in reference if o not in _options(run, name)]
+        label = (
+            "reference"
+            if name == runs[0][0]
+            else " ".join(f"`{o}`" for o in changed + [f"without {d}" for d in dropped])
+        )
+        rows.append(
+            [
+                label,
+                str(run["seed"]),
+                f"{run['train']['timesteps'] / 1000:.0f}k",
+                f"{run['train_cpu_s'] / 60:.1f}",
+                pct(final["success_rate"]),
+                pct(final["collision_rate"]),
+                _by_difficulty(final, "easy"),
+                _by_difficulty(final, "hard"),
+                _spread(run),
+            ]
+        )
+    header = [
+        "change (against the reference)",
+        "seed",
+        "transitions",
+        "CPU min",
+        "success",
+        "collision episodes",
+        "easy: success / collisions",
+        "hard: success / collisions",
+        "same policy on spread",
+    ]
+    ev = runs[0][1]["eval_config"]
+    commands = "\n".join(learning_command(run, name) for name, run in runs)
+    return (
+        table(header, rows)
+        + f"\nReference: `{' '.join(sorted(reference))}`. Final evaluation as in the headline"
+        + f" ({ev['episodes']} episodes, seeds {ev['seed']}+). Reproduce the rows in order:\n\n```bash\n"
+        + commands
+        + "\n```\n"
+    )
