@@ -93,7 +93,7 @@ def observation_layout(env_config: dict[str, Any]) -> dict[str, Any]:
         "frame": "the arm's own base frame",
         "position_scale_m": POSITION_SCALE,
         "observation_radius_m": cfg.obs_radius,
-        "fields": layout_table(cfg.n_neighbour_points, cfg.n_neighbour_arms),
+        "fields": layout_table(cfg.n_neighbour_points, cfg.n_neighbour_arms, cfg.right_of_way),
     }
 
 

@@ -44,6 +44,7 @@ def add_demonstrations(
         while stored < episodes and attempts < episodes * max_attempts_factor:
             attempts += 1
             ctrl.reset()
+            obs = venv.observe()
             episode: list[tuple[Any, ...]] = []
             done = False
             while not done:

@@ -5,8 +5,10 @@ Before each episode it simulates candidate schedules on a snapshot of the same
 environment and then plays the best one. A schedule is the prioritised rule
 (``services.marl.baselines.PrioritisedController``) under one priority order and one
 clearance, so who waits for whom is chosen per episode instead of fixed by the arm's
-index. It sees the future through the simulator: it is a demonstrator and a reference,
-not a decentralised controller, and the results name it ``planned``.
+index. With ``EnvConfig.right_of_way`` it makes the chosen order the episode's right of
+way, so what its demonstrations do is what the agents observe. It sees the future
+through the simulator: it is a demonstrator and a reference, not a decentralised
+controller, and the results name it ``planned``.
 """
 
 from __future__ import annotations
@@ -94,6 +96,8 @@ class PlannedController:
             env.restore(snap)
         assert best is not None
         self.chosen = best
+        if env.config.right_of_way:  # the agents see the order the demonstration follows
+            env.set_right_of_way(best.order)
         self._play = self._rule(best.order, best.clearance)
         self._play.reset()
 

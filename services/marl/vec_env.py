@@ -48,6 +48,11 @@ class AgentSlotVecEnv(VecEnv):
     def reset(self) -> VecEnvObs:
         return self._reset()
 
+    def observe(self) -> np.ndarray:
+        """Every slot's observation of the current state, e.g. after a controller changed
+        what the agents see (the planner sets the right of way)."""
+        return self._stack(self.env.observe())
+
     def _reset(self) -> np.ndarray:
         seed = self._seeds[0] if self._seeds[0] is not None else self._next_seed
         self._next_seed = None

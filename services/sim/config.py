@@ -81,6 +81,12 @@ class EnvConfig:
     """Slots for the arms with the nearest bases: their flange, target and flange
     velocity (``services.sim.observation.ARM_FIELDS``), zero padded. 0: off, the
     observation of the policies trained before it existed."""
+    right_of_way: bool = False
+    """With ``n_neighbour_arms``: rank the arms at random each episode (a right of way).
+    Each neighbour-arm slot then also says +1 if that arm ranks above the observer, -1
+    below, and the proximity penalty of an arm counts only the arms above it, so the
+    lower-ranked arm of a pair is the one that keeps clear: a convention one shared
+    policy can learn to yield by (the planner's demonstrations follow it)."""
     target_distribution: TargetDistribution = "contested"
     """``contested``: targets in the region shared with another arm, only
     ``contested_min_separation`` apart, ``crossing_rate`` of the episodes with crossing

@@ -49,7 +49,7 @@ POINTS_PER_ARM = _CAPSULE_WITH_ENDS * 3 + (len(POINT_GEOMS) - _CAPSULE_WITH_ENDS
 
 def obs_size(config: EnvConfig) -> int:
     """Observation length: own features plus 4 numbers per neighbour point slot."""
-    return obs_size_for(config.n_neighbour_points, config.n_neighbour_arms)
+    return obs_size_for(config.n_neighbour_points, config.n_neighbour_arms, config.right_of_way)
 
 
 def action_size(mode: ActionMode) -> int:
@@ -90,6 +90,8 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
     def __init__(self, config: EnvConfig | None = None, render_mode: str | None = None) -> None:
         self.config = config or EnvConfig()
         cfg = self.config
+        if cfg.right_of_way and cfg.n_neighbour_arms < 1:
+            raise ValueError("right_of_way is observed in the neighbour-arm slots: set n_neighbour_arms >= 1")
         self.render_mode = render_mode
         self.n = cfg.n_arms
         self.possible_agents = [f"ur5_{i}" for i in range(self.n)]
@@ -155,6 +157,8 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self.point_geoms = np.array([[m.geom(f"ur5_{i}/{g}").id for g in POINT_GEOMS] for i in range(n)])
         self.capsule_half = m.geom_size[self.point_geoms[0, :_CAPSULE_WITH_ENDS], 1].copy()
         owner = np.repeat(np.arange(n), POINTS_PER_ARM)
+        self._point_owner = owner
+        self.rank = np.arange(n)
         self._same_arm = owner[:, None] == owner[None, :]
         self._own_points = np.arange(n)[:, None] == owner[None, :]
         self._shoulder_up = np.array([0.0, 0.0, DH_D[0]])
@@ -204,6 +208,8 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self._prev_flanges = self._start_flanges.copy()
         self.targets = self._sample_targets()
         m.site_pos[self.target_ids] = self.targets
+        if self.config.right_of_way:  # drawn last, so the other draws of a seed stay as they were
+            self.set_right_of_way(self._rng.permutation(self.n))
         mujoco.mj_kinematics(m, d)
         mujoco.mj_comPos(m, d)
         self.agents = self.possible_agents[: self.n]
@@ -242,6 +248,11 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
     def observe(self) -> dict[str, FloatArray]:
         """Every playing agent's observation of the current state."""
         return self._observe()
+
+    def set_right_of_way(self, order: Any) -> None:
+        """Arms from the first to give way to down to the last (``right_of_way``)."""
+        self.rank = np.empty(self.n, dtype=np.int64)
+        self.rank[np.asarray(order, dtype=np.int64)] = np.arange(self.n)
 
     def set_tolerance(self, tolerance: float) -> None:
         """Curriculum hook: change the reach tolerance from the next step on."""
@@ -413,6 +424,9 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         sq = np.einsum("ij,ij->i", flat, flat)
         d2 = sq[:, None] + sq[None, :] - 2.0 * flat @ flat.T
         d2[self._same_arm] = np.inf
+        if self.config.right_of_way:  # only the arms ranked above count: the lower one keeps clear
+            point_rank = self.rank[self._point_owner]
+            d2[point_rank[None, :] > point_rank[:, None]] = np.inf
         per_point = d2.min(axis=1).reshape(self.n, -1).min(axis=1)
         return np.asarray(np.sqrt(np.maximum(per_point, 0.0)))
 
@@ -490,6 +504,9 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         out[..., 9] = 1.0
         out[~valid] = 0.0
         flat: FloatArray = out.reshape(self.n, -1)
+        if self.config.right_of_way:
+            above = np.where(self.rank[safe] < self.rank[:, None], 1.0, -1.0) * valid
+            flat = np.concatenate([flat, above], axis=1)
         return flat
 
     # ---------------------------------------------------------------- render

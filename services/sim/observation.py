@@ -48,6 +48,7 @@ ARM_FIELDS: tuple[ObsField, ...] = (
 Ha et al. (CoRL 2020) let each arm observe its neighbours' goals: without them, which
 arm should wait for which is not observable."""
 ARM_WIDTH = sum(f.width for f in ARM_FIELDS)
+RIGHT_OF_WAY_DOC = "per neighbour-arm slot: +1 if that arm has the right of way over the observer, -1 if not"
 
 
 def _slices() -> dict[str, slice]:
@@ -64,33 +65,43 @@ OBS: dict[str, slice] = _slices()
 OWN_OBS = sum(f.width for f in OWN_FIELDS)
 
 
-def obs_size_for(n_neighbour_points: int, n_neighbour_arms: int = 0) -> int:
-    """Observation length: own features, ``ARM_WIDTH`` numbers per neighbour-arm slot and
-    4 per neighbour point slot."""
-    return OWN_OBS + ARM_WIDTH * n_neighbour_arms + NEIGHBOUR_WIDTH * n_neighbour_points
+def obs_size_for(n_neighbour_points: int, n_neighbour_arms: int = 0, right_of_way: bool = False) -> int:
+    """Observation length: own features, ``ARM_WIDTH`` numbers per neighbour-arm slot (one
+    more with the right of way) and 4 per neighbour point slot."""
+    return _points_start(n_neighbour_arms, right_of_way) + NEIGHBOUR_WIDTH * n_neighbour_points
 
 
-def layout_table(n_neighbour_points: int, n_neighbour_arms: int = 0) -> list[dict[str, object]]:
-    """The layout as JSON rows (name, start, stop, doc): own fields, arm slots, points."""
+def _points_start(n_neighbour_arms: int, right_of_way: bool) -> int:
+    return OWN_OBS + (ARM_WIDTH + int(right_of_way)) * n_neighbour_arms
+
+
+def layout_table(
+    n_neighbour_points: int, n_neighbour_arms: int = 0, right_of_way: bool = False
+) -> list[dict[str, object]]:
+    """The layout as JSON rows (name, start, stop, doc): own fields, arm slots, the right
+    of way, points."""
     rows: list[dict[str, object]] = [
         {"name": f.name, "start": OBS[f.name].start, "stop": OBS[f.name].stop, "doc": f.doc} for f in OWN_FIELDS
     ]
-    points_start = OWN_OBS + ARM_WIDTH * n_neighbour_arms
+    arms_stop = OWN_OBS + ARM_WIDTH * n_neighbour_arms
+    points_start = _points_start(n_neighbour_arms, right_of_way)
     if n_neighbour_arms:
         fields = ", ".join(f"{f.name} ({f.width})" for f in ARM_FIELDS)
         rows.append(
             {
                 "name": "neighbour_arms",
                 "start": OWN_OBS,
-                "stop": points_start,
+                "stop": arms_stop,
                 "doc": f"{n_neighbour_arms} slots of the arms with the nearest bases: {fields}, zero padded",
             }
         )
+    if n_neighbour_arms and right_of_way:
+        rows.append({"name": "right_of_way", "start": arms_stop, "stop": points_start, "doc": RIGHT_OF_WAY_DOC})
     rows.append(
         {
             "name": "neighbours",
             "start": points_start,
-            "stop": obs_size_for(n_neighbour_points, n_neighbour_arms),
+            "stop": obs_size_for(n_neighbour_points, n_neighbour_arms, right_of_way),
             "doc": f"{n_neighbour_points} slots (x, y, z, valid) of other arms' link points "
             "within the observation radius of the shoulder, nearest first, zero padded",
         }

@@ -116,3 +116,12 @@ def test_planner_picks_an_order_the_index_rule_misses_and_plays_what_it_simulate
         obs, _, _, _, infos = env.step(planner(obs))
         info, steps = infos["ur5_0"], steps + 1
     assert info["team_success"] and steps == chosen.steps
+
+
+def test_the_planner_makes_its_order_the_observed_right_of_way() -> None:
+    env = MultiUR5Env(EnvConfig(n_arms=4, action_mode="cylindrical", n_neighbour_arms=3, right_of_way=True))
+    env.reset(seed=25)
+    planner = PlannedController(env)
+    planner.reset()
+    assert planner.chosen is not None
+    assert tuple(int(k) for k in np.argsort(env.rank)) == planner.chosen.order

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env, obs_size
@@ -45,3 +46,32 @@ def test_neighbour_arm_slots_carry_the_neighbours_own_target_and_motion() -> Non
     velocity = env.base_rot[0] @ slots[0, 6:9] * cfg.max_flange_speed
     assert np.allclose(velocity, moved * cfg.control_hz, atol=1e-4)
     assert np.linalg.norm(velocity) > 0.05
+
+
+def test_right_of_way_is_observed_per_slot_and_only_the_lower_arm_keeps_clear() -> None:
+    cfg = EnvConfig(n_arms=3, n_neighbour_arms=3, right_of_way=True)
+    env = MultiUR5Env(cfg)
+    obs, _ = env.reset(seed=2)
+    rows = {r["name"]: r for r in layout_table(cfg.n_neighbour_points, 3, right_of_way=True)}
+    assert rows["neighbours"]["stop"] == obs["ur5_0"].shape[0] == obs_size(cfg)
+    env.set_right_of_way([2, 0, 1])  # arm 2 goes first, arm 1 gives way to both
+    obs = env.observe()
+    way = rows["right_of_way"]
+    for i, agent in enumerate(env.agents):
+        seen = obs[agent][way["start"] : way["stop"]]  # type: ignore[misc]
+        slots = env._neighbour_arms[i]
+        expected = [0.0 if j < 0 else (1.0 if env.rank[j] < env.rank[i] else -1.0) for j in slots]
+        assert seen.tolist() == expected
+    clearance = env._min_clearance(env.link_points())
+    assert np.isinf(clearance[2]) and np.isfinite(clearance[1]) and np.isfinite(clearance[0])
+    with pytest.raises(ValueError, match="n_neighbour_arms"):
+        MultiUR5Env(EnvConfig(right_of_way=True))
+
+
+def test_right_of_way_leaves_the_episode_of_a_seed_as_it_was() -> None:
+    plain = MultiUR5Env(EnvConfig(n_arms=3, n_neighbour_arms=2))
+    ranked = MultiUR5Env(EnvConfig(n_arms=3, n_neighbour_arms=2, right_of_way=True))
+    plain.reset(seed=9)
+    ranked.reset(seed=9)
+    assert np.array_equal(plain.targets, ranked.targets)
+    assert np.array_equal(plain.data.qpos, ranked.data.qpos)
