@@ -36,7 +36,7 @@ def main(argv: list[str] | None = None) -> int:
     meta = json.loads(resolve_artifact(args.policy)[1].read_text())
     distribution = str(meta["env_config"]["target_distribution"])
     compact = evaluate(args.policy, episodes=ev.episodes, seed=ev.seed).to_dict()
-    rows = [compact, *flexibility(args.policy, ev, distribution)]
+    rows = [compact, *flexibility(args.policy, ev, distribution, int(meta["env_config"]["n_arms"]))]
     for row in rows:
         print(row["n_arms"], row["layout"], row["success_rate"], row["collision_rate"], flush=True)
     out = {

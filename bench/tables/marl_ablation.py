@@ -1,6 +1,7 @@
 """README table: what each change to the 4-arm contested training did, one seed each.
 
-Reads every ``learning_ablation_*.json`` (``bench/bench_learning.py``). The first row,
+Reads every ``learning_ablation_*.json`` (``bench/bench_learning.py``) and, second, the
+headline's seed 0 (``learning_contested_s0.json``). The first row,
 ``learning_ablation_0_*``, is the reference; every other row names the options that set
 it apart, generated from the recorded configurations.
 """
@@ -13,12 +14,13 @@ from typing import Any
 
 try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
     from tables.common import table
-    from tables.marl_common import learning_command, pct
+    from tables.marl_common import learning_command, pairs, pct
 except ImportError:
     from bench.tables.common import table
-    from bench.tables.marl_common import learning_command, pct
+    from bench.tables.marl_common import learning_command, pairs, pct
 
 GLOB = "learning_ablation_*.json"
+HEADLINE_SEED_0 = "learning_contested_s0"
 _SAME_EVERYWHERE = ("--seed", "--budget-cpu-s", "--budget-wall-s", "--out", "--json")
 
 
@@ -26,6 +28,17 @@ def _options(run: dict[str, Any], name: str) -> list[str]:
     """The run's options, without those that every row sets on its own (seed, budget, paths)."""
     parts = learning_command(run, name).split(" --")[1:]
     return ["--" + p for p in parts if not ("--" + p).startswith(_SAME_EVERYWHERE)]
+
+
+def _changes(run: dict[str, Any], reference: dict[str, Any]) -> list[str]:
+    """The options that turn the reference's recorded configuration into ``run``'s."""
+    from services.cli.marl import ENV_OPTIONS, TRAIN_OPTIONS
+    from services.marl.config import TrainConfig
+
+    cfg, ref = TrainConfig.from_dict(run["train_config"]), TrainConfig.from_dict(reference["train_config"])
+    recorded = cfg.to_dict()
+    own = {k: v for k, v in recorded.items() if k not in {"env", "seed", "out_dir"}}
+    return pairs(TRAIN_OPTIONS.arguments(own, base=ref) + ENV_OPTIONS.arguments(recorded["env"], base=ref.env))
 
 
 def _by_difficulty(final: dict[str, Any], level: str) -> str:
@@ -42,18 +55,15 @@ def render(results_dir: Path) -> str:
     paths = sorted(results_dir.glob(GLOB))
     if not paths:
         return "No ablation run has been recorded yet.\n"
+    headline = results_dir / f"{HEADLINE_SEED_0}.json"
+    if headline.is_file():
+        paths.insert(1, headline)
     runs = [(p.stem, json.loads(p.read_text(encoding="utf-8"))) for p in paths]
-    reference = set(_options(runs[0][1], runs[0][0]))
+    reference = runs[0][1]
     rows = []
     for name, run in runs:
         final = run["final_eval"]
-        changed = [o for o in _options(run, name) if o not in reference]
-        dropped = [o for o in reference if o not in _options(run, name)]
-        label = (
-            "reference"
-            if name == runs[0][0]
-            else " ".join(f"`{o}`" for o in changed + [f"without {d}" for d in dropped])
-        )
+        label = " ".join(f"`{o}`" for o in _changes(run, reference)) if run is not reference else "reference"
         rows.append(
             [
                 label,
@@ -82,7 +92,7 @@ def render(results_dir: Path) -> str:
     commands = "\n".join(learning_command(run, name) for name, run in runs)
     return (
         table(header, rows)
-        + f"\nReference: `{' '.join(sorted(reference))}`. Final evaluation as in the headline"
+        + f"\nReference: `{' '.join(_options(reference, runs[0][0]))}`. Final evaluation as in the headline"
         + f" ({ev['episodes']} episodes, seeds {ev['seed']}+). Reproduce the rows in order:\n\n```bash\n"
         + commands
         + "\n```\n"

@@ -54,8 +54,8 @@ def learning_command(run: dict[str, Any], json_name: str, *, flex: bool = False)
     recorded = TrainConfig.from_dict(run["train_config"]).to_dict()
     own = {k: v for k, v in recorded.items() if k not in {"env", "seed", "out_dir"}}
     args = [f"--seed {recorded['seed']}"]
-    args += _pairs(TRAIN_OPTIONS.arguments(own, base=TrainConfig()))
-    args += _pairs(ENV_OPTIONS.arguments(recorded["env"], base=EnvConfig()))
+    args += pairs(TRAIN_OPTIONS.arguments(own, base=TrainConfig()))
+    args += pairs(ENV_OPTIONS.arguments(recorded["env"], base=EnvConfig()))
     if flex:
         args.append("--flex")
     budget = run["budget"]
@@ -66,7 +66,7 @@ def learning_command(run: dict[str, Any], json_name: str, *, flex: bool = False)
     return " ".join([LEARNING_SCRIPT, *args])
 
 
-def _pairs(args: list[str]) -> list[str]:
+def pairs(args: list[str]) -> list[str]:
     """``["--a", "1", "--flag"]`` -> ``["--a 1", "--flag"]``."""
     out: list[str] = []
     for arg in args:

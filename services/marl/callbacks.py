@@ -131,7 +131,7 @@ class ToleranceCurriculum(BaseCallback):
     parent: TeamEpisodeMonitor
 
     def __init__(
-        self, *, start: float, final: float, factor: float, threshold: float, metric: CurriculumMetric = "success"
+        self, *, start: float, final: float, factor: float, threshold: float, metric: CurriculumMetric
     ) -> None:
         super().__init__()
         self.metric = metric

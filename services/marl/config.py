@@ -10,6 +10,10 @@ from services.sim.config import EnvConfig
 
 CurriculumMetric = Literal["success", "reach"]
 
+RECORDED_BEFORE: dict[str, Any] = {"curriculum_metric": "success"}
+"""Fields whose default changed after results were recorded, with the value a record
+without the field ran with (``from_dict`` fills it in, so old runs stay reproducible)."""
+
 
 @dataclass(frozen=True)
 class EvalConfig:
@@ -75,12 +79,12 @@ class TrainConfig:
     """Tolerance multiplier applied each time the success threshold is met."""
     curriculum_threshold: float = 0.8
     """Rolling rate (of ``curriculum_metric``) at which the tolerance shrinks."""
-    curriculum_metric: CurriculumMetric = "success"
-    """What the curriculum watches: ``success`` (team episodes) or ``reach`` (the share
-    of arms within tolerance when the episode ends). On ``contested`` targets the team
-    rate stalls below the threshold while crossings are unsolved, and the tolerance with
-    it (7 cm after 400k transitions); precision is each arm's own skill, so ``reach``
-    lets it shrink."""
+    curriculum_metric: CurriculumMetric = "reach"
+    """What the curriculum watches: ``reach`` (the share of arms within tolerance when the
+    episode ends) or ``success`` (team episodes; the default before). On ``contested``
+    targets the team rate stalls below the threshold while crossings are unsolved, and
+    the tolerance stalled with it (7 cm after 400k transitions); precision is each arm's
+    own skill, so ``reach`` lets it shrink."""
     success_window: int = 50
     """Team episodes in the rolling success / collision statistics."""
     target_success_rate: float | None = 0.97
@@ -124,7 +128,7 @@ class TrainConfig:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> TrainConfig:
-        data = dict(data)
+        data = {**RECORDED_BEFORE, **data}
         env = EnvConfig.from_dict(data.pop("env"))
         known = set(cls.__dataclass_fields__)
         kwargs: dict[str, Any] = {k: v for k, v in data.items() if k in known}

@@ -126,7 +126,7 @@ class _FakeVecEnv:
 
 
 def test_monitor_feeds_its_curriculum_child_and_windows_per_tolerance() -> None:
-    curriculum = ToleranceCurriculum(start=0.1, final=0.02, factor=0.5, threshold=0.75)
+    curriculum = ToleranceCurriculum(start=0.1, final=0.02, factor=0.5, threshold=0.75, metric="success")
     monitor = TeamEpisodeMonitor(4, every=1, callback=curriculum)
     assert curriculum.parent is monitor
     venv = _FakeVecEnv()
