@@ -61,7 +61,7 @@ def render(results_dir: Path) -> str:
     runs = [(p.stem, json.loads(p.read_text(encoding="utf-8"))) for p in paths]
     reference = runs[0][1]
     rows = []
-    for name, run in runs:
+    for _name, run in runs:
         final = run["final_eval"]
         label = " ".join(f"`{o}`" for o in _changes(run, reference)) if run is not reference else "reference"
         rows.append(
