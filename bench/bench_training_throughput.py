@@ -89,6 +89,7 @@ def main() -> None:
     parser.add_argument("--variants", action="store_true", help="also threads/batch variants")
     parser.add_argument("--out", type=Path, default=Path("bench/results/training_throughput.json"))
     args = parser.parse_args()
+    load_before = os.getloadavg()
     base = sb3_defaults(args.transitions, args.seed)
     rows = [base, ours(args.transitions, args.seed)]
     if args.variants:
@@ -111,6 +112,8 @@ def main() -> None:
         "transitions": args.transitions,
         "train_config": TrainConfig(seed=args.seed).to_dict(),
         "rows": rows,
+        "load_avg_before_after": [list(load_before), list(os.getloadavg())],
+        "command": "python bench/bench_training_throughput.py --transitions " + str(args.transitions),
     }
     args.out.write_text(json.dumps(payload, indent=2))
 

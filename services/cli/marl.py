@@ -49,9 +49,16 @@ def _param(name: str, default: Any, annotation: Any) -> inspect.Parameter:
 
 def train_config_from(values: dict[str, Any], base: TrainConfig | None = None) -> TrainConfig:
     """``base`` (default ``TrainConfig()``) with the options the user set applied."""
+    from services.marl.baselines import BASELINES
+
     base = base or TrainConfig()
     env = base.env.with_(**ENV_OPTIONS.changes(values))
-    return base.with_(env=env, **TRAIN_OPTIONS.changes(values))
+    config = base.with_(env=env, **TRAIN_OPTIONS.changes(values))
+    if config.demo_controller not in BASELINES:
+        raise typer.BadParameter(
+            f"{config.demo_controller!r} is not one of {', '.join(BASELINES)}", param_hint="--demo-controller"
+        )
+    return config
 
 
 def _echo_json(data: dict[str, Any], as_json: bool) -> None:

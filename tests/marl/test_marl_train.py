@@ -296,3 +296,10 @@ def test_n_step_returns_use_sb3s_n_step_buffer_and_train(tmp_path: Path) -> None
     assert train(cfg).timesteps >= 300
     with pytest.raises(ValueError, match="n_steps"):
         make_model(cfg.with_(env=cfg.env.with_(layout_randomisation=True, min_arms=1)), venv)
+
+
+def test_cli_rejects_an_unknown_demonstration_controller_before_any_work(tmp_path: Path) -> None:
+    result = CliRunner().invoke(app, ["train", "--demo-controller", "nope", "--out", str(tmp_path / "run")])
+    assert result.exit_code == 2
+    assert "planned" in result.output and "nope" in result.output
+    assert not (tmp_path / "run").exists()
