@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 from services.cli.marl import app
 from services.marl.artifact import load_policy_artifact
 from services.marl.callbacks import ProgressCallback, TeamEpisodeMonitor, ToleranceCurriculum
-from services.marl.config import EvalConfig, TrainConfig
+from services.marl.config import CurriculumMetric, EvalConfig, TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.evaluate import evaluate
 from services.marl.onnx_export import export_onnx, onnx_actions
@@ -125,16 +125,22 @@ class _FakeVecEnv:
         return [None]
 
 
-def test_monitor_feeds_its_curriculum_child_and_windows_per_tolerance() -> None:
-    curriculum = ToleranceCurriculum(start=0.1, final=0.02, factor=0.5, threshold=0.75, metric="success")
+def _curriculum(metric: CurriculumMetric) -> tuple[ToleranceCurriculum, TeamEpisodeMonitor, _FakeVecEnv]:
+    """A curriculum under its monitor, wired to a fake env, started at 10 cm."""
+    curriculum = ToleranceCurriculum(start=0.1, final=0.02, factor=0.5, threshold=0.75, metric=metric)
     monitor = TeamEpisodeMonitor(4, every=1, callback=curriculum)
-    assert curriculum.parent is monitor
     venv = _FakeVecEnv()
     quiet = type("L", (), {"record": lambda self, *a, **k: None})()
     model = type("M", (), {"num_timesteps": 0, "get_env": lambda self: venv, "logger": quiet})()
     for cb in (monitor, curriculum):
         cb.model = model  # type: ignore[assignment]
     curriculum._on_training_start()
+    return curriculum, monitor, venv
+
+
+def test_monitor_feeds_its_curriculum_child_and_windows_per_tolerance() -> None:
+    curriculum, monitor, venv = _curriculum("success")
+    assert curriculum.parent is monitor
     for ok in (True, False, True):
         monitor.locals = {"dones": np.array([True]), "infos": [{"team_success": ok, "reached": ok}]}
         monitor._on_step()
@@ -147,14 +153,7 @@ def test_monitor_feeds_its_curriculum_child_and_windows_per_tolerance() -> None:
 
 
 def test_reach_metric_shrinks_the_tolerance_while_the_team_still_fails() -> None:
-    curriculum = ToleranceCurriculum(start=0.1, final=0.02, factor=0.5, threshold=0.75, metric="reach")
-    monitor = TeamEpisodeMonitor(4, every=1, callback=curriculum)
-    venv = _FakeVecEnv()
-    quiet = type("L", (), {"record": lambda self, *a, **k: None})()
-    model = type("M", (), {"num_timesteps": 0, "get_env": lambda self: venv, "logger": quiet})()
-    for cb in (monitor, curriculum):
-        cb.model = model  # type: ignore[assignment]
-    curriculum._on_training_start()
+    _, monitor, venv = _curriculum("reach")
     # Three of four arms reach, one fails: the team never succeeds, reach is 0.75.
     arms = [{"team_success": False, "reached": True}] * 3 + [{"team_success": False, "reached": False}]
     for _ in range(4):
