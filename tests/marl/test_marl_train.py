@@ -156,10 +156,11 @@ def test_reach_metric_shrinks_the_tolerance_while_the_team_still_fails() -> None
     _, monitor, venv = _curriculum("reach")
     # Three of four arms reach, one fails: the team never succeeds, reach is 0.75.
     arms = [{"team_success": False, "reached": True}] * 3 + [{"team_success": False, "reached": False}]
-    for _ in range(4):
+    for k in range(4):
+        assert venv.tolerance == 0.1, k  # not before the window is full
         monitor.locals = {"dones": np.array([True]), "infos": arms}
         monitor._on_step()
-    assert monitor.success_rate == 0.0 or not monitor.full
+    assert not any(e.success for e in monitor.episodes)
     assert venv.tolerance == pytest.approx(0.05)
 
 
