@@ -18,7 +18,7 @@ decentralised controllers): labelled as such in the tables."""
 
 
 def baseline_label(controller: str) -> str:
-    return f"{controller} (privileged planner)" if controller in PRIVILEGED else controller
+    return f"{controller}, a privileged planner" if controller in PRIVILEGED else controller
 
 
 def headline_runs(results_dir: Path) -> list[dict[str, Any]]:
