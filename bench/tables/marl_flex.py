@@ -11,6 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from services.marl.config import TrainConfig
+
 try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
     from tables.common import load, table
     from tables.marl_common import learning_command, pct
@@ -54,6 +56,12 @@ def _transitions(train: dict[str, Any]) -> str:
     return shown if stored is None else f"{shown}, {stored:,} transitions stored with the demonstrations"
 
 
+def _curriculum_note(result: dict[str, Any]) -> str:
+    """Says so when a run's curriculum watched something other than today's default."""
+    metric = TrainConfig.from_dict(result["train_config"]).curriculum_metric
+    return "" if metric == TrainConfig().curriculum_metric else f" (curriculum on {metric})"
+
+
 def render(results_dir: Path) -> str:
     randomised = load(results_dir, "learning_random_layout_s0")
     arms = load(results_dir, "learning_random_arms_s0")
@@ -69,9 +77,10 @@ def render(results_dir: Path) -> str:
     header = [
         "setting (contested targets)",
         "fixed-layout policy, seed 0: success / collisions",
-        "layout-randomised policy, seed 0: success / collisions",
+        f"layout-randomised policy, seed 0{_curriculum_note(randomised)}: success / collisions",
         "layout-randomised: success on hard episodes",
-        f"layouts and {arms_env['min_arms']}-{arms_env['n_arms']} arms randomised, seed 0: success / collisions",
+        f"layouts and {arms_env['min_arms']}-{arms_env['n_arms']} arms randomised, seed 0{_curriculum_note(arms)}:"
+        " success / collisions",
     ]
     status = {True: "met", False: "**missed**"}
     return (
