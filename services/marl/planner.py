@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from services.marl.baselines import FloatArray, Obs, PrioritisedController
-from services.sim.env import MultiUR5Env
+from services.sim.env import EnvSnapshot, MultiUR5Env
 
 CLEARANCES: tuple[float, ...] = (0.2, 0.14)
 """Centre-line clearances (m) tried for each order: the first is the safer one."""
@@ -38,8 +38,8 @@ class Rollout:
     steps: int
 
     def rank(self) -> tuple[float, ...]:
-        """Smaller is better: success first, then fewer steps; else no collision and
-        more arms at their targets."""
+        """Smaller is better: success, then fewer steps; failing that, no collision,
+        then more arms at their targets."""
         if self.success:
             return (0.0, self.steps)
         return (1.0, float(self.collision), -self.reached, self.steps)
@@ -81,19 +81,12 @@ class PlannedController:
         env = self.env
         snap = env.snapshot()
         best: Rollout | None = None
-        try:
-            for order in candidate_orders(env.n, self.max_orders, self._rng):
-                for clearance in CLEARANCES:
-                    trial = self._simulate(order, clearance)
-                    env.restore(snap)
-                    if best is None or trial.rank() < best.rank():
-                        best = trial
-                    if trial.success:
-                        break
-                if best is not None and best.success:
-                    break
-        finally:
-            env.restore(snap)
+        for order, clearance in itertools.product(candidate_orders(env.n, self.max_orders, self._rng), CLEARANCES):
+            trial = self._simulate(order, clearance, snap)
+            if best is None or trial.rank() < best.rank():
+                best = trial
+            if trial.success:
+                break
         assert best is not None
         self.chosen = best
         if env.config.right_of_way:  # the agents see the order the demonstration follows
@@ -104,16 +97,20 @@ class PlannedController:
     def _rule(self, order: tuple[int, ...], clearance: float) -> PrioritisedController:
         return PrioritisedController(self.env, clearance=clearance, order=order, gain=self.gain, pan_gain=self.pan_gain)
 
-    def _simulate(self, order: tuple[int, ...], clearance: float) -> Rollout:
+    def _simulate(self, order: tuple[int, ...], clearance: float, start: EnvSnapshot) -> Rollout:
+        """Play one schedule from ``start`` to the episode's end, then go back to it."""
         env = self.env
         ctrl = self._rule(order, clearance)
         ctrl.reset()
         obs = env.observe()
         info: dict[str, Any] = {}
         steps = 0
-        while env.agents:
-            obs, _, _, _, infos = env.step(ctrl(obs))
-            info, steps = infos[env.possible_agents[0]], steps + 1
+        try:
+            while env.agents:
+                obs, _, _, _, infos = env.step(ctrl(obs))
+                info, steps = infos[env.possible_agents[0]], steps + 1
+        finally:
+            env.restore(start)
         self.rollouts += 1
         reached = sum(bool(i["reached"]) for i in infos.values())
         return Rollout(order, clearance, bool(info["team_success"]), bool(info["team_collision"]), reached, steps)

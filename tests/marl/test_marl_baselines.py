@@ -108,7 +108,7 @@ def test_planner_picks_an_order_the_index_rule_misses_and_plays_what_it_simulate
     assert np.array_equal(env.data.qpos, before)  # the look-ahead left no trace
     chosen = planner.chosen
     assert chosen is not None and chosen.success and chosen.order != (0, 1, 2, 3)
-    assert not planner._simulate((0, 1, 2, 3), max(CLEARANCES)).success
+    assert not planner._simulate((0, 1, 2, 3), max(CLEARANCES), env.snapshot()).success
     env.reset(seed=25)
     planner.reset()
     steps, info = 0, {}
