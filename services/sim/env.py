@@ -20,7 +20,7 @@ from numpy.typing import NDArray
 from pettingzoo import ParallelEnv
 
 from services.sim.config import ActionMode, EnvConfig
-from services.sim.observation import ARM_WIDTH, OWN_FIELDS, POSITION_SCALE, obs_size_for
+from services.sim.observation import ARM_FIELDS, OWN_FIELDS, POSITION_SCALE, obs_size_for
 from services.sim.rewards import reward_terms
 from services.sim.scene import LayoutSpec, build_spec
 from services.sim.targets import Difficulty, difficulty, sample_targets
@@ -481,33 +481,27 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         return {agent: obs[i] for i, agent in enumerate(self.possible_agents[: self.n])}
 
     def _observe_arms(self, scale: float) -> FloatArray:
-        """The neighbour-arm slots (``ARM_FIELDS``) of every agent, shape (N, K * width)."""
+        """The neighbour-arm slots (``ARM_FIELDS``, then the right of way) of every agent."""
         idx = self._neighbour_arms
-        k = idx.shape[1]
-        out = np.zeros((self.n, k, ARM_WIDTH))
-        if k == 0:
-            empty: FloatArray = out.reshape(self.n, 0)
-            return empty
+        if idx.shape[1] == 0:
+            return np.zeros((self.n, 0))
         flanges = self.data.site_xpos[self.flange_ids]
         velocity = (flanges - self._prev_flanges) * self.config.control_hz / self.config.max_flange_speed
         valid = idx >= 0
         safe = np.where(valid, idx, 0)
         rot_t = self.base_rot.transpose(0, 2, 1)[:, None]  # world -> observer's base frame
-
-        def local(points: FloatArray) -> FloatArray:
-            return np.asarray(np.einsum("nkij,nkj->nki", rot_t, points))
-
         base = self.base_pos[:, None, :]
-        out[..., 0:3] = local(flanges[safe] - base) * scale
-        out[..., 3:6] = local(self.targets[safe] - base) * scale
-        out[..., 6:9] = local(velocity[safe])
-        out[..., 9] = 1.0
-        out[~valid] = 0.0
-        flat: FloatArray = out.reshape(self.n, -1)
+        fields = {
+            "flange": np.einsum("nkij,nkj->nki", rot_t, flanges[safe] - base) * scale,
+            "target": np.einsum("nkij,nkj->nki", rot_t, self.targets[safe] - base) * scale,
+            "velocity": np.einsum("nkij,nkj->nki", rot_t, velocity[safe]),
+            "valid": np.ones((*idx.shape, 1)),
+        }
+        slots = np.concatenate([fields[f.name] for f in ARM_FIELDS], axis=2) * valid[..., None]
+        parts = [slots.reshape(self.n, -1)]
         if self.config.right_of_way:
-            above = np.where(self.rank[safe] < self.rank[:, None], 1.0, -1.0) * valid
-            flat = np.concatenate([flat, above], axis=1)
-        return flat
+            parts.append(np.where(self.rank[safe] < self.rank[:, None], 1.0, -1.0) * valid)
+        return np.concatenate(parts, axis=1)
 
     # ---------------------------------------------------------------- render
     def render(self) -> Any:
