@@ -207,18 +207,20 @@ class PrioritisedController(CylindricalPController):
         return out
 
 
+def _planned(env: MultiUR5Env) -> Any:
+    """The look-ahead planner: ``services.marl.planner`` builds on this module, so it is
+    imported on use."""
+    from services.marl.planner import PlannedController
+
+    return PlannedController(env)
+
+
 BASELINES: dict[str, Callable[[MultiUR5Env], Any]] = {
     "scripted": ScriptedIKController,
     "cartesian": CartesianPController,
     "cylindrical": CylindricalPController,
     "prioritised": PrioritisedController,
-    "planned": lambda env: _planner().PlannedController(env),
+    "planned": _planned,
 }
 """Baseline kind -> controller factory."""
 
-
-def _planner() -> Any:
-    """``services.marl.planner`` builds on this module, so it is imported on use."""
-    from services.marl import planner
-
-    return planner
