@@ -223,4 +223,3 @@ BASELINES: dict[str, Callable[[MultiUR5Env], Any]] = {
     "planned": _planned,
 }
 """Baseline kind -> controller factory."""
-
