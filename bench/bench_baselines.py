@@ -53,6 +53,8 @@ def main() -> None:
                 flush=True,
             )
     kept = json.loads(args.out.read_text())["rows"] if args.out.exists() else []
+    # Rows of another arm count or other evaluation episodes are not comparable: dropped.
+    kept = [r for r in kept if (r["n_arms"], r["episodes"], r["seed"]) == (args.arms, ev.episodes, ev.seed)]
     by_key = {(r["env_config"]["target_distribution"], r["controller"]): r for r in kept} | fresh
     order = [(d, k) for d in DISTRIBUTIONS for k in BASELINES]
     rows = [by_key[key] for key in order if key in by_key]

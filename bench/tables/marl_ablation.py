@@ -14,31 +14,22 @@ from typing import Any
 
 try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
     from tables.common import table
-    from tables.marl_common import learning_command, pairs, pct
+    from tables.marl_common import config_arguments, learning_command, pct
 except ImportError:
     from bench.tables.common import table
-    from bench.tables.marl_common import learning_command, pairs, pct
+    from bench.tables.marl_common import config_arguments, learning_command, pct
 
 GLOB = "learning_ablation_*.json"
 HEADLINE_SEED_0 = "learning_contested_s0"
-_SAME_EVERYWHERE = ("--seed", "--budget-cpu-s", "--budget-wall-s", "--out", "--json")
 
 
-def _options(run: dict[str, Any], name: str) -> list[str]:
-    """The run's options, without those that every row sets on its own (seed, budget, paths)."""
-    parts = learning_command(run, name).split(" --")[1:]
-    return ["--" + p for p in parts if not ("--" + p).startswith(_SAME_EVERYWHERE)]
-
-
-def _changes(run: dict[str, Any], reference: dict[str, Any]) -> list[str]:
-    """The options that turn the reference's recorded configuration into ``run``'s."""
-    from services.cli.marl import ENV_OPTIONS, TRAIN_OPTIONS
+def _changes(run: dict[str, Any], base: dict[str, Any] | None) -> list[str]:
+    """The options that turn ``base``'s recorded configuration (``None``: today's
+    defaults) into ``run``'s."""
     from services.marl.config import TrainConfig
 
-    cfg, ref = TrainConfig.from_dict(run["train_config"]), TrainConfig.from_dict(reference["train_config"])
-    recorded = cfg.to_dict()
-    own = {k: v for k, v in recorded.items() if k not in {"env", "seed", "out_dir"}}
-    return pairs(TRAIN_OPTIONS.arguments(own, base=ref) + ENV_OPTIONS.arguments(recorded["env"], base=ref.env))
+    start = TrainConfig() if base is None else TrainConfig.from_dict(base["train_config"])
+    return config_arguments(run["train_config"], start)
 
 
 def _by_difficulty(final: dict[str, Any], level: str) -> str:
@@ -61,7 +52,7 @@ def render(results_dir: Path) -> str:
     runs = [(p.stem, json.loads(p.read_text(encoding="utf-8"))) for p in paths]
     reference = runs[0][1]
     rows = []
-    for _name, run in runs:
+    for _, run in runs:
         final = run["final_eval"]
         label = " ".join(f"`{o}`" for o in _changes(run, reference)) if run is not reference else "reference"
         rows.append(
@@ -92,7 +83,7 @@ def render(results_dir: Path) -> str:
     commands = "\n".join(learning_command(run, name) for name, run in runs)
     return (
         table(header, rows)
-        + f"\nReference: `{' '.join(_options(reference, runs[0][0]))}`. Final evaluation as in the headline"
+        + f"\nReference: `{' '.join(_changes(reference, None))}`. Final evaluation as in the headline"
         + f" ({ev['episodes']} episodes, seeds {ev['seed']}+). Reproduce the rows in order:\n\n```bash\n"
         + commands
         + "\n```\n"

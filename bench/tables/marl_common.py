@@ -43,26 +43,33 @@ def mean_spread(values: list[float]) -> str:
     return f"{100 * statistics.mean(values):.0f} +- {100 * spread:.0f} %"
 
 
-def learning_command(run: dict[str, Any], json_name: str, *, flex: bool = False) -> str:
-    """The ``bench_learning.py`` command that reproduces ``run``: every recorded setting
-    that differs from today's ``TrainConfig`` / ``EnvConfig`` default, generated through
-    the CLI's own option groups, so it cannot drift from the data or from the defaults."""
+def config_arguments(train_config: dict[str, Any], base: Any) -> list[str]:
+    """The options (``"--flag value"`` each) that turn ``base`` (a ``TrainConfig``) into a
+    recorded ``train_config``, generated through the CLI's own option groups; the seed and
+    the run directory are left to the caller."""
     from services.cli.marl import ENV_OPTIONS, TRAIN_OPTIONS
     from services.marl.config import TrainConfig
-    from services.sim.config import EnvConfig
 
-    recorded = TrainConfig.from_dict(run["train_config"]).to_dict()
+    recorded = TrainConfig.from_dict(train_config).to_dict()
     own = {k: v for k, v in recorded.items() if k not in {"env", "seed", "out_dir"}}
-    args = [f"--seed {recorded['seed']}"]
-    args += pairs(TRAIN_OPTIONS.arguments(own, base=TrainConfig()))
-    args += pairs(ENV_OPTIONS.arguments(recorded["env"], base=EnvConfig()))
+    return pairs(TRAIN_OPTIONS.arguments(own, base=base) + ENV_OPTIONS.arguments(recorded["env"], base=base.env))
+
+
+def learning_command(run: dict[str, Any], json_name: str, *, flex: bool = False) -> str:
+    """The ``bench_learning.py`` command that reproduces ``run``: every recorded setting
+    that differs from today's ``TrainConfig`` / ``EnvConfig`` default, so it cannot drift
+    from the data or from the defaults."""
+    from services.marl.config import TrainConfig
+
+    recorded = TrainConfig.from_dict(run["train_config"])
+    args = [f"--seed {recorded.seed}", *config_arguments(run["train_config"], TrainConfig())]
     if flex:
         args.append("--flex")
     budget = run["budget"]
     args.append(f"--budget-cpu-s {budget['cpu_s']:.0f}")
     if budget.get("wall_s") is not None:
         args.append(f"--budget-wall-s {budget['wall_s']:.0f}")
-    args += [f"--out {recorded['out_dir']}", f"--json bench/results/{json_name}.json"]
+    args += [f"--out {recorded.out_dir}", f"--json bench/results/{json_name}.json"]
     return " ".join([LEARNING_SCRIPT, *args])
 
 
