@@ -5,7 +5,7 @@ IKG := .venv/bin/ikg
 UV_VERSION := 0.13.8
 export IKG_ENV ?= dev
 
-.PHONY: install run stop test lint typecheck bench docs
+.PHONY: install run stop test lint typecheck bench docs compose-plugin
 
 install: .venv/.installed
 
@@ -14,8 +14,22 @@ install: .venv/.installed
 	uv sync --frozen --group bench
 	@touch $@
 
+COMPOSE_VERSION := v5.6.0
+COMPOSE_PLUGIN := $(HOME)/.docker/cli-plugins/docker-compose
+
+## The docker compose CLI plugin (tests/test_compose.py runs `docker compose config`; no
+## engine needed), built from its Go module with the local Go toolchain.
+compose-plugin:
+	@command -v go >/dev/null 2>&1 || { echo "compose-plugin needs Go 1.26+ (https://go.dev/doc/install)"; exit 1; }
+	@mkdir -p $(dir $(COMPOSE_PLUGIN))
+	@scratch=$$(mktemp -d) && cd $$scratch && go mod init x >/dev/null 2>&1 \
+	  && go get github.com/docker/compose/v5/cmd@$(COMPOSE_VERSION) \
+	  && go build -o $(COMPOSE_PLUGIN) github.com/docker/compose/v5/cmd; \
+	  status=$$?; rm -rf $$scratch; exit $$status
+	docker compose version
+
 REDIS_PORT = $$($(PY) -c 'from urllib.parse import urlparse; from services.core.settings import get_settings; print(urlparse(get_settings().redis_url).port or 6379)')
-RUN_DIR := var/run
+RUN_DIR := $(or $(IKG_VAR_DIR),var)/run
 
 ## Start local Neo4j and Redis, seed the paper's examples and the committed policy, start
 ## one training worker (log in var/run/worker.log), serve the API on http://127.0.0.1:8000.
@@ -24,8 +38,8 @@ run: install
 	@mkdir -p $(RUN_DIR)
 	@port=$(REDIS_PORT); \
 	if redis-cli -p $$port ping >/dev/null 2>&1; then echo "Redis already answering on port $$port"; \
-	else redis-server --port $$port --bind 127.0.0.1 --daemonize yes --dir $(CURDIR)/$(RUN_DIR) \
-	  --pidfile $(CURDIR)/$(RUN_DIR)/redis.pid --logfile $(CURDIR)/$(RUN_DIR)/redis.log \
+	else redis-server --port $$port --bind 127.0.0.1 --daemonize yes --dir $(abspath $(RUN_DIR)) \
+	  --pidfile $(abspath $(RUN_DIR))/redis.pid --logfile $(abspath $(RUN_DIR))/redis.log \
 	  --appendonly yes && echo "Redis started on port $$port"; fi
 	$(IKG) seed
 	@if [ -f $(RUN_DIR)/worker.pid ] && kill -0 $$(cat $(RUN_DIR)/worker.pid) 2>/dev/null; then \
@@ -35,8 +49,9 @@ run: install
 	@if [ -z "$$IKG_API_KEYS" ]; then \
 	  key="dev-$$($(PY) -c 'import secrets; print(secrets.token_urlsafe(18))')"; \
 	  export IKG_API_KEYS="$$key:write"; \
-	  echo "Generated dev API key (write scope): $$key"; \
-	else echo "Using IKG_API_KEYS from the environment"; fi; \
+	  (umask 077; echo "$$key" > $(RUN_DIR)/api-key); \
+	  echo "Generated dev API key (write scope, kept in $(RUN_DIR)/api-key): $$key"; \
+	else rm -f $(RUN_DIR)/api-key; echo "Using IKG_API_KEYS from the environment"; fi; \
 	echo "API docs: http://$${IKG_API_HOST:-127.0.0.1}:$${IKG_API_PORT:-8000}/docs"; \
 	exec $(IKG) serve
 

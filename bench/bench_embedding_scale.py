@@ -2,7 +2,7 @@
 at 10k, 100k and 1M edges of generated IKGs (robot cells of 50 nodes and 150 edges,
 ``bench_ingest_throughput``'s deterministic generator), default config, torch threads
 from ``--threads`` (default: the ``embedding_torch_threads`` setting; the target is on
-2 cores, so the README row runs ``--threads 2``).
+2 cores, so the documented row runs ``--threads 2``).
 
 Each size runs in its own process, so its peak resident memory (ru_maxrss) is its own.
 

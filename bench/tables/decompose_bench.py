@@ -1,4 +1,4 @@
-"""README table: latency of /v1/decompose and /v1/configure, and the analytics choice."""
+"""Docs table: latency of /v1/decompose and /v1/configure, and the analytics choice."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""README table: precision/recall of decomposition and configuration exact-match rate."""
+"""Docs table: precision/recall of decomposition and configuration exact-match rate."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""README table: link prediction of GCN + TransE against PyG's TransE on the same splits."""
+"""Docs table: link prediction of GCN + TransE against PyG's TransE on the same splits."""
 
 from __future__ import annotations
 

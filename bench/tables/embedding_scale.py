@@ -1,4 +1,4 @@
-"""README table: embedding training cost against graph size."""
+"""Docs table: embedding training cost against graph size."""
 
 from __future__ import annotations
 
@@ -35,6 +35,6 @@ def render(results_dir: Path) -> str:
         + (f"Not measured in the time available: {', '.join(f'{e:,}' for e in missing)} edges. " if missing else "")
         + f"{data.get('threads', 1)} torch thread(s) on 2 cores; an epoch above "
         + "`batch_size` edges takes several steps, each encoding the whole graph, hence the jump to 1M. "
-        + "Curve in [bench/results/embedding_scale.png](bench/results/embedding_scale.png). "
+        + "Curve in [bench/results/embedding_scale.png](../bench/results/embedding_scale.png). "
         + f"Reproduce: `.venv/bin/python {data['command'].removeprefix('python ').strip()}`\n"
     )

@@ -1,4 +1,4 @@
-"""README table: latency of POST /v1/query/semantic, vector index against brute force."""
+"""Docs table: latency of POST /v1/query/semantic, vector index against brute force."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""README table: hashed n-gram against MiniLM text features, on semantic search and link prediction."""
+"""Docs table: hashed n-gram against MiniLM text features, on semantic search and link prediction."""
 
 from __future__ import annotations
 
@@ -67,7 +67,7 @@ def render(results_dir: Path) -> str:
     return (
         str(table(header, rows))
         + f"\n{_verdict(encoders)}\n\n"
-        + f"{q['n']} bare-text queries ([{q['file']}]({q['file']}): "
+        + f"{q['n']} bare-text queries ([{q['file']}](../{q['file']}): "
         + ", ".join(f"{n} {k}" for k, n in q["by_kind"].items())
         + "; labels "
         + ", ".join(f"{k} {n}" for k, n in q["by_label"].items())

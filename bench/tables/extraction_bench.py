@@ -1,4 +1,4 @@
-"""README table: extraction throughput (blank pipeline) and resolution time against graph size."""
+"""Docs table: extraction throughput (blank pipeline) and resolution time against graph size."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""README table: entity/relation/attribute P/R/F1 on both corpus halves, resolution accuracy."""
+"""Docs table: entity/relation/attribute P/R/F1 on both corpus halves, resolution accuracy."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""README table: ingest and read speed of the graph service, from the benchmarks' JSON.
+"""Docs table: ingest and read speed of the graph service, from the benchmarks' JSON.
 
 Rows come from ``ingest_throughput.json`` (bench_ingest_throughput.py),
 ``read_throughput.json`` (bench_read_throughput.py) and ``neo4j_driver_rust_ext.json``

@@ -1,4 +1,4 @@
-"""README table: what each change to the 4-arm contested training did, one seed each.
+"""Docs table: what each change to the 4-arm contested training did, one seed each.
 
 Reads every ``learning_ablation_*.json`` (``bench/bench_learning.py``) and, second, the
 headline's seed 0 (``learning_contested_s0.json``). The first row,

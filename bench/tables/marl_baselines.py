@@ -1,4 +1,4 @@
-"""README table: the baselines on both target distributions (``baselines.json``)."""
+"""Docs table: the baselines on both target distributions (``baselines.json``)."""
 
 from __future__ import annotations
 

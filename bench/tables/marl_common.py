@@ -1,4 +1,4 @@
-"""Formatting shared by the MARL README tables."""
+"""Formatting shared by the tables of docs/marl.md."""
 
 from __future__ import annotations
 

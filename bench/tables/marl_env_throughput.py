@@ -1,4 +1,4 @@
-"""README table: environment step throughput against raw ``mj_step`` (``env_throughput.json``)."""
+"""Docs table: environment step throughput against raw ``mj_step`` (``env_throughput.json``)."""
 
 from __future__ import annotations
 

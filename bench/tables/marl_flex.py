@@ -1,4 +1,4 @@
-"""README table: the policies, unchanged, on other arm counts and on unseen layouts.
+"""Docs table: the policies, unchanged, on other arm counts and on unseen layouts.
 
 Reads ``learning_random_layout_s0.json`` (``bench_learning.py --layout-randomisation
 --flex``), ``learning_random_arms_s0.json`` (the same with ``--arms 5 --min-arms 2``: 2 to 5

@@ -1,4 +1,4 @@
-"""README table: the 4-arm contested headline over training seeds, against the baselines.
+"""Docs table: the 4-arm contested headline over training seeds, against the baselines.
 
 Reads every ``learning_contested_s*.json`` (``bench/bench_learning.py``, one per seed)
 and the contested rows of ``baselines.json``.

@@ -1,4 +1,4 @@
-"""README table: the observation layout, from the one table the env and baselines use.
+"""Docs table: the observation layout, from the one table the env and baselines use.
 
 The rows are the default layout; the optional blocks (``n_neighbour_arms``,
 ``right_of_way``) follow, shown for three neighbour-arm slots when the defaults leave

@@ -1,4 +1,4 @@
-"""README table: training throughput against SB3 SAC defaults (``training_throughput.json``)."""
+"""Docs table: training throughput against SB3 SAC defaults (``training_throughput.json``)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""README table: no-op job latency and throughput through API, Redis and a worker vs bare Celery."""
+"""Docs table: no-op job latency and throughput through API, Redis and a worker vs bare Celery."""
 
 from __future__ import annotations
 

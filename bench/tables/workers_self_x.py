@@ -1,4 +1,4 @@
-"""README table: configure -> trained and stored policy (phases), and reuse of it, same run."""
+"""Docs table: configure -> trained and stored policy (phases), and reuse of it, same run."""
 
 from __future__ import annotations
 
@@ -37,12 +37,12 @@ def render(results_dir: Path) -> str:
         ["Retrain / reuse", f"**{data['retrain_vs_reuse_ratio']:.0f}×**", "same run"],
     ]  # fmt: skip
     load_avg = data["machine"]["loadavg_at_start"][0]
-    real = load(results_dir / "marl_archive", "learning_4arms_task_13min")
+    committed = load(results_dir / "policies" / "ur5x4", "policy")["metrics"]
     note = (
         f"\nThe tiny budget learns nothing useful (success {100 * retrain['success_rate']:.0f} %): it measures the "
-        f"pipeline, not learning. The committed policy took {real['train']['wall_time_s'] / 60:.0f} minutes of "
-        f"training ({real['train']['timesteps']:,} transitions, "
-        "`bench/results/marl_archive/learning_4arms_task_13min.json`); "
+        f"pipeline, not learning. The committed policy `policy:ur5x4` took {committed['wall_time_s'] / 60:.0f} "
+        f"minutes of training ({committed['timesteps']:,} transitions, "
+        "`bench/results/policies/ur5x4/policy.json`); "
         f"load average {load_avg:.1f} on {data['machine']['nproc']} cores at the start.\n"
     )
     return table(["Self-X loop", "Measured", "Reproduce"], rows) + note

@@ -24,7 +24,7 @@ class Settings(BaseSettings):
     """Runtime configuration. Every field can be set as ``IKG_<FIELD>`` in the environment."""
 
     # hide_input_in_errors: a validation error must not echo a key or password.
-    # use_attribute_docstrings: each field's docstring is its description (README table).
+    # use_attribute_docstrings: each field's docstring is its description (docs/configuration.md).
     model_config = SettingsConfigDict(
         env_prefix="IKG_", extra="ignore", hide_input_in_errors=True, use_attribute_docstrings=True
     )

@@ -1,8 +1,8 @@
-"""The README's configuration table, generated from the Settings class (one source).
+"""The configuration table of docs/configuration.md, generated from the Settings class (one source).
 
 ``python -m services.core.settings_docs`` rewrites the block between
-``<!-- settings -->`` and ``<!-- /settings -->`` in README.md; ``--check`` exits 1 if the
-README is stale (tests/core/test_settings_docs.py runs the check).
+``<!-- settings -->`` and ``<!-- /settings -->`` in docs/configuration.md; ``--check``
+exits 1 if the page is stale (tests/core/test_settings_docs.py runs the check).
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from pydantic import SecretStr
 
 from services.core.settings import REPO_ROOT, Settings
 
-README = REPO_ROOT / "README.md"
+PAGE = REPO_ROOT / "docs" / "configuration.md"
 START, END = "<!-- settings -->", "<!-- /settings -->"
 
 
@@ -44,19 +44,19 @@ def updated(text: str) -> str:
     head, start, rest = text.partition(START)
     _, end, tail = rest.partition(END)
     if not start or not end:
-        raise ValueError(f"README.md has no {START} ... {END} block")
+        raise ValueError(f"{PAGE.name} has no {START} ... {END} block")
     return f"{head}{START}\n{render()}\n{END}{tail}"
 
 
 def main(argv: list[str]) -> int:
-    text = README.read_text(encoding="utf-8")
+    text = PAGE.read_text(encoding="utf-8")
     new = updated(text)
     if "--check" in argv:
         if new != text:
-            print("README.md configuration table is stale; run python -m services.core.settings_docs", file=sys.stderr)
+            print(f"{PAGE.relative_to(REPO_ROOT)} is stale; run python -m services.core.settings_docs", file=sys.stderr)
             return 1
         return 0
-    README.write_text(new, encoding="utf-8")
+    PAGE.write_text(new, encoding="utf-8")
     return 0
 
 

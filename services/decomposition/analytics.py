@@ -2,7 +2,7 @@
 Louvain communities (Eq. 6), on igraph's C core or networkx.
 
 igraph is the default: ``bench/bench_decompose_analytics.py`` times both on the same
-graphs in the same run and igraph is the faster one (see the README). The whole-graph
+graphs in the same run and igraph is the faster one (docs/decomposition.md). The whole-graph
 results are cached on the nodes as ``pagerank`` and ``community`` by :func:`refresh`
 (``ikg decompose refresh``); per-request PageRank with another damping ``d`` and every
 Dijkstra distance run on the bounded neighbourhood of the candidate configurations.

@@ -192,7 +192,7 @@ async def write_prepared(
     Endpoints are resolved once: the node statements and the existence look-up return
     each node's internal id, and the edge statements MATCH on it (a direct record
     access) instead of seeking the unique ``id`` index twice per edge, which took most of
-    the edge statements' time (profile in the README's Performance section).
+    the edge statements' time (profile in docs/performance.md).
 
     ``run`` decides the transaction boundaries: the service passes :func:`in_transaction`
     (everything in one); ``ingest_per_item`` passes one transaction per chunk with

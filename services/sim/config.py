@@ -28,7 +28,7 @@ class EnvConfig:
     layout: LayoutSpec | None = None
     """Base poses, table and obstacles; ``None`` means ``LayoutSpec.compact(n_arms)``."""
     action_mode: ActionMode = "task"
-    """``task`` learned fastest (see the README). ``joint``: 6 normalised joint speeds
+    """``task`` learned fastest (docs/marl.md). ``joint``: 6 normalised joint speeds
     (+-1 = +-180 deg/s). ``task``: 3 normalised
     flange velocities in the arm's base frame, mapped to joint speeds through the
     Jacobian (damped least squares) and clipped to the 180 deg/s joint limit.

@@ -1,7 +1,7 @@
 """The named layout of one agent's observation vector (paper section 3.2.1, o_i).
 
 One table of fields, in order, that the environment concatenates, the baselines read
-(``OBS["delta"]`` instead of ``x[24:27]``), the policy artifact records and the README
+(``OBS["delta"]`` instead of ``x[24:27]``), the policy artifact records and docs/marl.md
 documents. Positions are in the agent's own base frame, divided by ``POSITION_SCALE``.
 """
 

@@ -1,4 +1,4 @@
-"""Every README "reproduce" command of a learning run parses, through the benchmark's own
+"""Every documented "reproduce" command of a learning run parses, through the benchmark's own
 options, back to the training configuration that the run recorded."""
 
 from __future__ import annotations
@@ -19,7 +19,11 @@ from services.cli.marl import train_config_from
 from services.marl.config import TrainConfig
 
 ROOT = Path(__file__).resolve().parents[2]
-RUNS = sorted((ROOT / "bench" / "results").glob("learning_*.json"))
+RESULTS = ROOT / "bench" / "results"
+# The archived team-success headline is documented as history whose commands still reproduce.
+RUNS = sorted(RESULTS.glob("learning_*.json")) + sorted(
+    (RESULTS / "marl_archive" / "headline_team_success_curriculum").glob("learning_*.json")
+)
 
 
 def _bench_learning() -> Any:
@@ -30,7 +34,7 @@ def _bench_learning() -> Any:
     return module
 
 
-@pytest.mark.parametrize("path", RUNS, ids=[p.stem for p in RUNS])
+@pytest.mark.parametrize("path", RUNS, ids=[str(p.relative_to(RESULTS)) for p in RUNS])
 def test_the_generated_command_rebuilds_the_recorded_config(path: Path) -> None:
     bench = _bench_learning()
     run = json.loads(path.read_text(encoding="utf-8"))

@@ -1,4 +1,4 @@
-"""The README's configuration table names every IKG_* setting, generated from Settings."""
+"""docs/configuration.md names every IKG_* setting, in a table generated from Settings."""
 
 from __future__ import annotations
 
@@ -6,8 +6,8 @@ from services.core import settings_docs
 from services.core.settings import Settings
 
 
-def test_readme_configuration_table_is_current() -> None:
-    text = settings_docs.README.read_text(encoding="utf-8")
+def test_configuration_page_is_current() -> None:
+    text = settings_docs.PAGE.read_text(encoding="utf-8")
     assert settings_docs.updated(text) == text, "run: .venv/bin/python -m services.core.settings_docs"
 
 

@@ -32,6 +32,6 @@ def test_evaluation_on_the_seed(seeded: Settings) -> None:
     paper = by_name["paper example (section 4)"]
     assert paper.config_exact and paper.false_negatives == 0
     assert report.status_accuracy == 1.0  # type: ignore[attr-defined]
-    # which semantic and max-prob hits occur depends on the trained embeddings (see the README)
+    # which semantic and max-prob hits occur depends on the trained embeddings (docs/decomposition.md)
     assert {"rule", "semantic"} <= set(report.methods_seen)  # type: ignore[attr-defined]
     assert report.precision >= 0.85 and report.recall >= 0.9  # type: ignore[attr-defined]
