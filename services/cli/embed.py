@@ -88,7 +88,7 @@ def train(
 def status() -> None:
     """The current model and how many nodes are newer than it."""
     from services.core.settings import get_settings
-    from services.embedding.service import NoEmbeddingModel
+    from services.embedding.service import ModelRecordInvalid, NoEmbeddingModel
     from services.embedding.service import status as get_status
     from services.graph.client import GraphClient
 
@@ -101,7 +101,7 @@ def status() -> None:
 
     try:
         st = asyncio.run(run())
-    except NoEmbeddingModel as exc:
+    except (NoEmbeddingModel, ModelRecordInvalid) as exc:
         typer.echo(str(exc))
         raise typer.Exit(3) from exc
     m = st.model
@@ -118,6 +118,7 @@ def refresh() -> None:
     """Re-embed the stale nodes (added, edited, or with edges added or removed since their
     embedding) and their neighbours, without retraining."""
     from services.core.settings import get_settings
+    from services.embedding.service import ModelUnusable, NoEmbeddingModel
     from services.embedding.service import refresh as run_refresh
     from services.graph.client import GraphClient
 
@@ -130,7 +131,11 @@ def refresh() -> None:
         finally:
             await client.close()
 
-    result = asyncio.run(run())
+    try:
+        result = asyncio.run(run())
+    except (NoEmbeddingModel, ModelUnusable) as exc:
+        typer.echo(f"error: {exc}; retrain with `ikg embed train`", err=True)
+        raise typer.Exit(3) from exc
     typer.echo(f"model v{result.version}: {result.stale_before} stale nodes, {result.refreshed} embeddings refreshed")
 
 

@@ -155,6 +155,9 @@ class Settings(BaseSettings):
     """torch threads for embedding training and inference (the machine is shared)."""
     embedding_holdout_fraction: float = Field(default=0.1, ge=0.0, lt=1.0)
     """Edges held out to measure link prediction when the IKG model is trained with evaluation."""
+    embedding_model_recheck_s: float = Field(default=5.0, ge=0.0)
+    """How long Algorithm 1 keeps using the embedding model it found before looking again:
+    a retrained, replaced or deleted model node is picked up within this time."""
 
     # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
     decomposition_lambda: float = Field(default=0.2, ge=-1.0, le=1.0)
@@ -229,7 +232,7 @@ class Settings(BaseSettings):
 
     @property
     def embedding_dir(self) -> Path:
-        """Encoder weights of each EmbeddingModel version."""
+        """The content-addressed store of the embedding models' weights (``<sha256>.pt``)."""
         return self.var_dir / "embeddings"
 
 

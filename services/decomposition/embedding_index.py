@@ -3,39 +3,49 @@
 Adapts its searches to what Algorithm 1 asks: candidates restricted to the task
 context's sub-tasks (the search asks the vector index for ``top_k`` and keeps the
 allowed ones), cosines in [-1, 1] (the embedding searches report (1 + cos) / 2), and
-"no model yet" or "no such vector" as "nothing found" rather than an error.
+"no model yet", "the model is unusable" or "no such vector" as "nothing found" rather
+than an error: Algorithm 1 then runs on rules alone and says so (``semantic_available``).
 """
 
 from __future__ import annotations
 
+import logging
 import time
 from typing import Any
 
 from services.decomposition.semantic import Hit
 from services.graph.client import GraphClient
 
+log = logging.getLogger(__name__)
 TOP_K = 50
-MODEL_TTL_S = 30.0
 TEXT_LABEL = "ObjectEntity"
 """Text-only components are objects the graph does not know: embedded with that label."""
 
 
 class GraphEmbeddingIndex:
-    def __init__(self, client: GraphClient, *, model_ttl_s: float = MODEL_TTL_S) -> None:
+    def __init__(self, client: GraphClient, *, model_ttl_s: float | None = None) -> None:
         self.client = client
-        self.model_ttl_s = model_ttl_s
+        self.model_ttl_s = client.settings.embedding_model_recheck_s if model_ttl_s is None else model_ttl_s
         self._model: Any = None
-        self._model_at = 0.0
+        self._model_at = -float("inf")
+        self._unusable: str | None = None
 
     async def _current(self) -> Any:
-        from services.embedding import NoEmbeddingModel, current_model
+        """The current model if its weights load and verify, else None; looked up again
+        after ``model_ttl_s``, so a retrained, replaced or deleted model is picked up."""
+        from services.embedding import ModelUnusable, NoEmbeddingModel, current_model, trained_model
 
-        if self._model is None or time.monotonic() - self._model_at > self.model_ttl_s:
+        if time.monotonic() - self._model_at > self.model_ttl_s:
             try:
-                self._model = await current_model(self.client)
+                model = await current_model(self.client)
+                await trained_model(self.client, model)  # verified once here, cached by digest
             except NoEmbeddingModel:
-                self._model = None
-            self._model_at = time.monotonic()
+                model = None
+            except ModelUnusable as exc:
+                if str(exc) != self._unusable:
+                    log.warning("semantic steps off: %s", exc)
+                self._unusable, model = str(exc), None
+            self._model, self._model_at = model, time.monotonic()
         return self._model
 
     async def available(self) -> bool:
@@ -50,7 +60,7 @@ class GraphEmbeddingIndex:
         self, *, head_id: str | None, text: str, relation: str, candidates: list[str] | None
     ) -> Hit | None:
         """Eq. 2 through ``translation_search``; the nearest allowed Task and its distance."""
-        from services.embedding import UnknownRelation, translation_search
+        from services.embedding import ModelUnusable, UnknownRelation, translation_search
         from services.nodes.service import NodeNotFound
 
         model = await self._current()
@@ -65,7 +75,7 @@ class GraphEmbeddingIndex:
                 top_k=TOP_K,
                 model=model,
             )
-        except (UnknownRelation, NodeNotFound):
+        except (UnknownRelation, NodeNotFound, ModelUnusable):
             return None
         allowed = None if candidates is None else set(candidates)
         hits = [h for h in result.hits if allowed is None or h.id in allowed]
@@ -76,7 +86,7 @@ class GraphEmbeddingIndex:
 
     async def most_similar(self, *, node_id: str | None, text: str, candidates: list[str] | None) -> Hit | None:
         """Eq. 3 through ``maxprob_search``; the most similar allowed Task and its cosine."""
-        from services.embedding import maxprob_search
+        from services.embedding import ModelUnusable, maxprob_search
         from services.nodes.service import NodeNotFound
 
         model = await self._current()
@@ -91,7 +101,7 @@ class GraphEmbeddingIndex:
                 threshold=0.0,
                 model=model,
             )
-        except NodeNotFound:
+        except (NodeNotFound, ModelUnusable):
             return None
         allowed = None if candidates is None else set(candidates)
         hits = [h for h in result.hits if allowed is None or h.id in allowed]
@@ -102,7 +112,7 @@ class GraphEmbeddingIndex:
 
     async def cosine(self, a: str, b: str) -> float | None:
         """SEM_D (Eq. 3) of two nodes, None without a model or an embedding."""
-        from services.embedding import semantic_similarity
+        from services.embedding import ModelUnusable, semantic_similarity
         from services.nodes.service import NodeNotFound
 
         model = await self._current()
@@ -110,5 +120,5 @@ class GraphEmbeddingIndex:
             return None
         try:
             return float(await semantic_similarity(self.client, a, b, model=model))
-        except NodeNotFound:
+        except (NodeNotFound, ModelUnusable):
             return None

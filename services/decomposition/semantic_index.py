@@ -26,14 +26,15 @@ async def cli_semantic_index(client: GraphClient) -> SemanticIndex:
 
 
 async def ensure_embeddings(client: GraphClient, settings: Settings) -> int:
-    """Train the embedding model (seeded, default hyper-parameters) unless a current one
-    covers every node; returns the model version."""
-    from services.embedding import NoEmbeddingModel, status, train_model
+    """Train the embedding model (seeded, default hyper-parameters) unless a usable current
+    one covers every node; returns the model version."""
+    from services.embedding import ModelUnusable, NoEmbeddingModel, status, train_model, trained_model
 
     try:
         st = await status(client)
+        await trained_model(client, st.model)
         if st.stale_nodes == 0:
             return int(st.model.version)
-    except NoEmbeddingModel:
+    except (NoEmbeddingModel, ModelUnusable):
         pass
     return int((await train_model(client, settings)).version)

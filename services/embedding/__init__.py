@@ -17,8 +17,10 @@ trains (seeded, deterministic, ``settings.embedding_torch_threads`` threads; a c
 seconds on the seed graphs), writes ``n.embedding`` + ``n.embedding_version`` on every
 node, keeps one cosine vector index per label (``ikg_<label>_vector``) and records an
 ``(:IkgNode:EmbeddingModel {id: 'embedding-model-v<N>'})`` node with version, params,
-metrics, snapshot hash, training time and the relation vectors. ``ModelInfo`` exposes
-``version``, ``relation_vector(rel)``, ``metrics``, ``params``...
+metrics, snapshot hash, training time and the sha256 of its weights. The weights are kept
+in a content-addressed store (``services.embedding.artifacts``) and loaded from verified
+bytes with ``weights_only=True``; ``ModelInfo`` exposes ``version``, ``sha256``,
+``metrics``, ``params``..., and ``trained_model(client, model)`` the verified encoder.
 
 Searches (``Source(node_id=...)`` or ``Source(text=..., label=...)``)::
 
@@ -37,8 +39,10 @@ Searches (``Source(node_id=...)`` or ``Source(text=..., label=...)``)::
 Both searches use the Neo4j vector index by default; ``exact=True`` is brute force over
 the label. They exclude the source node itself. Errors: ``NoEmbeddingModel`` (no model
 yet), ``services.nodes.service.NodeNotFound`` (unknown id), ``UnknownRelation`` (no
-vector for that type), ``ValueError`` (label not in the ontology),
-``ModelArtifactMissing`` (weights file gone: only the inductive path needs it).
+vector for that type), ``ValueError`` (label not in the ontology), ``ModelUnusable``
+(the current model's record or weights are malformed, missing from the store, or not a
+model this service saved: ``ModelRecordInvalid``, ``ModelArtifactMissing``,
+``ModelArtifactInvalid``).
 
 Inductive (no retraining)::
 
@@ -81,8 +85,11 @@ __all__ = [
     "EmbeddingConfig",
     "EmbeddingStatus",
     "Hit",
+    "ModelArtifactInvalid",
     "ModelArtifactMissing",
     "ModelInfo",
+    "ModelRecordInvalid",
+    "ModelUnusable",
     "NewNode",
     "NoEmbeddingModel",
     "RefreshResult",
@@ -101,5 +108,6 @@ __all__ = [
     "semantic_similarity",
     "status",
     "train_model",
+    "trained_model",
     "translation_search",
 ]

@@ -103,4 +103,8 @@ class EmbeddingStatusOut(BaseModel):
             " added or removed since it was computed."
         )
     )
-    detail: str | None = None
+    usable: bool = Field(
+        default=False,
+        description="True when the current model's weights are in the embedding store and verify against its sha256.",
+    )
+    detail: str | None = Field(default=None, description="Why there is no usable model, when there is none.")

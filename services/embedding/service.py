@@ -7,20 +7,19 @@ Keyword-only, typed verbs over a :class:`GraphClient`. See the package docstring
 from __future__ import annotations
 
 import asyncio
-import hashlib
 import json
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
-from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
 import torch
 
 from services.core.settings import Settings
-from services.embedding import store
+from services.embedding import artifacts, store
+from services.embedding.artifacts import ModelArtifactInvalid, ModelArtifactMissing, ModelUnusable
 from services.embedding.config import EmbeddingConfig
 from services.embedding.evaluate import link_prediction
 from services.embedding.features import numeric_properties
@@ -38,9 +37,9 @@ class UnknownRelation(ValueError):
     """The relation has no TransE vector in the current model (not in its training graph)."""
 
 
-class ModelArtifactMissing(RuntimeError):
-    """The encoder weights of the current model are not on this machine; unseen nodes and
-    bare texts cannot be embedded until the model is retrained here."""
+class ModelRecordInvalid(ModelUnusable):
+    """The ``EmbeddingModel`` node is not one this service wrote (a property is missing or
+    has the wrong type)."""
 
 
 class NodeWithoutEmbedding(LookupError):
@@ -49,7 +48,9 @@ class NodeWithoutEmbedding(LookupError):
 
 @dataclass(frozen=True)
 class ModelInfo:
-    """An ``EmbeddingModel`` node, decoded."""
+    """An ``EmbeddingModel`` node, decoded. What it says is a description only: the
+    weights, the relation vectors and the features are read from the verified artifact
+    named by ``sha256`` (:func:`trained_model`)."""
 
     id: str
     version: int
@@ -62,34 +63,33 @@ class ModelInfo:
     n_edges: int
     dim: int
     relation_types: list[str]
-    relation_vectors: np.ndarray
-    artifact_uri: str
     sha256: str
 
     @classmethod
     def from_props(cls, props: Mapping[str, Any]) -> ModelInfo:
-        return cls(
-            id=str(props["id"]),
-            version=int(props["version"]),
-            trained_at=str(props.get("trained_at", "")),
-            train_seconds=float(props.get("train_seconds", 0.0)),
-            params=json.loads(props.get("params_json") or "{}"),
-            metrics=json.loads(props.get("metrics_json") or "{}"),
-            snapshot_hash=str(props.get("snapshot_hash", "")),
-            n_nodes=int(props.get("n_nodes", 0)),
-            n_edges=int(props.get("n_edges", 0)),
-            dim=int(props.get("dim", 0)),
-            relation_types=list(props.get("relation_types") or []),
-            relation_vectors=np.asarray(json.loads(props.get("relation_vectors_json") or "[]"), dtype=np.float32),
-            artifact_uri=str(props.get("artifact_uri", "")),
-            sha256=str(props.get("sha256", "")),
-        )
-
-    def relation_vector(self, relation: str) -> np.ndarray:
-        """e_r of Eq. 2; :class:`UnknownRelation` when the model has none for it."""
-        if relation not in self.relation_types:
-            raise UnknownRelation(f"relation {relation!r} has no vector in embedding model v{self.version}")
-        return np.asarray(self.relation_vectors[self.relation_types.index(relation)], dtype=np.float32)
+        """:class:`ModelRecordInvalid` (never a bare KeyError or ValueError) for a node the
+        service did not write."""
+        try:
+            params = json.loads(props.get("params_json") or "{}")
+            metrics = json.loads(props.get("metrics_json") or "{}")
+            if not isinstance(params, dict) or not isinstance(metrics, dict):
+                raise TypeError("params_json and metrics_json must be JSON objects")
+            return cls(
+                id=str(props["id"]),
+                version=int(props["version"]),
+                trained_at=str(props.get("trained_at", "")),
+                train_seconds=float(props.get("train_seconds", 0.0)),
+                params=params,
+                metrics=metrics,
+                snapshot_hash=str(props.get("snapshot_hash", "")),
+                n_nodes=int(props.get("n_nodes", 0)),
+                n_edges=int(props.get("n_edges", 0)),
+                dim=int(props.get("dim", 0)),
+                relation_types=[str(r) for r in props.get("relation_types") or []],
+                sha256=str(props.get("sha256", "")),
+            )
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ModelRecordInvalid(f"the embedding model node {props.get('id')!r} is malformed: {exc}") from exc
 
 
 @dataclass(frozen=True)
@@ -151,23 +151,22 @@ async def status(client: GraphClient) -> EmbeddingStatus:
     return EmbeddingStatus(model=model, stale_nodes=await store.stale_count(client, version=model.version))
 
 
-_LOADED: dict[tuple[str, str], TrainedEmbedding] = {}
+def load_trained(settings: Settings, model: ModelInfo) -> TrainedEmbedding:
+    """The encoder of ``model`` from the embedding store, verified against its sha256 and
+    loaded with ``weights_only=True`` (cached per process by digest); blocking."""
+    return artifacts.load(artifacts.model_store(settings), model.sha256, version=model.version)
 
 
-def load_trained(model: ModelInfo) -> TrainedEmbedding:
-    """The encoder weights of ``model`` (cached per process), checked against its sha256."""
-    key = (model.artifact_uri, model.sha256)
-    if key not in _LOADED:
-        path = Path(model.artifact_uri)
-        if not path.is_file():
-            raise ModelArtifactMissing(f"weights of embedding model v{model.version} not found at {path}")
-        blob = path.read_bytes()
-        if hashlib.sha256(blob).hexdigest() != model.sha256:
-            raise ModelArtifactMissing(f"weights at {path} do not match embedding model v{model.version}")
-        state = torch.load(path, map_location="cpu", weights_only=False)
-        _LOADED.clear()
-        _LOADED[key] = TrainedEmbedding.from_state(state)
-    return _LOADED[key]
+async def trained_model(client: GraphClient, model: ModelInfo) -> TrainedEmbedding:
+    """:func:`load_trained` off the event loop (reading and hashing the weights is I/O and CPU)."""
+    return await asyncio.to_thread(load_trained, client.settings, model)
+
+
+def relation_vector(trained: TrainedEmbedding, relation: str, *, version: int) -> np.ndarray:
+    """e_r of Eq. 2 from the verified weights; :class:`UnknownRelation` when the model has none."""
+    if relation not in trained.relations:
+        raise UnknownRelation(f"relation {relation!r} has no vector in embedding model v{version}")
+    return trained.relation_vector(relation)
 
 
 def holdout_split(data: GraphData, fraction: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -232,9 +231,7 @@ async def train_model(
     metrics["seconds_per_epoch"] = float(np.mean(trained.epoch_seconds)) if trained.epoch_seconds else None
     version = await store.next_version(client)
     model_id = f"embedding-model-v{version}"
-    path = settings.embedding_dir / f"{model_id}.pt"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    torch.save(trained.state(), path)
+    digest = await asyncio.to_thread(artifacts.save, artifacts.model_store(settings), trained)
     holdout = metrics.get("holdout", {})
     props: dict[str, Any] = {
         "name": f"GCN+TransE embedding v{version}",
@@ -251,8 +248,8 @@ async def train_model(
         "dim": config.dim,
         "relation_types": trained.relations,
         "relation_vectors_json": json.dumps(trained.relation_vectors.round(6).tolist()),
-        "artifact_uri": str(path),
-        "sha256": hashlib.sha256(path.read_bytes()).hexdigest(),
+        "artifact_uri": f"sha256:{digest}",
+        "sha256": digest,
         "source": "embedding service",
     }
     if "mrr" in holdout:
@@ -344,7 +341,7 @@ async def embed_new(client: GraphClient, node: NewNode, *, model: ModelInfo | No
     """Inductive embedding of a node that is not in the graph (or a bare text as its
     ``name``): features + whatever neighbours it names, no retraining."""
     model = model or await current_model(client)
-    trained = load_trained(model)
+    trained = await trained_model(client, model)
     _, vectors = await embed_around(client, trained, new_nodes=[node])
     return vectors[0]
 
@@ -364,7 +361,7 @@ async def node_vectors(
     vectors = {i: np.asarray(r["embedding"], dtype=np.float32) for i, r in rows.items() if r["embedding"] is not None}
     missing = [i for i in rows if i not in vectors]
     if missing:
-        computed, _ = await embed_around(client, load_trained(model), centers=missing)
+        computed, _ = await embed_around(client, await trained_model(client, model), centers=missing)
         vectors.update(computed)
     return vectors, set(missing)
 
@@ -476,7 +473,7 @@ async def translation_search(
     Entity embeddings are unit-norm, so the argmin is the cosine nearest neighbour of
     h + e_r and runs on the vector index; hits carry the distance and the cosine score."""
     model = model or await current_model(client)
-    e_r = model.relation_vector(relation)
+    e_r = relation_vector(await trained_model(client, model), relation, version=model.version)
     head, inductive = await _source_vector(client, source, model)
     exclude = [source.node_id] if source.node_id else []
     hits = await nearest(
@@ -527,7 +524,7 @@ async def refresh(
     the current weights (no retraining), and write them back."""
     model = model or await current_model(client)
     torch.set_num_threads(settings.embedding_torch_threads)
-    trained = load_trained(model)
+    trained = await trained_model(client, model)
     stale = await store.stale_ids(client, version=model.version, page_size=settings.embedding_page_size)
     seeds = set(stale) | set(node_ids)
     if not seeds:
@@ -552,8 +549,11 @@ async def refresh(
 __all__ = [
     "EmbeddingStatus",
     "Hit",
+    "ModelArtifactInvalid",
     "ModelArtifactMissing",
     "ModelInfo",
+    "ModelRecordInvalid",
+    "ModelUnusable",
     "NewNode",
     "NoEmbeddingModel",
     "NodeWithoutEmbedding",
@@ -574,5 +574,6 @@ __all__ = [
     "semantic_similarity",
     "status",
     "train_model",
+    "trained_model",
     "translation_search",
 ]

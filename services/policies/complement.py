@@ -61,14 +61,26 @@ async def complement(
     """Embed the new nodes, then fuse the new configuration with any similar one (Eq. 13)."""
     report = ComplementReport()
     try:
-        from services.embedding import NoEmbeddingModel, cosine, current_model, node_vectors, refresh
+        from services.embedding import (
+            ModelUnusable,
+            NoEmbeddingModel,
+            cosine,
+            current_model,
+            node_vectors,
+            refresh,
+            trained_model,
+        )
     except ImportError:  # a deployment without the embedding service
         report.skipped = "embedding service not installed"
         return report
     try:
         model = await current_model(client)
+        await trained_model(client, model)
     except NoEmbeddingModel:
-        report.skipped = "no embedding model trained yet (ikg embeddings train)"
+        report.skipped = "no embedding model trained yet (ikg embed train)"
+        return report
+    except ModelUnusable as exc:
+        report.skipped = f"the embedding model is unusable: {exc}"
         return report
     report.refreshed = (await refresh(client, settings, node_ids=new_node_ids, model=model)).refreshed
     rows = await client.read_named("policies/fusion_candidates", limit=MAX_CANDIDATES)

@@ -22,6 +22,7 @@ from services.embedding import (
     semantic_similarity,
     status,
     store,
+    trained_model,
     translation_search,
 )
 from services.graph.client import GraphClient
@@ -62,7 +63,10 @@ def test_embeddings_written_indexed_and_model_recorded(trained_seed: Trained, sy
     assert "HAS_PROPERTY" in p["relation_types"]
     current = call(trained_seed, current_model)
     assert current.version == model.version and current.params["seed"] == FAST.seed
-    assert current.relation_vector("HAS_PROPERTY").shape == (FAST.dim,)
+    assert p["sha256"] == current.sha256 and p["artifact_uri"] == f"sha256:{current.sha256}"
+    trained = call(trained_seed, lambda c: trained_model(c, current))
+    assert trained.relation_vector("HAS_PROPERTY").shape == (FAST.dim,)
+    assert (trained_seed.settings.embedding_dir / f"{current.sha256}.pt").is_file()
     st = call(trained_seed, status)
     assert st.stale_nodes == 0
 
@@ -135,9 +139,9 @@ def test_inductive_embedding_of_an_existing_node_equals_its_stored_one(trained_s
     async def work(client: GraphClient) -> tuple[np.ndarray, np.ndarray]:
         model = await current_model(client)
         stored = await store.node_embeddings(client, ["component:ur5:gripper"], version=model.version)
-        from services.embedding.service import embed_around, load_trained
+        from services.embedding.service import embed_around
 
-        computed, _ = await embed_around(client, load_trained(model), centers=["component:ur5:gripper"])
+        computed, _ = await embed_around(client, await trained_model(client, model), centers=["component:ur5:gripper"])
         return np.asarray(stored["component:ur5:gripper"]["embedding"]), computed["component:ur5:gripper"]
 
     stored, computed = call(trained_seed, work)

@@ -17,16 +17,22 @@ router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[R
     responses={401: {"description": "No or unknown API key"}, 503: {"description": "Neo4j is unavailable"}},
 )
 async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
-    """`model` is null before the first training; `stale_nodes` counts the nodes whose
+    """`model` is null before the first training; `usable` says whether its weights are in
+    the embedding store and verify (else `detail` says why); `stale_nodes` counts the nodes whose
     embedding is missing or out of date (added, edited, or with edges added or removed
     since it was computed) until `ikg embed refresh` runs."""
     from services.embedding import service, store  # torch is imported on first use
 
     try:
         st = await service.status(client)
-    except service.NoEmbeddingModel as exc:
+    except (service.NoEmbeddingModel, service.ModelRecordInvalid) as exc:
         return EmbeddingStatusOut(model=None, stale_nodes=await store.stale_count(client, version=-1), detail=str(exc))
     m = st.model
+    try:
+        await service.trained_model(client, m)
+        usable, detail = True, None
+    except service.ModelUnusable as exc:
+        usable, detail = False, str(exc)
     return EmbeddingStatusOut(
         model=EmbeddingModelOut(
             id=m.id,
@@ -42,4 +48,6 @@ async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
             metrics=m.metrics,
         ),
         stale_nodes=st.stale_nodes,
+        usable=usable,
+        detail=detail,
     )

@@ -18,6 +18,15 @@ def no_model_problem(detail: str = TRAIN_HINT) -> JSONResponse:
     return problem(409, "No embedding model", detail, type_="/problems/no-embedding-model")
 
 
+def unusable_model_problem(exc: Exception) -> JSONResponse:
+    return problem(
+        409,
+        "Embedding model unusable",
+        f"{exc}. Retrain with `ikg embed train` (a model node the service did not write can be deleted).",
+        type_="/problems/embedding-model-unusable",
+    )
+
+
 def _violation(path: str, message: str, kind: str) -> dict[str, str]:
     return {"path": path, "message": message, "type": kind}
 
@@ -45,7 +54,10 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
     responses={
         401: {"description": "No or unknown API key"},
         404: {"description": "The source node id is not in the graph"},
-        409: {"description": "No embedding model has been trained yet (the problem says how to train one)"},
+        409: {
+            "description": "No embedding model has been trained yet, or the current one is unusable (its weights "
+            "are missing from the embedding store or do not verify); the problem says how to train one"
+        },
         422: {"description": "Unknown label or relationship type, or a limit exceeded; every violation listed"},
         503: {"description": "Neo4j is unavailable; see Retry-After"},
     },
@@ -92,8 +104,8 @@ async def semantic_query(
             )
     except service.NoEmbeddingModel:
         return no_model_problem()
-    except service.ModelArtifactMissing as exc:
-        return no_model_problem(f"{exc}. Retrain with `ikg embed train`.")
+    except service.ModelUnusable as exc:
+        return unusable_model_problem(exc)
     except service.UnknownRelation as exc:
         return problem(
             422,
