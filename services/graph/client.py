@@ -177,8 +177,8 @@ class GraphClient:
                     store_id = str(record["id"])
                     if self._schema_ready and store_id == self._store_id:
                         return
-                    for statement in schema_statements(self.queries):
-                        await (await session.run(neo4j.Query(statement, timeout=timeout))).consume()
+                    for statement, params in schema_statements(self.queries):
+                        await (await session.run(neo4j.Query(statement, timeout=timeout), params)).consume()
                     if self._store_id is not None and store_id != self._store_id:
                         log.info("Neo4j store changed (%s -> %s); schema re-applied", self._store_id, store_id)
                     self._store_id = store_id
