@@ -20,6 +20,9 @@ common_node_properties:
   confidence: {type: float, description: "Extraction or resolution confidence in [0, 1]."}
   pagerank: {type: float, description: "Cached node importance, PageRank of Eq. 5 (Fusion); written by `ikg decompose refresh`."}
   community: {type: integer, description: "Cached Louvain community (Eq. 6, Fusion); written by `ikg decompose refresh`."}
+  embedding: {type: float_list, description: "Node embedding of the GCN + TransE model (Eq. 1-2); written by `ikg embed train` and the refresh after training."}
+  embedding_version: {type: integer, description: "Version of the EmbeddingModel that wrote `embedding`."}
+  embedding_degree: {type: integer, description: "Degree of the node when `embedding` was written; a different degree marks the embedding stale."}
 
 common_edge_properties:
   weight: {type: float, description: "Structural cost used by STR_D (Dijkstra, Eq. 4); default 1.0."}
@@ -293,3 +296,25 @@ relationships:
     description: "A job produced a policy."
     from: [Job]
     to: [Policy]
+
+# Service-managed knowledge: the service's own catalog, kept apart from the knowledge
+# clients bring (as a database keeps its system catalog apart from user tables). No
+# ingest path (POST /v1/ingest, /v1/ingest/csv with spec sheets, /v1/ingest/text, its dry
+# run, `ikg seed`) may create or set any of it: each is refused with a 422 naming it, and
+# nothing is written. The service writes these through its own repositories
+# (services/jobs, services/policies, services/embedding, the analytics refresh of
+# services/decomposition); every read returns them.
+owned:
+  # Whole labels: every property of their nodes, and every edge that touches one.
+  labels: [Job, Policy, EmbeddingModel]
+  # Properties the service writes on nodes of any label.
+  node_properties: [pagerank, community, embedding, embedding_version, embedding_degree]
+  # Properties the service writes on nodes of one label.
+  label_properties:
+    # Step 4 packaging and Eq. 13 fusion: the hash and spec that reuse compares, and the fusion mark.
+    Configuration: [config_hash, spec_json, fused_into]
+  # Relationship types only the service creates (training provenance, job links).
+  relationships: [PRODUCED, TRAINED_WITH, FOR_TASK]
+  # Properties the service writes on relationships of one type.
+  relationship_properties:
+    SIMILAR_TO: [fused]  # Eq. 13 complement

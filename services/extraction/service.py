@@ -93,7 +93,12 @@ def conflict_violations(conflicts: list[Conflict], documents: list[TextDocument]
 
 
 async def known_entities(client: GraphClient) -> list[dict[str, Any]]:
-    return await client.read_named("extraction/known_entities", limit=client.settings.extraction_max_known_entities)
+    """The graph's nodes the extraction may resolve to: none of the labels the service owns."""
+    return await client.read_named(
+        "extraction/known_entities",
+        limit=client.settings.extraction_max_known_entities,
+        owned_labels=sorted(client.queries.ontology.owned_labels),
+    )
 
 
 async def ingest_text(client: GraphClient, request: TextIngestRequest) -> TextIngestResponse:

@@ -32,7 +32,7 @@ from services.graph.client import GraphClient
 from services.ingest.models import NODE_ID_PATTERN, IngestBatch, NodeIn
 from services.ontology import Ontology, PropertySpec
 from services.ontology.validation import Violation
-from services.ontology.violations import ViolationError
+from services.ontology.violations import ViolationError, owned_label, owned_property
 
 EXTRACTOR = "spec-sheet/1"
 FILE = "spec_sheet.csv"
@@ -61,6 +61,8 @@ def parse_mapping(text: str, ontology: Ontology) -> SpecSheetMapping:
     spec = ontology.labels.get(mapping.label)
     if spec is None:
         violations.append(Violation("mapping.label", f"unknown label {mapping.label!r}", "unknown_label"))
+    elif spec.owned:
+        violations.append(owned_label(("mapping", "label"), mapping.label))
     else:
         for header, prop in mapping.columns.items():
             if prop not in spec.properties:
@@ -69,6 +71,13 @@ def parse_mapping(text: str, ontology: Ontology) -> SpecSheetMapping:
                         f"mapping.columns.{header}", f"{mapping.label} has no property {prop!r}", "unknown_property"
                     )
                 )
+            elif prop in spec.owned_properties:
+                violations.append(owned_property(("mapping", "columns", header), prop, mapping.label))
+        violations += [
+            owned_property(("mapping", "defaults", prop), prop, mapping.label)
+            for prop in mapping.defaults
+            if prop in spec.owned_properties
+        ]
     if violations:
         raise ViolationError(violations)
     return mapping
@@ -221,7 +230,11 @@ async def spec_sheet_batch(client: GraphClient, sheet_text: str, mapping_text: s
         raise ViolationError([Violation("mapping", "a spec_sheet upload needs a mapping file", "missing_mapping")])
     mapping = parse_mapping(mapping_text, ontology)
     settings = client.settings
-    known = await client.read_named("extraction/known_entities", limit=settings.extraction_max_known_entities)
+    known = await client.read_named(
+        "extraction/known_entities",
+        limit=settings.extraction_max_known_entities,
+        owned_labels=sorted(ontology.owned_labels),
+    )
     return parse_spec_sheet(
         sheet_text,
         mapping,

@@ -116,7 +116,7 @@ def ontology_terms(ontology: Ontology) -> Iterable[tuple[str, TermSense]]:
     """``kind`` enum values and the comma-separated examples in ``kind`` descriptions."""
     for label, spec in ontology.labels.items():
         kind = spec.properties.get("kind")
-        if kind is None:
+        if kind is None or spec.owned:  # a Job's kind ("training") names no knowledge to extract
             continue
         values = list(kind.enum or ())
         if kind.description:

@@ -4,6 +4,10 @@ Two passes: :func:`validate_batch` needs no database (labels, types, properties,
 endpoint pairs inside the batch, duplicates); :func:`validate_references` runs inside
 the write transaction with the labels of referenced nodes that already exist, so a
 dangling reference or a disallowed endpoint pair is caught before anything is written.
+
+Both refuse what the ontology's ``owned`` section reserves for the service (Job, Policy
+and EmbeddingModel nodes and every edge touching one, owned properties and relationship
+types): every ingest path goes through here, so none can forge the service's own state.
 """
 
 from __future__ import annotations
@@ -17,7 +21,16 @@ from pydantic import BaseModel
 from services.ingest.models import EdgeIn, IngestBatch, NodeIn
 from services.ontology import Ontology
 from services.ontology.validation import label_model, relationship_model, validate_properties_many
-from services.ontology.violations import Violation, VType, unknown_label, unknown_type
+from services.ontology.violations import (
+    Violation,
+    VType,
+    owned_endpoint,
+    owned_label,
+    owned_property,
+    owned_relationship,
+    unknown_label,
+    unknown_type,
+)
 
 
 @dataclass
@@ -67,13 +80,19 @@ def _node_pass(
         if node.label not in ontology.labels:
             violations.append(unknown_label(("nodes", i, "label"), node.label, ontology.labels))
             continue
+        # Kept for the edge pass even when refused, so edges to the node are named too.
         prepared.batch_labels[node.id] = node.label
+        if ontology.label(node.label).owned:
+            violations.append(owned_label(("nodes", i, "label"), node.label))
+            continue
         by_label.setdefault(node.label, []).append(i)
     nodes = batch.nodes
     for label, indexes in by_label.items():
         rows = prepared.node_rows.setdefault(label, [])
         items = [nodes[i] for i in indexes]
-        for i, props in _valid_properties(label_model(label, ontology), "nodes", indexes, items, ontology, violations):
+        model = label_model(label, ontology)
+        owned = ontology.label(label).owned_properties
+        for i, props in _valid_properties(model, owned, label, "nodes", indexes, items, ontology, violations):
             rows.append({"id": nodes[i].id, "props": props})
     return first_seen
 
@@ -101,8 +120,11 @@ def _edge_pass(
         if edge.type not in ontology.relationships:
             violations.append(unknown_type((*loc, "type"), edge.type, ontology.relationships))
             continue
-        by_type.setdefault(edge.type, []).append(i)
         spec = ontology.relationship(edge.type)
+        if spec.owned:
+            violations.append(owned_relationship((*loc, "type"), edge.type))
+            continue
+        by_type.setdefault(edge.type, []).append(i)
         for end, node_id, allowed in (
             ("source", edge.source, spec.from_labels),
             ("target", edge.target, spec.to_labels),
@@ -110,18 +132,24 @@ def _edge_pass(
             label = batch_labels.get(node_id)
             if label is None and node_id not in first_seen:
                 prepared.external_ids.add(node_id)
+            elif label is not None and ontology.label(label).owned:
+                violations.append(owned_endpoint((*loc, end), edge.type, node_id, label))
             elif label is not None and label not in allowed:
                 violations.append(_endpoint_violation((*loc, end), edge.type, end, node_id, label, allowed))
     edges = batch.edges
     for rel_type, indexes in by_type.items():
         rows = prepared.edge_rows.setdefault(rel_type, [])
         model = relationship_model(rel_type, ontology)
-        for i, props in _valid_properties(model, "edges", indexes, [edges[i] for i in indexes], ontology, violations):
+        owned = ontology.relationship(rel_type).owned_properties
+        items = [edges[i] for i in indexes]
+        for i, props in _valid_properties(model, owned, rel_type, "edges", indexes, items, ontology, violations):
             rows.append({"source": edges[i].source, "target": edges[i].target, "props": props})
 
 
 def _valid_properties(
     model: type[BaseModel],
+    owned: frozenset[str],
+    owner: str,
     section: str,
     indexes: list[int],
     items: Sequence[NodeIn | EdgeIn],
@@ -129,12 +157,21 @@ def _valid_properties(
     violations: list[Violation],
 ) -> Iterator[tuple[int, dict[str, Any]]]:
     """``(batch index, normalised properties)`` of the items of one label or type whose
-    properties are valid, checked in one call; the others' violations go to ``violations``."""
+    properties are valid, checked in one call; the others' violations go to ``violations``.
+    A property in ``owned`` (the service's alone) is refused by name; the rest of that
+    item is still checked, so the client sees every problem at once."""
     locs = [(section, i, "properties") for i in indexes]
-    checked = validate_properties_many(model, [item.properties for item in items], locs, ontology)
+    given = [item.properties for item in items]
+    refused: set[int] = set()
+    for position, (i, props) in enumerate(zip(indexes, given, strict=True)):
+        if not owned.isdisjoint(props):
+            violations.extend(owned_property((section, i, "properties", k), k, owner) for k in props if k in owned)
+            given[position] = {k: v for k, v in props.items() if k not in owned}
+            refused.add(i)
+    checked = validate_properties_many(model, given, locs, ontology)
     for i, (props, errors) in zip(indexes, checked, strict=True):
         violations.extend(errors)
-        if not errors:
+        if not errors and i not in refused:
             yield i, props
 
 
@@ -167,8 +204,8 @@ def validate_references(
     seen: set[tuple[str, str, str]] = set()
     for i, edge in enumerate(batch.edges):
         key = (edge.source, edge.type, edge.target)
-        if edge.type not in ontology.relationships or key in seen:
-            continue  # unknown types and duplicates are already reported by validate_batch
+        if edge.type not in ontology.relationships or key in seen or ontology.relationship(edge.type).owned:
+            continue  # unknown or owned types and duplicates are already reported by validate_batch
         seen.add(key)
         spec = ontology.relationship(edge.type)
         for end, node_id, allowed in (
@@ -186,6 +223,8 @@ def validate_references(
                         VType.DANGLING_REFERENCE,
                     )
                 )
+            elif label in ontology.labels and ontology.label(label).owned:
+                violations.append(owned_endpoint(("edges", i, end), edge.type, node_id, label))
             elif label not in allowed:
                 violations.append(_endpoint_violation(("edges", i, end), edge.type, end, node_id, label, allowed))
     return violations

@@ -2,12 +2,16 @@
 
 The ontology is data so that validation, the Cypher allow-lists, the DDL and the
 docs page can never drift apart: they are all derived from this one object.
+
+Its ``owned`` section says which labels, properties and relationship types the service
+manages itself (jobs, policies, embedding models, hashes, analytics): they are flagged
+``owned`` on the specs here, and no ingest path may set them.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from functools import lru_cache
+from dataclasses import dataclass, field, fields, replace
+from functools import cached_property, lru_cache
 from pathlib import Path
 from typing import Any, Literal, cast
 
@@ -30,6 +34,8 @@ class PropertySpec:
     required: bool = False
     description: str = ""
     enum: tuple[str, ...] | None = None
+    owned: bool = False
+    """Written only by the service; no ingest path may set it."""
 
 
 @dataclass(frozen=True)
@@ -37,6 +43,13 @@ class LabelSpec:
     name: str
     description: str
     properties: dict[str, PropertySpec]
+    owned: bool = False
+    """The service creates and writes every node of this label (and every edge touching one)."""
+
+    @cached_property
+    def owned_properties(self) -> frozenset[str]:
+        """Properties of this label that only the service writes (all of them if the label is owned)."""
+        return frozenset(name for name, spec in self.properties.items() if spec.owned)
 
 
 @dataclass(frozen=True)
@@ -46,6 +59,12 @@ class RelationshipSpec:
     from_labels: frozenset[str]
     to_labels: frozenset[str]
     properties: dict[str, PropertySpec]
+    owned: bool = False
+    """Only the service creates relationships of this type."""
+
+    @cached_property
+    def owned_properties(self) -> frozenset[str]:
+        return frozenset(name for name, spec in self.properties.items() if spec.owned)
 
     def allows(self, source_label: str, target_label: str) -> bool:
         return source_label in self.from_labels and target_label in self.to_labels
@@ -78,6 +97,14 @@ class Ontology:
             raise ValueError(f"relationship type {name!r} is not in the ontology")
         return name
 
+    @cached_property
+    def owned_labels(self) -> frozenset[str]:
+        return frozenset(name for name, spec in self.labels.items() if spec.owned)
+
+    @cached_property
+    def owned_relationships(self) -> frozenset[str]:
+        return frozenset(name for name, spec in self.relationships.items() if spec.owned)
+
 
 def _parse_property(name: str, raw: dict[str, Any], where: str) -> PropertySpec:
     ptype = raw.get("type")
@@ -99,17 +126,80 @@ def _parse_properties(raw: dict[str, Any] | None, where: str) -> dict[str, Prope
     return {name: _parse_property(name, spec, where) for name, spec in (raw or {}).items()}
 
 
+@dataclass(frozen=True)
+class _Owned:
+    """The ``owned`` section of the file, checked against the labels and types it names."""
+
+    labels: frozenset[str]
+    node_properties: frozenset[str]
+    label_properties: dict[str, frozenset[str]]
+    relationships: frozenset[str]
+    relationship_properties: dict[str, frozenset[str]]
+
+
+def _names(raw: Any, where: str) -> frozenset[str]:
+    if raw is None:
+        return frozenset()
+    if not isinstance(raw, list) or not all(isinstance(x, str) for x in raw):
+        raise ValueError(f"{where}: expected a list of names")
+    return frozenset(raw)
+
+
+def _parse_owned(raw: dict[str, Any] | None) -> _Owned:
+    raw = raw or {}
+    unknown = sorted(set(raw) - {f.name for f in fields(_Owned)})
+    if unknown:
+        raise ValueError(f"owned: unknown keys {unknown}")
+    return _Owned(
+        labels=_names(raw.get("labels"), "owned.labels"),
+        node_properties=_names(raw.get("node_properties"), "owned.node_properties"),
+        label_properties={
+            k: _names(v, f"owned.label_properties.{k}") for k, v in (raw.get("label_properties") or {}).items()
+        },
+        relationships=_names(raw.get("relationships"), "owned.relationships"),
+        relationship_properties={
+            k: _names(v, f"owned.relationship_properties.{k}")
+            for k, v in (raw.get("relationship_properties") or {}).items()
+        },
+    )
+
+
+def _mark_owned(
+    specs: dict[str, PropertySpec], owned: frozenset[str], where: str, *, everything: bool = False
+) -> dict[str, PropertySpec]:
+    missing = sorted(owned - specs.keys())
+    if missing:
+        raise ValueError(f"{where}: owned properties {missing} are not declared")
+    return {n: replace(s, owned=True) if everything or n in owned else s for n, s in specs.items()}
+
+
+def _check_known(names: Any, known: dict[str, Any], where: str) -> None:
+    unknown = sorted(set(names) - known.keys())
+    if unknown:
+        raise ValueError(f"{where}: unknown {unknown}")
+
+
 def load_ontology(path: Path = DEFAULT_ONTOLOGY_PATH) -> Ontology:
     """Parse and check the ontology file. Errors name the offending entry."""
     data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    owned = _parse_owned(data.get("owned"))
     common_node = _parse_properties(data.get("common_node_properties"), "common_node_properties")
+    common_node = _mark_owned(common_node, owned.node_properties, "owned.node_properties")
     common_edge = _parse_properties(data.get("common_edge_properties"), "common_edge_properties")
+    _check_known(owned.labels | owned.label_properties.keys(), data["labels"], "owned labels")
+    _check_known(owned.relationships | owned.relationship_properties.keys(), data["relationships"], "owned types")
     labels: dict[str, LabelSpec] = {}
     for name, raw in data["labels"].items():
         if not name.isidentifier() or name == BASE_LABEL:
             raise ValueError(f"labels.{name}: invalid label name")
         own = _parse_properties(raw.get("properties"), f"labels.{name}")
-        labels[name] = LabelSpec(name, str(raw.get("description", "")), {**common_node, **own})
+        props = _mark_owned(
+            {**common_node, **own},
+            owned.label_properties.get(name, frozenset()),
+            f"owned.label_properties.{name}",
+            everything=name in owned.labels,
+        )
+        labels[name] = LabelSpec(name, str(raw.get("description", "")), props, owned=name in owned.labels)
     relationships: dict[str, RelationshipSpec] = {}
     for name, raw in data["relationships"].items():
         if not name.isidentifier() or not name.isupper():
@@ -125,7 +215,13 @@ def load_ontology(path: Path = DEFAULT_ONTOLOGY_PATH) -> Ontology:
             description=str(raw.get("description", "")),
             from_labels=ends["from"],
             to_labels=ends["to"],
-            properties={**common_edge, **own},
+            properties=_mark_owned(
+                {**common_edge, **own},
+                owned.relationship_properties.get(name, frozenset()),
+                f"owned.relationship_properties.{name}",
+                everything=name in owned.relationships,
+            ),
+            owned=name in owned.relationships,
         )
     return Ontology(int(data["version"]), labels, relationships, path)
 

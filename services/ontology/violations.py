@@ -41,6 +41,7 @@ class VType(StrEnum):
     NOT_UTF8 = "not_utf8"
     TOO_LONG = "too_long"
     TOO_MANY_ROWS = "too_many_rows"
+    SERVICE_OWNED = "service_owned"
 
 
 def render_path(loc: Sequence[PathPart]) -> str:
@@ -124,3 +125,32 @@ def bad_cursor(loc: Loc, why: str = "cursor is not one this service issued") -> 
 
 def too_long(loc: Loc, what: str, limit: int) -> Violation:
     return Violation(loc, f"{what} is longer than {limit}", VType.TOO_LONG)
+
+
+# The ontology's ``owned`` section: what only the service writes (jobs, policies, models,
+# hashes, analytics). One type for all, so a client can filter them.
+
+
+def owned_label(loc: Loc, label: str) -> Violation:
+    return Violation(
+        loc, f"{label} nodes are managed by the service; no ingest may create or change them", VType.SERVICE_OWNED
+    )
+
+
+def owned_property(loc: Loc, name: str, owner: str) -> Violation:
+    return Violation(loc, f"{owner}.{name} is managed by the service; no ingest may set it", VType.SERVICE_OWNED)
+
+
+def owned_relationship(loc: Loc, rel_type: str) -> Violation:
+    return Violation(
+        loc, f"{rel_type} relationships are managed by the service; no ingest may create them", VType.SERVICE_OWNED
+    )
+
+
+def owned_endpoint(loc: Loc, rel_type: str, node_id: str, label: str) -> Violation:
+    return Violation(
+        loc,
+        f"{rel_type} to {label} {node_id!r}: relationships of service-managed {label} nodes are managed by the "
+        "service; no ingest may create them",
+        VType.SERVICE_OWNED,
+    )

@@ -52,3 +52,36 @@ def test_relationship_endpoints_must_be_known_labels(tmp_path: Path) -> None:
     )
     with pytest.raises(ValueError, match="unknown labels"):
         load_ontology(path)
+
+
+def test_the_service_owns_its_catalog() -> None:
+    ontology = get_ontology()
+    assert ontology.owned_labels == {"Job", "Policy", "EmbeddingModel"}
+    assert all(spec.owned for spec in ontology.label("Policy").properties.values()), "every metric of a Policy"
+    everywhere = {"pagerank", "community", "embedding", "embedding_version", "embedding_degree"}
+    for label in ontology.labels.values():
+        assert everywhere <= label.owned_properties, label.name
+    assert ontology.label("Configuration").owned_properties - everywhere == {"config_hash", "spec_json", "fused_into"}
+    assert not ontology.label("Configuration").owned and not ontology.label("Configuration").properties["name"].owned
+    assert ontology.owned_relationships == {"PRODUCED", "TRAINED_WITH", "FOR_TASK"}
+    assert ontology.relationship("SIMILAR_TO").owned_properties == {"fused"}
+
+
+@pytest.mark.parametrize(
+    ("owned", "message"),
+    [
+        ("owned: {labels: [Robot]}\n", "unknown"),
+        ("owned: {node_properties: [colour]}\n", "not declared"),
+        ("owned: {label_properties: {Task: [colour]}}\n", "not declared"),
+        ("owned: {relationships: [LIKES]}\n", "unknown"),
+        ("owned: {everything: true}\n", "unknown keys"),
+    ],
+)
+def test_the_owned_section_names_only_declared_things(tmp_path: Path, owned: str, message: str) -> None:
+    path = tmp_path / "ontology.yaml"
+    path.write_text(
+        "version: 1\nlabels:\n  Task: {description: t}\nrelationships: {}\n" + owned,
+        encoding="utf-8",
+    )
+    with pytest.raises(ValueError, match=message):
+        load_ontology(path)
