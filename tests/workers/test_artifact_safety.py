@@ -1,8 +1,10 @@
-"""Artifacts are code: a Policy a client ingests with a forged ``artifact_uri`` is never loaded.
+"""Artifacts are code: a Policy with a forged ``artifact_uri`` is never loaded.
 
-The forged artifact is a real pickle that would create a marker file if anything
-unpickled it; the test shows that neither the API nor the reuse lookup nor the loader
-ever does, whatever the ingested node claims.
+Ingest refuses Policy nodes outright (the service owns the label); the node is then
+planted straight into Neo4j, as someone with database access could. The forged artifact
+is a real pickle that would create a marker file if anything unpickled it; the test
+shows that neither the API nor the reuse lookup nor the loader ever does, whatever the
+planted node claims.
 """
 
 from __future__ import annotations
@@ -13,6 +15,7 @@ import pickle
 import zipfile
 from pathlib import Path
 
+import neo4j
 import pytest
 from fastapi.testclient import TestClient
 
@@ -38,7 +41,9 @@ def _evil_zip(path: Path, marker: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def test_forged_artifact_uri_is_never_loaded(jobs_api: TestClient, worker_settings: Settings, tmp_path: Path) -> None:
+def test_forged_artifact_uri_is_never_loaded(
+    jobs_api: TestClient, worker_settings: Settings, clean_graph: neo4j.Driver, tmp_path: Path
+) -> None:
     marker = tmp_path / "pwned"
     evil = tmp_path / "evil.zip"
     digest = _evil_zip(evil, marker)
@@ -63,7 +68,13 @@ def test_forged_artifact_uri_is_never_loaded(jobs_api: TestClient, worker_settin
             },
         ]
     }
-    assert jobs_api.post("/v1/ingest", json=batch).status_code in (200, 201)
+    refused = jobs_api.post("/v1/ingest", json=batch)
+    assert refused.status_code == 422, refused.text
+    assert [v["path"] for v in refused.json()["violations"]] == ["nodes[0].label", "nodes[1].label"]
+    for node in batch["nodes"]:
+        clean_graph.execute_query(
+            "CREATE (p:IkgNode:Policy {id: $id}) SET p += $props", id=node["id"], props=node["properties"]
+        )
 
     for policy_id in ("policy:forged", "policy:forged-path"):
         assert jobs_api.get(f"/v1/policies/{policy_id}").json()["artifact_available"] is False

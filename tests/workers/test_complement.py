@@ -13,6 +13,7 @@ from services import embedding
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.graph.client import GraphClient
+from services.jobs.sync_graph import SyncGraph
 from services.policies.complement import complement, representative
 from services.policies.seed import register_committed
 from services.seed.loader import seed_files
@@ -24,19 +25,30 @@ OLD = {
             "label": "Configuration",
             "properties": {"name": "4 UR5 reaching, earlier run", "n_agents": 4, "horizon": 75, "tolerance_m": 0.02},
         },
-        {
-            "id": "policy:old4",
-            "label": "Policy",
-            "properties": {"name": "earlier 4-arm policy", "success_rate": 0.5, "collision_rate": 0.1, "n_agents": 4},
-        },
     ],
     "edges": [
-        {"source": "policy:old4", "target": "configuration:old4", "type": "TRAINED_WITH"},
-        {"source": "configuration:old4", "target": "policy:old4", "type": "SOLVED_BY"},
         {"source": "task:multi_robot_reaching", "target": "configuration:old4", "type": "HAS_CONFIGURATION"},
         {"source": "configuration:old4", "target": "resource:ur5", "type": "USES_RESOURCE"},
     ],
 }
+OLD_POLICY = {"name": "earlier 4-arm policy", "success_rate": 0.5, "collision_rate": 0.1, "n_agents": 4}
+
+
+def register_old_policy(settings: Settings) -> None:
+    """The earlier policy through the service's own statement (ingest refuses Policy nodes)."""
+    graph = SyncGraph(settings)
+    try:
+        graph.write(
+            "policies/register_policy",
+            policy_id="policy:old4",
+            policy=OLD_POLICY,
+            configuration_id="configuration:old4",
+            configuration={},
+            task_id=None,
+            resource_ids=[],
+        )
+    finally:
+        graph.close()
 
 
 def test_representative_concatenates_node_and_neighbour_mean() -> None:
@@ -51,6 +63,7 @@ def test_similar_configurations_are_fused_into_the_better_policy(
 ) -> None:
     asyncio.run(seed_files(default_seed_files(), settings=worker_settings))
     jobs_api.post("/v1/ingest", json=OLD).raise_for_status()
+    register_old_policy(worker_settings)
     register_committed(worker_settings)
     committed_config = jobs_api.get("/v1/policies/policy:ur5x4").json()["configurations"][0]
 
