@@ -1,6 +1,7 @@
 """The one Settings class of the service (env prefix ``IKG_``).
 
-Outside dev mode it refuses unsafe defaults: no API keys, or the sample Neo4j password.
+Outside dev mode it refuses unsafe defaults: no API keys or short ones, no Neo4j password
+or a sample one, a Redis URL without a password.
 """
 
 from __future__ import annotations
@@ -8,14 +9,18 @@ from __future__ import annotations
 from functools import lru_cache
 from pathlib import Path
 from typing import Literal
+from urllib.parse import urlsplit
 
 from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 UNSAFE_PASSWORDS = frozenset({"", "changethis", "password", "neo4j", "changethis-please"})
-"""Sample passwords (the defaults, Neo4j's own, and the one in docker-compose.yml) that
-``IKG_ENV=prod`` refuses."""
+"""Sample passwords (the defaults, Neo4j's own, and the one docker-compose.yml once had)
+that ``IKG_ENV=prod`` refuses."""
+MIN_API_KEY_CHARS = 32
+"""Shortest API key ``IKG_ENV=prod`` accepts: 32 random characters are out of reach of
+guessing over the network (``openssl rand -hex 24`` gives 48)."""
 
 Scope = Literal["read", "write"]
 
@@ -194,10 +199,22 @@ class Settings(BaseSettings):
         if self.env == "prod":
             if not self.api_keys.get_secret_value().strip():
                 raise ValueError("IKG_API_KEYS must be set outside dev mode (IKG_ENV=prod)")
+            short = short_api_keys(self.api_keys.get_secret_value())
+            if short:
+                raise ValueError(
+                    f"IKG_API_KEYS: key item(s) #{', #'.join(map(str, short))} shorter than {MIN_API_KEY_CHARS} "
+                    "characters; outside dev mode (IKG_ENV=prod) every key must be at least that long"
+                )
             if self.neo4j_password is None:
                 raise ValueError("IKG_NEO4J_PASSWORD must be set outside dev mode (IKG_ENV=prod)")
             if self.neo4j_password.get_secret_value() in UNSAFE_PASSWORDS:
                 raise ValueError("IKG_NEO4J_PASSWORD is an unsafe default; set a real one")
+            redis = urlsplit(self.redis_url)
+            if redis.scheme in ("redis", "rediss") and not redis.password:
+                raise ValueError(
+                    "IKG_REDIS_URL has no password; outside dev mode (IKG_ENV=prod) Redis must require one "
+                    "(redis://:PASSWORD@host:6379/0)"
+                )
         return self
 
     @property
@@ -234,6 +251,13 @@ class Settings(BaseSettings):
     def embedding_dir(self) -> Path:
         """The content-addressed store of the embedding models' weights (``<sha256>.pt``)."""
         return self.var_dir / "embeddings"
+
+
+def short_api_keys(value: str) -> list[int]:
+    """Positions (1-based, as :func:`parse_api_keys` counts) of keys shorter than
+    :data:`MIN_API_KEY_CHARS`; the keys themselves are secrets and are never named."""
+    items = [raw.strip() for raw in value.split(",")]
+    return [i for i, item in enumerate(items, 1) if item and len(item.rpartition(":")[0]) < MIN_API_KEY_CHARS]
 
 
 def parse_api_keys(value: str) -> dict[str, Scope]:

@@ -5,7 +5,11 @@ from __future__ import annotations
 import pytest
 from pydantic import ValidationError
 
-from services.core.settings import REPO_ROOT, Settings, parse_api_keys
+from services.core.settings import MIN_API_KEY_CHARS, Settings, parse_api_keys
+
+KEY = "k" * MIN_API_KEY_CHARS
+REDIS = "redis://:redis-secret@127.0.0.1:6379/0"
+PROD = {"env": "prod", "api_keys": f"{KEY}:write", "neo4j_password": "s3cret-and-long", "redis_url": REDIS}
 
 
 def test_api_keys_parse_with_scopes() -> None:
@@ -21,19 +25,32 @@ def test_bad_key_items_are_refused(bad: str) -> None:
 
 def test_prod_refuses_missing_keys_and_sample_password() -> None:
     with pytest.raises(ValidationError, match="IKG_API_KEYS must be set"):
-        Settings(env="prod", api_keys="", neo4j_password="s3cret-and-long")
+        Settings(**{**PROD, "api_keys": ""})
     with pytest.raises(ValidationError, match="unsafe default"):
-        Settings(env="prod", api_keys="k:write", neo4j_password="changethis")
-    assert Settings(env="prod", api_keys="k:write", neo4j_password="s3cret-and-long").api_key_scopes == {"k": "write"}
+        Settings(**{**PROD, "neo4j_password": "changethis"})
+    assert Settings(**PROD).api_key_scopes == {KEY: "write"}
     assert Settings(env="dev").api_key_scopes == {}
 
 
 @pytest.mark.parametrize("sample", ["changethis", "changethis-please", "neo4j", "password"])
-def test_prod_refuses_every_sample_password_including_compose(sample: str) -> None:
+def test_prod_refuses_every_sample_password(sample: str) -> None:
     with pytest.raises(ValidationError, match="unsafe default"):
-        Settings(env="prod", api_keys="k:write", neo4j_password=sample)
-    compose = (REPO_ROOT / "docker-compose.yml").read_text()
-    assert "changethis-please" in compose  # the compose default is in the refused set
+        Settings(**{**PROD, "neo4j_password": sample})
+
+
+def test_prod_refuses_short_keys_naming_only_their_positions() -> None:
+    short = "s" * (MIN_API_KEY_CHARS - 1)
+    with pytest.raises(ValidationError, match=rf"#2, #3 shorter than {MIN_API_KEY_CHARS} characters") as error:
+        Settings(**{**PROD, "api_keys": f"{KEY}:write,{short}:read,abc:write"})
+    assert short not in str(error.value)
+    assert Settings(env="test", api_keys=f"{short}:write").api_key_scopes == {short: "write"}, "dev and test allow"
+
+
+@pytest.mark.parametrize("url", ["redis://127.0.0.1:6379/0", "redis://user@redis:6379/0", "rediss://redis:6380/0"])
+def test_prod_refuses_a_redis_url_without_password(url: str) -> None:
+    with pytest.raises(ValidationError, match="IKG_REDIS_URL has no password"):
+        Settings(**{**PROD, "redis_url": url})
+    assert Settings(**{**PROD, "redis_url": "rediss://:secret@redis:6380/0"}).redis_url.startswith("rediss://")
 
 
 def test_secrets_never_appear_in_errors_or_reprs() -> None:
@@ -43,10 +60,10 @@ def test_secrets_never_appear_in_errors_or_reprs() -> None:
     settings = Settings(api_keys="super-secret-key:write", neo4j_password="hunter2-hunter2")
     text = repr(settings) + str(settings) + settings.model_dump_json()
     assert "super-secret-key" not in text and "hunter2" not in text
-    prod = Settings(env="prod", api_keys="k:write", neo4j_password="s3cret-and-long")
+    prod = Settings(**PROD)
     assert prod.neo4j_auth()[1] == "s3cret-and-long"
 
 
 def test_prod_needs_an_explicit_password() -> None:
     with pytest.raises(ValidationError, match="IKG_NEO4J_PASSWORD must be set"):
-        Settings(env="prod", api_keys="k:write", neo4j_password=None)
+        Settings(**{**PROD, "neo4j_password": None})
