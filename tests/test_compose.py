@@ -2,7 +2,9 @@
 
 The compose file is the deployment path of the service; a variable name the Settings
 class does not know, or a port that drifts from the defaults, fails silently at run
-time, so it is checked here instead (no Docker engine needed).
+time, so it is checked here instead (no Docker engine needed). That it is secure by
+default (prod mode, required secrets, Redis password, Flower auth) is shown by
+tests/security/test_deployment.py with the helpers below.
 """
 
 from __future__ import annotations
@@ -11,18 +13,13 @@ import json
 import os
 import re
 import shutil
-import socket
 import subprocess
 import tempfile
-import time
-from pathlib import Path
 from typing import Any
 from urllib.parse import urlparse
 
 import pytest
-import redis
 import yaml
-from pydantic import ValidationError
 
 from services.core.settings import MIN_API_KEY_CHARS, REPO_ROOT, Settings
 
@@ -150,7 +147,7 @@ SECRETS = {
 """What an operator must set; the file gives none of them a default."""
 
 
-def _run_compose(*args: str, env: dict[str, str]) -> subprocess.CompletedProcess[str]:
+def run_compose(*args: str, env: dict[str, str]) -> subprocess.CompletedProcess[str]:
     """``docker compose config`` by the real compose CLI (the plugin .ci/run builds), with an
     empty env file, so a developer's ``.env`` does not change the outcome."""
     docker = shutil.which("docker")
@@ -178,8 +175,8 @@ def _run_compose(*args: str, env: dict[str, str]) -> subprocess.CompletedProcess
         )
 
 
-def _docker_compose_config(*args: str, env: dict[str, str] | None = None) -> dict[str, Any]:
-    result = _run_compose(*args, env={**SECRETS, **(env or {})})
+def docker_compose_config(*args: str, env: dict[str, str] | None = None) -> dict[str, Any]:
+    result = run_compose(*args, env={**SECRETS, **(env or {})})
     assert result.returncode == 0, result.stderr
     data = json.loads(result.stdout)
     assert isinstance(data, dict)
@@ -188,11 +185,11 @@ def _docker_compose_config(*args: str, env: dict[str, str] | None = None) -> dic
 
 @pytest.fixture(scope="module")
 def resolved() -> dict[str, Any]:
-    return _docker_compose_config("--profile", "flower")
+    return docker_compose_config("--profile", "flower")
 
 
 def test_docker_compose_config_resolves_the_full_stack(resolved: dict[str, Any]) -> None:
-    assert set(_docker_compose_config()["services"]) == {"neo4j", "redis", "api", "worker"}
+    assert set(docker_compose_config()["services"]) == {"neo4j", "redis", "api", "worker"}
     assert set(resolved["services"]) == {"neo4j", "redis", "api", "worker", "flower"}
     for name, service in resolved["services"].items():
         assert service.get("healthcheck") or name == "flower", f"{name} has no healthcheck"
@@ -229,91 +226,6 @@ def test_worker_is_scalable_and_configured_from_settings(resolved: dict[str, Any
 
 
 def test_compose_reads_overrides_from_the_environment() -> None:
-    data = _docker_compose_config(env={"IKG_WORKER_CONCURRENCY": "3"})
+    data = docker_compose_config(env={"IKG_WORKER_CONCURRENCY": "3"})
     assert data["services"]["worker"]["environment"]["IKG_WORKER_CONCURRENCY"] == "3"
     assert data["services"]["api"]["environment"]["IKG_API_KEYS"] == SECRETS["IKG_API_KEYS"]
-
-
-# ---------------------------------------------------------------- secure by default
-
-
-def test_without_its_secrets_compose_stops_and_names_each() -> None:
-    nothing = _run_compose(env={})
-    assert nothing.returncode != 0
-    for name in SECRETS:
-        assert f"required variable {name} is missing a value" in nothing.stderr, name
-        one_missing = _run_compose("--profile", "flower", env={k: v for k, v in SECRETS.items() if k != name})
-        assert one_missing.returncode != 0 and f"required variable {name} is missing" in one_missing.stderr
-    text = COMPOSE_FILE.read_text(encoding="utf-8")
-    for name in SECRETS:
-        assert not re.search(rf"\$\{{{name}:?-", text), f"{name} must have no default in the compose file"
-
-
-def test_the_stack_runs_in_prod_mode_which_the_settings_accept(resolved: dict[str, Any]) -> None:
-    for name in ("api", "worker"):
-        env = resolved["services"][name]["environment"]
-        assert env["IKG_ENV"] == "prod"
-        given = {k.removeprefix("IKG_").lower(): v for k, v in env.items() if k.startswith("IKG_")}
-        Settings(**given)  # the prod checks pass: long keys, a real Neo4j password, Redis with a password
-        short = {**given, "api_keys": "short-key:write"}
-        with pytest.raises(ValidationError, match=f"shorter than {MIN_API_KEY_CHARS}"):
-            Settings(**short)
-
-
-def test_redis_requires_its_password_and_every_client_carries_it(resolved: dict[str, Any], tmp_path: Path) -> None:
-    password = SECRETS["IKG_REDIS_PASSWORD"]
-    redis_service = resolved["services"]["redis"]
-    assert redis_service["environment"]["REDISCLI_AUTH"] == password  # what the healthcheck's redis-cli uses
-    assert password not in " ".join(redis_service["command"]), "not on a command line `ps` shows"
-    services = resolved["services"]
-    urls = [services[n]["environment"]["IKG_REDIS_URL"] for n in ("api", "worker")]
-    urls.append(services["flower"]["environment"]["CELERY_BROKER_URL"])
-    for url in urls:
-        assert urlparse(url).password == password and urlparse(url).hostname == "redis"
-    # The container's command for real, with the local redis-server on a free port.
-    command = redis_service["command"][-1]
-    assert command.endswith("exec redis-server /tmp/redis.conf")
-    port = _free_port()
-    script = command.replace("$$", "$").replace("/tmp/redis.conf", str(tmp_path / "redis.conf"))
-    script += f" --port {port} --dir {tmp_path}"
-    if shutil.which("redis-server") is None:
-        pytest.fail("redis-server is not installed (apt-get install -y redis-server)")
-    proc = subprocess.Popen(
-        ["sh", "-c", script], env={**os.environ, "REDISCLI_AUTH": password}, stdout=subprocess.DEVNULL
-    )
-    try:
-        _wait_for_port(port)
-        with pytest.raises(redis.AuthenticationError):
-            redis.Redis(port=port, socket_timeout=5).ping()
-        assert redis.Redis(port=port, password=password, socket_timeout=5).ping()
-    finally:
-        proc.terminate()
-        proc.wait(timeout=20)
-
-
-def test_flower_is_behind_basic_auth(resolved: dict[str, Any]) -> None:
-    flower = resolved["services"]["flower"]
-    assert flower["environment"]["FLOWER_BASIC_AUTH"] == f"ikg:{SECRETS['IKG_FLOWER_PASSWORD']}"
-    assert SECRETS["IKG_REDIS_PASSWORD"] not in " ".join(flower["command"]), "the broker URL is not on its command line"
-    assert "127.0.0.1:5555" in " ".join(f"{p['host_ip']}:{p['target']}" for p in flower["ports"])
-
-
-def test_secrets_stay_out_of_git_and_the_image() -> None:
-    for ignore in (REPO_ROOT / ".gitignore", DOCKERIGNORE):
-        assert ".env" in ignore.read_text(encoding="utf-8").split(), ignore.name
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def _wait_for_port(port: int, timeout: float = 20.0) -> None:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        with socket.socket() as s:
-            if s.connect_ex(("127.0.0.1", port)) == 0:
-                return
-        time.sleep(0.1)
-    raise AssertionError(f"nothing listens on {port}")

@@ -38,19 +38,16 @@ def test_prod_refuses_every_sample_password(sample: str) -> None:
         Settings(**{**PROD, "neo4j_password": sample})
 
 
-def test_prod_refuses_short_keys_naming_only_their_positions() -> None:
-    short = "s" * (MIN_API_KEY_CHARS - 1)
-    with pytest.raises(ValidationError, match=rf"#2, #3 shorter than {MIN_API_KEY_CHARS} characters") as error:
-        Settings(**{**PROD, "api_keys": f"{KEY}:write,{short}:read,abc:write"})
-    assert short not in str(error.value)
-    assert Settings(env="test", api_keys=f"{short}:write").api_key_scopes == {short: "write"}, "dev and test allow"
-
-
 @pytest.mark.parametrize("url", ["redis://127.0.0.1:6379/0", "redis://user@redis:6379/0", "rediss://redis:6380/0"])
 def test_prod_refuses_a_redis_url_without_password(url: str) -> None:
     with pytest.raises(ValidationError, match="IKG_REDIS_URL has no password"):
         Settings(**{**PROD, "redis_url": url})
     assert Settings(**{**PROD, "redis_url": "rediss://:secret@redis:6380/0"}).redis_url.startswith("rediss://")
+
+
+def test_dev_and_test_allow_short_keys() -> None:
+    short = "s" * (MIN_API_KEY_CHARS - 1)
+    assert Settings(env="test", api_keys=f"{short}:write").api_key_scopes == {short: "write"}
 
 
 def test_secrets_never_appear_in_errors_or_reprs() -> None:
