@@ -5,7 +5,7 @@ IKG := .venv/bin/ikg
 UV_VERSION := 0.13.8
 export IKG_ENV ?= dev
 
-.PHONY: install run stop test lint typecheck bench docs compose-plugin
+.PHONY: install run stop test lint typecheck bench docs compose-plugin prerequisites-run prerequisites-test
 
 install: .venv/.installed
 
@@ -33,7 +33,8 @@ RUN_DIR := $(or $(IKG_VAR_DIR),var)/run
 
 ## Start local Neo4j and Redis, seed the paper's examples and the committed policy, start
 ## one training worker (log in var/run/worker.log), serve the API on http://127.0.0.1:8000.
-run: install
+run: prerequisites-run
+	@$(MAKE) --no-print-directory install
 	$(IKG) neo4j start
 	@mkdir -p $(RUN_DIR)
 	@port=$(REDIS_PORT); \
@@ -61,9 +62,17 @@ stop:
 	-@if [ -f $(RUN_DIR)/redis.pid ]; then kill -TERM $$(cat $(RUN_DIR)/redis.pid) 2>/dev/null; rm -f $(RUN_DIR)/redis.pid; echo "redis stopped"; fi
 	-$(IKG) neo4j stop
 
-## The whole suite against a real Neo4j that the tests start themselves.
-test: install
-	$(PY) -m pytest
+## The whole suite against a real Neo4j, Redis and workers that the tests start themselves
+## (and stop again, also on Ctrl-C or SIGTERM).
+PYTEST_ARGS ?=
+test: prerequisites-test
+	@$(MAKE) --no-print-directory install
+	$(PY) -m pytest $(PYTEST_ARGS)
+
+## Name every missing system tool with its install line, in seconds, before anything else.
+prerequisites-run prerequisites-test:
+	@command -v python3 >/dev/null 2>&1 || { echo "missing: Python 3.11+ (apt-get install -y python3 python3-venv)" >&2; exit 1; }
+	@python3 services/core/prerequisites.py $(@:prerequisites-%=%)
 
 lint: install
 	.venv/bin/ruff check .

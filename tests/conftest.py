@@ -1,10 +1,12 @@
 """Session fixtures: a real Neo4j (started once, locally, unless IKG_NEO4J_URI points
-elsewhere) and the API in-process over it. Nothing here fakes a database."""
+elsewhere) and the API in-process over it. Nothing here fakes a database. Whatever the
+session starts is stopped when it ends, also on Ctrl-C or SIGTERM (tests/session_processes.py)."""
 
 from __future__ import annotations
 
 import os
 import socket
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -14,6 +16,7 @@ from fastapi.testclient import TestClient
 
 from services.core.settings import REPO_ROOT, Settings
 from services.graph.queries import get_queries
+from tests import session_processes
 
 WRITE_KEY = "test-write-key"
 READ_KEY = "test-read-key"
@@ -21,6 +24,21 @@ TEST_NEO4J_PORT = int(os.environ.get("IKG_TEST_NEO4J_PORT", "17687"))
 # The test Neo4j runs with authentication like any other; one password for the session,
 # in the environment so every Settings() (and every subprocess) of the tests uses it.
 os.environ.setdefault("IKG_NEO4J_PASSWORD", "ikg-test-only-password")
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    config.stash[_SESSION] = (session_processes.tag_session(), os.getpid())
+    session_processes.stop_on_signals()
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    tag, root = config.stash[_SESSION]
+    stopped = session_processes.sweep(tag, root)
+    if stopped:
+        print(f"\nstopped {len(stopped)} process(es) the test session left running: {sorted(stopped)}", file=sys.stderr)
+
+
+_SESSION = pytest.StashKey[tuple[str, int]]()
 
 
 def _free(port: int) -> bool:
