@@ -16,10 +16,10 @@ WORKDIR /app
 
 # Dependencies first, so code edits do not reinstall them.
 COPY pyproject.toml uv.lock ./
-RUN uv sync --frozen --no-dev --no-install-project
+RUN uv sync --frozen --no-dev --no-install-project --compile-bytecode
 
 COPY . .
-RUN uv sync --frozen --no-dev \
+RUN uv sync --frozen --no-dev --compile-bytecode \
     && useradd --create-home --uid 10001 ikg \
     && mkdir -p /app/var \
     && chown -R ikg:ikg /app/var

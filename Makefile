@@ -11,7 +11,7 @@ install: .venv/.installed
 
 .venv/.installed: pyproject.toml uv.lock
 	@command -v uv >/dev/null 2>&1 || python3 -m pip install --quiet "uv==$(UV_VERSION)"
-	uv sync --frozen --group bench
+	uv sync --frozen --group bench --compile-bytecode
 	@touch $@
 
 COMPOSE_VERSION := v5.6.0

@@ -10,7 +10,7 @@ import typer
 
 from services.core.settings import REPO_ROOT
 
-app = typer.Typer(no_args_is_help=True, help="Task decomposition and configuration search (Algorithm 1).")
+app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 DEFAULT_CASES = REPO_ROOT / "tests" / "data" / "decomposition_cases.yaml"
 DEFAULT_EVAL_OUT = REPO_ROOT / "bench" / "results" / "decompose_eval.json"
 

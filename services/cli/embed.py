@@ -12,7 +12,7 @@ import typer
 
 from services.embedding.config import EmbeddingConfig
 
-app = typer.Typer(help="GCN + TransE graph embeddings (Eq. 1-3).", no_args_is_help=True)
+app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 _DEFAULTS = EmbeddingConfig()
 
 

@@ -10,6 +10,7 @@ from typing import Any
 
 import typer
 
+from services.cli.commands import summary
 from services.core.settings import REPO_ROOT
 
 EVAL_RESULTS = REPO_ROOT / "bench" / "results" / "extraction_eval.json"
@@ -21,9 +22,7 @@ def _fmt(score: dict[str, Any]) -> str:
 
 
 def register(app: typer.Typer) -> None:
-    extract_app = typer.Typer(
-        help="Knowledge extraction from manufacturing text (spaCy + rules).", no_args_is_help=True
-    )
+    extract_app = typer.Typer(no_args_is_help=True, help=summary("extract"))
     app.add_typer(extract_app, name="extract")
 
     @extract_app.command("text")
@@ -93,9 +92,8 @@ def register(app: typer.Typer) -> None:
         out.write_text(json.dumps({"command": "ikg extract eval", **report}, indent=2) + "\n", encoding="utf-8")
         typer.echo(f"wrote {out}")
 
-    @app.command()
+    @app.command(help=summary("quality"))
     def quality(as_json: bool = typer.Option(False, "--json", help="Print the machine-readable report.")) -> None:
-        """Quality check of the graph: uniqueness, validity, consistency, dangling, orphan."""
         from services.core.settings import get_settings
         from services.graph.client import GraphClient, GraphUnavailable
         from services.quality.service import quality_report

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import typer
 
+from services.cli.commands import summary
 from services.core.settings import REPO_ROOT
 
 SEED_DIR = REPO_ROOT / "schema" / "seed"
@@ -22,15 +23,14 @@ def default_seed_files() -> list[Path]:
 
 
 def register(app: typer.Typer) -> None:
-    ontology_app = typer.Typer(help="The IKG ontology (schema/ontology.yaml).", no_args_is_help=True)
+    ontology_app = typer.Typer(no_args_is_help=True, help=summary("ontology"))
     app.add_typer(ontology_app, name="ontology")
 
-    @app.command()
+    @app.command(help=summary("seed"))
     def seed(
         files: list[Path] = typer.Argument(None, help="Batch files (YAML/JSON); default: every file in schema/seed/."),
         reset: bool = typer.Option(False, help="Delete every IKG node first."),
     ) -> None:
-        """Load the paper's examples (or the given batch files) through validated, idempotent ingest."""
         from services.seed.loader import SeedError, seed_files
 
         paths = files or default_seed_files()

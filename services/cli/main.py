@@ -1,29 +1,67 @@
-"""Entry point of the ``ikg`` CLI. Each concern registers its own sub-app."""
+"""Entry point of the ``ikg`` CLI. Each concern registers its own sub-app, loaded lazily.
+
+The command table is :data:`services.cli.commands.COMMANDS`; :class:`LazyGroup` lists it
+for ``ikg --help`` without importing anything, and imports a command's module only
+when that command is resolved (run, or asked for its own help).
+"""
 
 from __future__ import annotations
 
+import importlib
+
 import typer
+from typer import _click as click  # typer vendors click: its Command and Context are these
+from typer.core import TyperCommand, TyperGroup
 
-app = typer.Typer(help="Industrial knowledge graph + MARL service.", no_args_is_help=True)
-
-
-def _register() -> None:
-    # Imported here so that `ikg --help` pays for them once; an ImportError is a broken
-    # install and must surface, not silently drop a command group.
-    from services.cli import decompose, embed, extraction, graph_commands, marl, neo4j, serve, sim, worker
-
-    app.add_typer(neo4j.app, name="neo4j", help="Run the local (embedded) Neo4j 5.26.")
-    serve.register(app)
-    graph_commands.register(app)
-    worker.register(app)
-    extraction.register(app)
-    app.add_typer(decompose.app, name="decompose", help="Task decomposition and configuration search (Algorithm 1).")
-    app.add_typer(sim.app, name="sim", help="MuJoCo multi-UR5 scene tools.")
-    app.add_typer(embed.app, name="embed", help="GCN + TransE graph embeddings: train, status, refresh, eval.")
-    app.add_typer(marl.app, name="marl", help="Train and evaluate shared-parameter SAC.")
+from services.cli.commands import COMMANDS
 
 
-_register()
+def load(name: str) -> click.Command:
+    """The real click command of a top-level ``ikg`` command (imports its module)."""
+    entry = COMMANDS[name]
+    module = importlib.import_module(entry.module)
+    if hasattr(module, "app"):
+        command = typer.main.get_command(module.app)
+    else:
+        holder = typer.Typer()
+        module.register(holder)
+        command = typer.main.get_group(holder).commands[name]
+    command.name = name
+    command.help = command.help or entry.summary
+    command.short_help = entry.summary
+    return command
+
+
+class LazyGroup(TyperGroup):
+    """Lists the command table; loads a command only when it is resolved."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return list(COMMANDS)
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in COMMANDS:
+            return None
+        # A stand-in with the one-line help: enough for the command list of `ikg --help`.
+        summary = COMMANDS[cmd_name].summary
+        return TyperCommand(cmd_name, help=summary, short_help=summary)
+
+    def resolve_command(
+        self, ctx: click.Context, args: list[str]
+    ) -> tuple[str | None, click.Command | None, list[str]]:
+        name, command, rest = super().resolve_command(ctx, args)
+        if name is None or command is None:
+            return name, command, rest
+        return name, load(name), rest
+
+
+app = typer.Typer(cls=LazyGroup, help="Industrial knowledge graph + MARL service.", no_args_is_help=True)
+
+
+@app.callback()
+def _root() -> None:
+    # A callback makes the app a group even though its commands are resolved lazily.
+    return None
+
 
 if __name__ == "__main__":
     app()

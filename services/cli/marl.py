@@ -20,7 +20,7 @@ from services.cli.dataclass_options import OptionGroup, with_options
 from services.marl.config import EvalConfig, TrainConfig
 from services.sim.config import EnvConfig
 
-app = typer.Typer(no_args_is_help=True, help="Train and evaluate shared-parameter SAC.")
+app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 
 ENV_OPTIONS = OptionGroup(
     EnvConfig,

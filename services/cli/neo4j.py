@@ -10,7 +10,7 @@ import typer
 from services.core.settings import get_settings
 from services.neo4j_local import Neo4jLauncherError, launcher
 
-app = typer.Typer(help="Run the local (embedded) Neo4j 5.26.", no_args_is_help=True)
+app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 
 T = TypeVar("T")
 

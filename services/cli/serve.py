@@ -7,15 +7,16 @@ import secrets
 
 import typer
 
+from services.cli.commands import summary
+
 
 def register(app: typer.Typer) -> None:
-    @app.command()
+    @app.command(help=summary("serve"))
     def serve(
         host: str = typer.Option(None, help="Bind address (default IKG_API_HOST)."),
         port: int = typer.Option(None, help="Port (default IKG_API_PORT)."),
         workers: int = typer.Option(1, help="Uvicorn worker processes."),
     ) -> None:
-        """Serve the HTTP API (OpenAPI docs at /docs)."""
         import uvicorn
 
         from services.core.settings import get_settings

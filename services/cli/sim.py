@@ -7,7 +7,7 @@ from pathlib import Path
 
 import typer
 
-app = typer.Typer(no_args_is_help=True, help="MuJoCo multi-UR5 scene tools.")
+app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 
 
 def _layout(arms: int, layout: Path | None, shuffle_seed: int | None):  # type: ignore[no-untyped-def]

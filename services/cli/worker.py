@@ -6,13 +6,15 @@ import json
 
 import typer
 
-jobs_app = typer.Typer(help="Training jobs (the Celery worker pool).", no_args_is_help=True)
+from services.cli.commands import summary
+
+jobs_app = typer.Typer(no_args_is_help=True, help=summary("jobs"))
 
 
 def register(app: typer.Typer) -> None:
     app.add_typer(jobs_app, name="jobs")
 
-    @app.command()
+    @app.command(help=summary("worker"))
     def worker(
         queues: str = typer.Option("training,default", help="Comma-separated queues to consume."),
         concurrency: int = typer.Option(None, help="Pool processes; default IKG_WORKER_CONCURRENCY."),
@@ -20,7 +22,6 @@ def register(app: typer.Typer) -> None:
         hostname: str = typer.Option("ikg@%h", help="Worker node name (unique per worker on a host)."),
         pool: str = typer.Option("prefork", help="prefork (default; a killed child is detected) or solo."),
     ) -> None:
-        """Start a worker: trains queued jobs, writes policies back, runs the reconciler."""
         from services.core.settings import get_settings
         from workers.app import app as celery_app
 
