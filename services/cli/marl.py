@@ -17,7 +17,7 @@ from typing import Any
 import typer
 
 from services.cli.dataclass_options import OptionGroup, with_options
-from services.marl.config import EvalConfig, TrainConfig
+from services.marl.config import EvalConfig, SafetyConfig, TrainConfig
 from services.sim.config import EnvConfig
 
 app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
@@ -32,7 +32,7 @@ EVAL_ENV_OPTIONS = dataclasses.replace(ENV_OPTIONS, default_from="the policy art
 """The same options for ``eval``, where a left-out option keeps the artifact's recorded value."""
 TRAIN_OPTIONS = OptionGroup(
     TrainConfig,
-    skip=frozenset({"env"}),
+    skip=frozenset({"env", "safety"}),
     flags={
         "out_dir": "--out",
         "total_timesteps": "--timesteps",
@@ -41,6 +41,8 @@ TRAIN_OPTIONS = OptionGroup(
     },
 )
 EVAL_OPTIONS = OptionGroup(EvalConfig)
+SAFETY_OPTIONS = OptionGroup(SafetyConfig, prefix="safety_", skip=frozenset({"scales"}))
+"""``--safety-clearance`` etc.: the safety layer's settings (``SafetyConfig``)."""
 
 
 def _param(name: str, default: Any, annotation: Any) -> inspect.Parameter:
@@ -53,7 +55,8 @@ def train_config_from(values: dict[str, Any], base: TrainConfig | None = None) -
 
     base = base or TrainConfig()
     env = base.env.with_(**ENV_OPTIONS.changes(values))
-    config = base.with_(env=env, **TRAIN_OPTIONS.changes(values))
+    safety = dataclasses.replace(base.safety, **SAFETY_OPTIONS.changes(values))
+    config = base.with_(env=env, safety=safety, **TRAIN_OPTIONS.changes(values))
     if config.demo_controller not in BASELINES:
         raise typer.BadParameter(
             f"{config.demo_controller!r} is not one of {', '.join(BASELINES)}", param_hint="--demo-controller"
@@ -81,7 +84,7 @@ _TRAIN_EXTRA = [
 
 
 @app.command("train")
-@with_options(TRAIN_OPTIONS, ENV_OPTIONS, extra=_TRAIN_EXTRA)
+@with_options(TRAIN_OPTIONS, ENV_OPTIONS, SAFETY_OPTIONS, extra=_TRAIN_EXTRA)
 def train_cmd(**values: Any) -> None:
     """Train one SAC on all agents' transitions; write the artifact under --out."""
     from tqdm import tqdm
@@ -124,12 +127,33 @@ _EVAL_EXTRA = [
         typer.Option(None, help="PNG of the last episode's final poses."),
         Path | None,
     ),
+    _param(
+        "safety_layer",
+        typer.Option(
+            None,
+            "--safety-layer/--no-safety-layer",
+            help="Run under the safety layer (the --safety-* settings) or without one "
+            "(default: as the artifact's deployment records).",
+        ),
+        bool | None,
+    ),
     _param("as_json", typer.Option(False, "--json", help="Print one JSON object."), bool),
 ]
 
 
+def _safety_from(values: dict[str, Any], recorded: dict[str, Any] | None) -> SafetyConfig | None:
+    """The layer asked for: ``--safety-layer`` with the ``--safety-*`` settings over the
+    recorded (or default) ones, ``--no-safety-layer`` none, neither the recorded one."""
+    on = values.get("safety_layer")
+    changes = SAFETY_OPTIONS.changes(values)
+    if on is False or (on is None and recorded is None and not changes):
+        return None
+    base = SafetyConfig.from_dict(recorded) if recorded else SafetyConfig()
+    return dataclasses.replace(base, **changes)
+
+
 @app.command("eval")
-@with_options(EVAL_OPTIONS, EVAL_ENV_OPTIONS, extra=_EVAL_EXTRA)
+@with_options(EVAL_OPTIONS, EVAL_ENV_OPTIONS, SAFETY_OPTIONS, extra=_EVAL_EXTRA)
 def eval_cmd(**values: Any) -> None:
     """Deterministic evaluation on seeded episodes never used in training.
 
@@ -138,18 +162,20 @@ def eval_cmd(**values: Any) -> None:
     """
     if values["render"] is not None:
         os.environ.setdefault("MUJOCO_GL", "egl")
+    from services.marl.artifact import load_policy_artifact
     from services.marl.evaluate import evaluate
+    from services.marl.safety import deployed_safety
     from services.sim.scene import LayoutSpec
 
     ev = EvalConfig(**EVAL_OPTIONS.changes(values))
+    meta = load_policy_artifact(values["policy"])[1]
+    safety = _safety_from(values, deployed_safety(meta))
     overrides = EVAL_ENV_OPTIONS.changes(values)
     arms = overrides.pop("n_arms", None)
     shuffle = values["shuffle_seed"]
     layout = None
     if shuffle is not None:
-        from services.marl.artifact import load_policy_artifact
-
-        n = arms if arms is not None else int(load_policy_artifact(values["policy"])[1]["env_config"]["n_arms"])
+        n = arms if arms is not None else int(meta["env_config"]["n_arms"])
         layout = LayoutSpec.compact(n).shuffled(shuffle)
         arms = n
     report = evaluate(
@@ -161,6 +187,7 @@ def eval_cmd(**values: Any) -> None:
         layout_name="compact" if layout is None else f"shuffled:{shuffle}",
         env_overrides=overrides or None,
         render_png=values["render"],
+        safety=safety,
     )
     data = report.to_dict()
     if values["as_json"]:
@@ -170,6 +197,7 @@ def eval_cmd(**values: Any) -> None:
         typer.echo(f"{key:>20}: {data[key]:.3f}")
     typer.echo(f"{'per_arm_reach_rate':>20}: {data['per_arm_reach_rate']}")
     typer.echo(f"{'mean_steps_to_reach':>20}: {data['mean_steps_to_reach']}")
+    typer.echo(f"{'safety_layer':>20}: {data['extra']['safety_layer']}")
 
 
 _BASELINE_EXTRA = [
@@ -177,23 +205,30 @@ _BASELINE_EXTRA = [
         "kind",
         typer.Option(
             "prioritised",
-            help="scripted (joint IK) | cartesian (task P) | cylindrical (P) | prioritised",
+            help="scripted (joint IK) | cartesian (task P) | cylindrical (P) | prioritised | "
+            "planned (privileged look-ahead) | ompl (centralised, privileged OMPL reference)",
         ),
         str,
+    ),
+    _param(
+        "safety_layer",
+        typer.Option(False, "--safety-layer/--no-safety-layer", help="Run under the safety layer."),
+        bool,
     ),
     _param("as_json", typer.Option(False, "--json", help="Print one JSON object."), bool),
 ]
 
 
 @app.command("baseline")
-@with_options(EVAL_OPTIONS, ENV_OPTIONS, extra=_BASELINE_EXTRA)
+@with_options(EVAL_OPTIONS, ENV_OPTIONS, SAFETY_OPTIONS, extra=_BASELINE_EXTRA)
 def baseline_cmd(**values: Any) -> None:
     """Evaluate a hand-written controller in the same harness as the policy.
 
     Each kind commands its own action mode (recorded with the whole env config).
     """
     from services.marl.baselines import BASELINE_MODES, BASELINES
-    from services.marl.evaluate import run_episodes
+    from services.marl.evaluate import baseline_report
+    from services.marl.safety import install_safety_layer
     from services.sim.env import MultiUR5Env
 
     kind = values["kind"]
@@ -203,8 +238,9 @@ def baseline_cmd(**values: Any) -> None:
     if changes.get("action_mode", BASELINE_MODES[kind]) != BASELINE_MODES[kind]:
         raise typer.BadParameter(f"the {kind} baseline commands action mode {BASELINE_MODES[kind]}")
     env = MultiUR5Env(EnvConfig(**{**changes, "action_mode": BASELINE_MODES[kind]}))
+    layer = install_safety_layer(env, _safety_from(values, None))
     ev = EvalConfig(**EVAL_OPTIONS.changes(values))
-    report = run_episodes(env, BASELINES[kind](env), episodes=ev.episodes, seed=ev.seed, controller_name=kind)
+    report = baseline_report(env, kind, ev, layer)
     _echo_json(report.to_dict(), values["as_json"])
 
 

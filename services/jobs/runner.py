@@ -243,6 +243,7 @@ def _evaluate_and_write_back(
     from services.marl.config import EvalConfig
     from services.marl.evaluate import PolicyController, run_episodes
     from services.marl.plots import plot_learning_curves
+    from services.marl.safety import deployed_safety, install_safety_layer
     from services.policies.loader import load_model
     from services.sim.env import MultiUR5Env
 
@@ -256,6 +257,7 @@ def _evaluate_and_write_back(
     env_cfg = spec.env_config()
     model = load_model(store, sha256)
     env = MultiUR5Env(env_cfg.with_(seed=None))
+    install_safety_layer(env, deployed_safety(json.loads(json_path.read_text())))  # as it is deployed
     report = run_episodes(
         env, PolicyController(model, env.possible_agents), episodes=spec.final_eval_episodes, seed=EvalConfig().seed
     )

@@ -26,8 +26,9 @@ from services.sim.config import EnvConfig
 from services.sim.observation import POSITION_SCALE, layout_table
 from services.sim.ur5 import MAX_JOINT_SPEED
 
-FORMAT_VERSION = 2
-"""2: adds ``observation_layout`` and ``action_scaling``."""
+FORMAT_VERSION = 3
+"""2: adds ``observation_layout`` and ``action_scaling``; 3: adds ``deployment`` (the
+safety layer the policy runs under, or ``None``; records without it run without one)."""
 
 
 def sha256_file(path: Path) -> str:
@@ -106,6 +107,7 @@ def save_policy_artifact(
     metrics: dict[str, Any],
     seed: int,
     name: str = "policy",
+    deployment: dict[str, Any] | None = None,
 ) -> Path:
     """Write ``<name>.zip`` and ``<name>.json`` into ``out_dir``; return the JSON path."""
     out_dir = Path(out_dir)
@@ -126,6 +128,7 @@ def save_policy_artifact(
         "observation_layout": observation_layout(env_config),
         "action_scaling": action_scaling(env_config),
         "metrics": metrics,
+        "deployment": deployment or {"safety_layer": None},
         "versions": versions(),
         "created_at": datetime.now(UTC).isoformat(),
     }

@@ -11,6 +11,10 @@
 * ``planned``: not a controller but a look-ahead planner (``services.marl.planner``):
   it simulates the prioritised rule under every priority order and two clearances
   before the episode and plays the best. Privileged; the demonstrator.
+* ``ompl``: the classical reference (``services.marl.motion``): OMPL plans every arm's
+  joints at once before the episode (validity: MuJoCo contact at a 2 cm clearance), ruckig
+  times the path at the joint limits, and the arms track it. Centralised and privileged;
+  the demonstrator of the headline policy.
 
 Each baseline names the action mode it commands (``BASELINE_MODES``); the harness builds
 the environment in that mode and records it in the result.
@@ -41,6 +45,7 @@ BASELINE_MODES: dict[str, ActionMode] = {
     "cylindrical": "cylindrical",
     "prioritised": "cylindrical",
     "planned": "cylindrical",
+    "ompl": "joint",
 }
 """Baseline kind -> the action mode it commands."""
 
@@ -215,11 +220,23 @@ def _planned(env: MultiUR5Env) -> Any:
     return PlannedController(env)
 
 
+def _ompl(env: MultiUR5Env) -> Any:
+    """The OMPL reference (``services.marl.motion.reference``), imported on use: it loads OMPL."""
+    from services.marl.motion.reference import OmplReferenceController
+
+    return OmplReferenceController(env)
+
+
 BASELINES: dict[str, Callable[[MultiUR5Env], Any]] = {
     "scripted": ScriptedIKController,
     "cartesian": CartesianPController,
     "cylindrical": CylindricalPController,
     "prioritised": PrioritisedController,
     "planned": _planned,
+    "ompl": _ompl,
 }
 """Baseline kind -> controller factory."""
+PRIVILEGED: frozenset[str] = frozenset({"planned", "ompl"})
+"""Kinds that see the simulator's future or every arm's state: references, not baselines."""
+CENTRALISED: frozenset[str] = frozenset({"planned", "ompl"})
+"""Kinds that decide for every arm at once."""

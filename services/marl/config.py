@@ -9,10 +9,38 @@ from typing import Any, Literal
 from services.sim.config import EnvConfig
 
 CurriculumMetric = Literal["success", "reach"]
+Priority = Literal["progress", "index"]
 
 RECORDED_BEFORE: dict[str, Any] = {"curriculum_metric": "success"}
 """Fields whose default changed after results were recorded, with the value a record
 without the field ran with (``from_dict`` fills it in, so old runs stay reproducible)."""
+
+
+@dataclass(frozen=True)
+class SafetyConfig:
+    """The speed and separation monitoring rule."""
+
+    clearance: float = 0.02
+    """Protective separation (m) between the capsules of two arms."""
+    lookahead_steps: int = 2
+    """Control steps (40 ms each at 25 Hz) over which the held commands are rolled out."""
+    scales: tuple[float, ...] = (0.5, 0.0)
+    """Speed factors tried in turn on the arm that yields (the last one, 0, stops it)."""
+    priority: Priority = "progress"
+    """Which arm of a pair yields: ``progress``, the one farther from its target (the
+    other is finishing); ``index``, the one with the higher index."""
+    table: bool = True
+    """Also slow down an arm whose command is predicted to touch the table or an obstacle."""
+
+    def to_dict(self) -> dict[str, Any]:
+        return {**asdict(self), "scales": list(self.scales)}
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> SafetyConfig:
+        known = {k: v for k, v in data.items() if k in cls.__dataclass_fields__}
+        if "scales" in known:
+            known["scales"] = tuple(float(s) for s in known["scales"])
+        return cls(**known)
 
 
 @dataclass(frozen=True)
@@ -110,10 +138,20 @@ class TrainConfig:
     """Successful baseline episodes put in the replay buffer before learning (0: off)."""
     demo_controller: str = "prioritised"
     """Baseline that produces the demonstrations (one of ``services.marl.baselines``)."""
+    safety_layer: bool = False
+    """Train under the speed and separation monitoring layer (``services.marl.safety``,
+    settings in ``safety``) and record it as the policy's deployment, so every evaluation
+    of the artifact applies it too."""
+    safety: SafetyConfig = field(default_factory=SafetyConfig)
+    """The layer's settings (used with ``safety_layer``)."""
 
     @property
     def n_arms(self) -> int:
         return self.env.n_arms
+
+    def deployment(self) -> dict[str, Any]:
+        """How the trained policy is to be run (recorded in its artifact)."""
+        return {"safety_layer": self.safety.to_dict() if self.safety_layer else None}
 
     def with_(self, **changes: Any) -> TrainConfig:
         return replace(self, **changes)
@@ -124,6 +162,7 @@ class TrainConfig:
         data["out_dir"] = str(self.out_dir)
         data["init_policy"] = None if self.init_policy is None else str(self.init_policy)
         data["net_arch"] = list(self.net_arch)
+        data["safety"] = self.safety.to_dict()
         return data
 
     @classmethod
@@ -137,4 +176,6 @@ class TrainConfig:
             kwargs["init_policy"] = Path(kwargs["init_policy"])
         if "net_arch" in kwargs:
             kwargs["net_arch"] = tuple(kwargs["net_arch"])
+        if isinstance(kwargs.get("safety"), dict):
+            kwargs["safety"] = SafetyConfig.from_dict(kwargs["safety"])
         return cls(env=env, **kwargs)

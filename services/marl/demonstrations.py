@@ -3,6 +3,15 @@
 (``services.marl.baselines``) acting in the training action mode; only episodes in
 which the team succeeds are kept, so the buffer starts with examples of coordination
 rather than of the baseline's collisions.
+
+A demonstrator that commands another action mode than the policy's (the OMPL reference
+tracks joint paths in ``joint`` mode) plays in its own mode, and each transition stores the
+``task``-mode action that names the same flange motion: the flange's displacement over the
+step in the arm's base frame, over ``max_flange_speed`` and the control period, clipped to
++-1 (``relabel_task_actions``). Replayed in ``task`` mode it moves the flange the same way;
+the elbow and wrist may then take another posture than the demonstration's, which the
+stored next observation does not show. Only a ``task``-mode policy can take such
+demonstrations.
 """
 
 from __future__ import annotations
@@ -13,10 +22,13 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.buffers import ReplayBuffer
 
-from services.marl.baselines import BASELINES
+from services.marl.baselines import BASELINE_MODES, BASELINES
+from services.marl.config import SafetyConfig
+from services.marl.safety import install_safety_layer
 from services.marl.vec_env import AgentSlotVecEnv
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
+from services.sim.observation import OBS, POSITION_SCALE
 
 
 def add_demonstrations(
@@ -27,14 +39,23 @@ def add_demonstrations(
     episodes: int,
     seed: int,
     max_attempts_factor: int = 20,
+    safety: SafetyConfig | None = None,
 ) -> dict[str, Any]:
     """Run ``controller`` until ``episodes`` successful team episodes were stored.
 
     Every agent's transition goes in, exactly as the training loop stores them (the
     terminal observation replaces the auto-reset one). Gives up after
-    ``episodes * max_attempts_factor`` attempts. Returns counts for the run record.
+    ``episodes * max_attempts_factor`` attempts. ``safety``: the layer the policy trains
+    under, applied to the demonstrator too. Returns counts for the run record.
     """
-    env = MultiUR5Env(env_config.with_(seed=seed))
+    own_mode = BASELINE_MODES.get(controller, env_config.action_mode)
+    relabel = own_mode != env_config.action_mode
+    if relabel and (env_config.action_mode != "task" or own_mode != "joint"):
+        raise ValueError(
+            f"{controller} commands {own_mode} actions; only joint demonstrations relabel, into a task-mode policy"
+        )
+    env = MultiUR5Env(env_config.with_(seed=seed, action_mode=own_mode))
+    install_safety_layer(env, safety)  # the policy's own conditions, when it trains under the layer
     venv = AgentSlotVecEnv(env, seed=seed)
     ctrl = BASELINES[controller](env)
     stored = attempts = transitions = 0
@@ -57,6 +78,8 @@ def add_demonstrations(
                 real_next = next_obs.copy()
                 if done:
                     real_next = np.stack([info["terminal_observation"] for info in infos])
+                if relabel:
+                    action = relabel_task_actions(obs, real_next, env_config)
                 episode.append((obs.copy(), real_next, action, rewards, dones, infos))
                 obs = next_obs
             if not bool(episode[-1][5][0]["team_success"]):
@@ -69,9 +92,19 @@ def add_demonstrations(
         venv.close()
     return {
         "controller": controller,
+        "action_mode": own_mode,
+        "relabelled_to": env_config.action_mode if relabel else None,
         "episodes_stored": stored,
         "episodes_attempted": attempts,
         "transitions": transitions,
         "cpu_s": time.process_time() - cpu0,
         "wall_s": time.perf_counter() - wall0,
     }
+
+
+def relabel_task_actions(obs: np.ndarray, next_obs: np.ndarray, config: EnvConfig) -> np.ndarray:
+    """The task-mode actions (arms x 3) naming each flange's motion between two observations
+    (their ``flange`` fields are in the arm's base frame, over ``POSITION_SCALE``)."""
+    field = OBS["flange"]
+    moved = (next_obs[:, field] - obs[:, field]) * POSITION_SCALE
+    return np.asarray(np.clip(moved * config.control_hz / config.max_flange_speed, -1.0, 1.0), dtype=np.float32)

@@ -13,13 +13,14 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, Literal, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from services.marl.artifact import load_policy_artifact
-from services.marl.config import EvalConfig
+from services.marl.config import EvalConfig, SafetyConfig
+from services.marl.safety import deployed_safety, install_safety_layer
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 from services.sim.scene import LayoutSpec
@@ -199,10 +200,13 @@ def evaluate(
     deterministic: bool = True,
     env_overrides: dict[str, Any] | None = None,
     render_png: Path | None = None,
+    safety: SafetyConfig | None | Literal["artifact"] = "artifact",
 ) -> EvalReport:
     """Evaluate a saved policy artifact on ``n_arms`` arms without retraining.
 
     ``None`` means: the artifact's arm count, ``EvalConfig``'s episodes and seed.
+    ``safety``: the safety layer to run under; ``"artifact"`` (default) applies the one
+    the artifact records as its deployment, ``None`` runs without one.
     """
     defaults = EvalConfig()
     episodes = defaults.episodes if episodes is None else episodes
@@ -216,6 +220,7 @@ def evaluate(
         overrides=env_overrides,
     )
     env = MultiUR5Env(cfg)
+    layer = install_safety_layer(env, deployed_safety(meta) if safety == "artifact" else safety)
     controller = PolicyController(model, env.possible_agents, deterministic=deterministic)
     hook = None
     if render_png is not None:
@@ -231,6 +236,9 @@ def evaluate(
     )
     if render_png is not None:
         report.extra["render_png"] = str(render_png) if Path(render_png).exists() else None
+    report.extra["safety_layer"] = None if layer is None else layer.config.to_dict()
+    if layer is not None:
+        report.extra["safety_stats"] = layer.stats.summary()
     return report
 
 
@@ -246,3 +254,38 @@ def _render_last(episodes: int, path: Path) -> Callable[[int, MultiUR5Env], None
             pass
 
     return hook
+
+
+def baseline_report(
+    env: MultiUR5Env,
+    kind: str,
+    ev: EvalConfig,
+    layer: Any = None,
+) -> EvalReport:
+    """A hand-written controller (``services.marl.baselines``) in the policy's harness, with
+    what the safety layer did and, for the references, how they planned."""
+    from services.marl.baselines import BASELINES, CENTRALISED, PRIVILEGED
+
+    controller = BASELINES[kind](env)
+    grades: list[str] = []
+    report = run_episodes(
+        env,
+        controller,
+        episodes=ev.episodes,
+        seed=ev.seed,
+        controller_name=kind,
+        on_episode_end=lambda _k, e: grades.append(e.difficulty()),
+    )
+    report.extra["privileged"] = kind in PRIVILEGED
+    report.extra["centralised"] = kind in CENTRALISED
+    report.extra["safety_layer"] = None if layer is None else layer.config.to_dict()
+    if layer is not None:
+        report.extra["safety_stats"] = layer.stats.summary()
+    plans = getattr(controller, "plans", None)
+    if plans:
+        from services.marl.motion.reference import plan_summary
+
+        horizon_s = env.config.horizon / env.config.control_hz
+        report.extra["planning"] = plan_summary(plans, grades, horizon_s)
+        report.extra["planner_config"] = controller.config.to_dict()
+    return report

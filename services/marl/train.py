@@ -38,7 +38,9 @@ from services.marl.callbacks import (
 from services.marl.config import TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.plots import plot_learning_curves
+from services.marl.safety import install_safety_layer
 from services.marl.vec_env import ActiveSlotReplayBuffer, AgentSlotVecEnv
+from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 
 DEMO_SEED_OFFSET = 1_000_000
@@ -88,6 +90,13 @@ class RunCallbacks:
     stopper: StopOnTeamSuccess | None = None
 
 
+def deployed_env(env_config: EnvConfig, config: TrainConfig) -> MultiUR5Env:
+    """An env under the run's safety layer, if it trains with one (``TrainConfig.safety_layer``)."""
+    env = MultiUR5Env(env_config)
+    install_safety_layer(env, config.safety if config.safety_layer else None)
+    return env
+
+
 def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
     """SAC with the configured hyper-parameters (Algorithm 2 lines 1-5)."""
     if config.n_steps > 1 and config.env.min_arms is not None:
@@ -122,7 +131,7 @@ def build(config: TrainConfig) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | N
     torch.set_num_threads(config.torch_threads)
     set_random_seed(config.seed)
     Path(config.out_dir).mkdir(parents=True, exist_ok=True)
-    venv = AgentSlotVecEnv(MultiUR5Env(config.env.with_(seed=config.seed)), seed=config.seed)
+    venv = AgentSlotVecEnv(deployed_env(config.env.with_(seed=config.seed), config), seed=config.seed)
     model = make_model(config, venv)
     if config.init_policy is not None:
         init, _ = load_policy_artifact(config.init_policy, device=config.device)
@@ -135,6 +144,7 @@ def build(config: TrainConfig) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | N
             controller=config.demo_controller,
             episodes=config.demo_episodes,
             seed=config.seed + DEMO_SEED_OFFSET,
+            safety=config.safety if config.safety_layer else None,
         )
     return venv, model, demos
 
@@ -160,7 +170,7 @@ def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | Non
         # Judged on the compact layout even when training draws random ones (the headline).
         eval_cfg = config.env.with_(seed=None, layout_randomisation=False)
         run.evaluator = TeamEvalCallback(
-            lambda: MultiUR5Env(eval_cfg),
+            lambda: deployed_env(eval_cfg, config),
             episodes=config.eval_episodes,
             seed=config.eval_seed,
             callback_after_eval=run.stopper,
@@ -238,6 +248,7 @@ def package(model: SAC, config: TrainConfig, result: TrainResult) -> TrainResult
         env_config=config.env.to_dict(),
         metrics=metrics,
         seed=config.seed,
+        deployment=config.deployment(),
     )
     if result.curve:
         (out / "curve.json").write_text(json.dumps({"train": result.curve, "eval": result.eval_curve}))

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -109,6 +110,9 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         self._rules = cfg.target_rules()
         self._start_flanges = np.zeros((self.n, 3))
         self._prev_flanges = np.zeros((self.n, 3))
+        self.action_filter: Callable[[FloatArray], FloatArray] | None = None
+        """Applied to the clipped actions (arms x action size) before each step, unknown to
+        the controller: the deployment's safety layer (``services.marl.safety``)."""
 
     # ----------------------------------------------------------------- spaces
     @functools.cache  # noqa: B019 - spaces must be the same object
@@ -285,15 +289,13 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         dict[str, dict[str, Any]],
     ]:
         cfg = self.config
-        m, d = self.model, self.data
         act = np.zeros((self.n, self._act_space.shape[0]))
         for i, agent in enumerate(self.possible_agents[: self.n]):
             if agent in actions:
                 act[i] = np.clip(np.asarray(actions[agent], dtype=np.float64), -1.0, 1.0)
-        self._apply_action(act)
-        mujoco.mj_step(m, d, nstep=self._substeps)
-        mujoco.mj_kinematics(m, d)
-        mujoco.mj_comPos(m, d)
+        if self.action_filter is not None:
+            act = self.action_filter(act)
+        self.advance(act)
         self._step += 1
 
         dist = self._distances()
@@ -347,6 +349,15 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         if terminated or truncated:
             self.agents = []
         return obs, rewards, terms, truncs, infos
+
+    def advance(self, act: FloatArray) -> None:
+        """The physics of one control step under ``act`` (arms x action size, in [-1, 1]),
+        without the episode's bookkeeping: ``step`` uses it, and so does a look-ahead
+        between :meth:`snapshot` and :meth:`restore`."""
+        self._apply_action(act)
+        mujoco.mj_step(self.model, self.data, nstep=self._substeps)
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_comPos(self.model, self.data)
 
     def _apply_action(self, act: FloatArray) -> None:
         d = self.data

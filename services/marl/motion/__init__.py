@@ -1,0 +1,1 @@
+"""Classical motion planning for the multi-UR5 cell: the OMPL reference and its parts."""

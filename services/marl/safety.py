@@ -1,0 +1,154 @@
+"""A safety layer for any controller: speed and separation monitoring (after ISO/TS 15066).
+
+Before each control step it predicts, by rolling the commanded actions out for
+``lookahead_steps`` control steps on a snapshot of the same simulator
+(``MultiUR5Env.snapshot`` / ``advance`` / ``restore``), whether two arms would come closer
+than ``clearance`` (or an arm would touch the table). If so it scales the command of the
+pair's lower-priority arm down through ``scales`` (0 stops it) until the prediction is
+clear, then the higher-priority arm's if stopping the other is not enough. A pair already
+inside the clearance may move apart but not closer. The controller never learns of it:
+the layer is the env's ``action_filter``, so the policy, a baseline, the evaluation and
+the worker's evaluation all run under it the same way, and so does a robot-side
+controller that runs the exported ONNX actor (docs/marl.md).
+
+The policy artifact records the layer it is deployed with (``deployment.safety_layer``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from services.marl.config import SafetyConfig
+from services.marl.motion.clearance import ClearanceChecker
+from services.sim.env import MultiUR5Env
+
+FloatArray = NDArray[np.float64]
+__all__ = ["SafetyConfig", "SafetyLayer", "deployed_safety", "install_safety_layer"]
+
+
+@dataclass
+class SafetyStats:
+    """How often the layer stepped in (reset with the env's episodes by the caller)."""
+
+    steps: int = 0
+    interventions: int = 0
+    stops: int = 0
+    rollouts: int = 0
+
+    def summary(self) -> dict[str, float]:
+        """Counts and the share of control steps the layer changed."""
+        return {
+            "steps": self.steps,
+            "interventions": self.interventions,
+            "intervention_share": self.interventions / self.steps if self.steps else 0.0,
+            "stopped_arm_steps": self.stops,
+            "rollouts": self.rollouts,
+        }
+
+
+class SafetyLayer:
+    """The env's ``action_filter``: ``install(env)`` puts it in place."""
+
+    def __init__(self, env: MultiUR5Env, config: SafetyConfig | None = None) -> None:
+        self.env = env
+        self.config = config or SafetyConfig()
+        self.checker = ClearanceChecker(env, self.config.clearance)
+        self.stats = SafetyStats()
+        self._n_model = id(env.model)
+
+    def install(self) -> SafetyLayer:
+        self.env.action_filter = self
+        return self
+
+    def _pairs(self, qpos: FloatArray) -> dict[tuple[int, int], float]:
+        """Closest distance of every pair (arm, arm) or (arm, -1 for the table) within the clearance."""
+        if id(self.env.model) != self._n_model:  # a randomised layout compiled a new scene
+            self.checker = ClearanceChecker(self.env, self.config.clearance)
+            self._n_model = id(self.env.model)
+        return self.checker.pairs(qpos)
+
+    def _predict(self, act: FloatArray) -> dict[tuple[int, int], float]:
+        """Closest distance of each close pair over the look-ahead with ``act`` held."""
+        env = self.env
+        snap = env.snapshot()
+        worst: dict[tuple[int, int], float] = {}
+        try:
+            for _ in range(self.config.lookahead_steps):
+                env.advance(act)
+                for pair, dist in self._pairs(env.data.qpos).items():
+                    worst[pair] = min(dist, worst.get(pair, np.inf))
+        finally:
+            env.restore(snap)
+        self.stats.rollouts += 1
+        return worst
+
+    def _yielding(self, a: int, b: int) -> tuple[int, int]:
+        """(the arm that yields, the other) of pair ``(a, b)``."""
+        if self.config.priority == "index":
+            return (max(a, b), min(a, b))
+        env = self.env
+        dist = np.linalg.norm(env.data.site_xpos[env.flange_ids[[a, b]]] - env.targets[[a, b]], axis=1)
+        return (a, b) if dist[0] >= dist[1] else (b, a)
+
+    def _violations(
+        self, predicted: dict[tuple[int, int], float], now: dict[tuple[int, int], float]
+    ) -> list[tuple[int, int]]:
+        cfg = self.config
+        out = []
+        for pair, dist in predicted.items():
+            if pair[1] < 0 and not cfg.table:
+                continue
+            limit = cfg.clearance if pair[1] >= 0 else 0.0
+            # Inside the clearance already: moving apart (or holding the distance) is allowed.
+            if dist < limit and dist < now.get(pair, cfg.clearance) - 1e-4:
+                out.append(pair)
+        return out
+
+    def __call__(self, act: FloatArray) -> FloatArray:
+        """The actions to execute instead of ``act`` (arms x action size)."""
+        env = self.env
+        self.stats.steps += 1
+        levels = np.zeros(env.n, dtype=np.int64)  # index into (1.0, *scales)
+        factors = np.array((1.0, *self.config.scales))
+        now = self._pairs(env.data.qpos)
+        scaled = act
+        for _ in range(env.n * len(factors)):
+            scaled = act * factors[levels][:, None]
+            bad = self._violations(self._predict(scaled), now)
+            if not bad:
+                break
+            changed = False
+            for a, b in bad:
+                order = [a] if b < 0 else list(self._yielding(a, b))
+                for arm in order:
+                    if levels[arm] < len(factors) - 1:
+                        levels[arm] += 1
+                        changed = True
+                        break
+            if not changed:
+                break
+        if levels.any():
+            self.stats.interventions += 1
+            self.stats.stops += int((factors[levels] == 0).sum())
+        return np.asarray(act * factors[levels][:, None])
+
+
+def install_safety_layer(env: MultiUR5Env, config: SafetyConfig | dict[str, Any] | None) -> SafetyLayer | None:
+    """Put the layer of ``config`` (a ``SafetyConfig``, its dict or ``None``: no layer) on ``env``."""
+    if config is None:
+        env.action_filter = None
+        return None
+    if isinstance(config, dict):
+        config = SafetyConfig.from_dict(config)
+    return SafetyLayer(env, config).install()
+
+
+def deployed_safety(meta: dict[str, Any]) -> dict[str, Any] | None:
+    """The safety layer a policy artifact's metadata says it is deployed with (or ``None``)."""
+    deployment = meta.get("deployment") or {}
+    layer = deployment.get("safety_layer")
+    return dict(layer) if layer else None

@@ -1,0 +1,102 @@
+"""The safety layer: two arms sent into each other stop short of contact, for any controller."""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from services.marl.baselines import CylindricalPController
+from services.marl.config import SafetyConfig
+from services.marl.evaluate import run_episodes
+from services.marl.motion.clearance import ClearanceChecker
+from services.marl.safety import SafetyLayer, deployed_safety, install_safety_layer
+from services.sim.config import EnvConfig
+from services.sim.env import _READY_FLANGE_ANGLE, MultiUR5Env
+from services.sim.scene import LayoutSpec
+
+
+def _head_on() -> MultiUR5Env:
+    layout = LayoutSpec(base_positions=((-0.45, 0.0, 0.0), (0.45, 0.0, 0.0)), base_yaws=(0.0, math.pi))
+    return MultiUR5Env(EnvConfig(n_arms=2, layout=layout, action_mode="cylindrical", horizon=60))
+
+
+def _drive_together(env: MultiUR5Env) -> list[dict[str, dict[str, float]]]:
+    """Both arms sent to one point between them by a controller that knows nothing of the other."""
+    env.reset(seed=0)
+    for i in range(2):
+        env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
+    mujoco.mj_forward(env.model, env.data)
+    env.targets[:] = np.array([0.0, 0.0, 0.35])
+    env.model.site_pos[env.target_ids] = env.targets
+    ctrl = CylindricalPController(env)
+    infos = []
+    while env.agents:
+        _, _, _, _, info = env.step(ctrl(env.observe()))
+        infos.append(info)
+    return infos
+
+
+def test_without_the_layer_the_arms_collide() -> None:
+    infos = _drive_together(_head_on())
+    assert infos[-1]["ur5_0"]["team_collision"]
+
+
+def test_the_layer_stops_the_yielding_arm_before_contact_and_keeps_the_clearance() -> None:
+    env = _head_on()
+    layer = install_safety_layer(env, SafetyConfig(clearance=0.02))
+    assert isinstance(layer, SafetyLayer) and env.action_filter is layer
+    checker = ClearanceChecker(env, 0.02)
+    gaps = []
+    infos = []
+    env.reset(seed=0)
+    for i in range(2):
+        env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
+    mujoco.mj_forward(env.model, env.data)
+    env.targets[:] = np.array([0.0, 0.0, 0.35])
+    env.model.site_pos[env.target_ids] = env.targets
+    ctrl = CylindricalPController(env)
+    while env.agents:
+        _, _, _, _, info = env.step(ctrl(env.observe()))
+        infos.append(info)
+        gaps.append(checker.pairs(env.data.qpos).get((0, 1), 0.02))
+    assert not any(i["ur5_0"]["team_collision"] for i in infos)
+    assert len(infos) == 60  # held apart until the horizon
+    assert min(gaps) > 0.0
+    stats = layer.stats.summary()
+    assert stats["interventions"] > 0 and stats["stopped_arm_steps"] > 0
+
+
+def test_the_layer_leaves_free_motion_alone() -> None:
+    """Spread targets on a 2-arm cell: the same actions and the same episode with or without it."""
+    cfg = EnvConfig(n_arms=2, target_distribution="spread", action_mode="cylindrical")
+    plain, guarded = MultiUR5Env(cfg), MultiUR5Env(cfg)
+    layer = install_safety_layer(guarded, SafetyConfig())
+    a = run_episodes(plain, CylindricalPController(plain), episodes=3, seed=10_000)
+    b = run_episodes(guarded, CylindricalPController(guarded), episodes=3, seed=10_000)
+    assert layer is not None and layer.stats.interventions == 0
+    assert (a.success_rate, a.mean_episode_steps, a.mean_final_distance) == (
+        b.success_rate,
+        b.mean_episode_steps,
+        b.mean_final_distance,
+    )
+
+
+def test_index_priority_stops_the_higher_index_arm() -> None:
+    env = _head_on()
+    layer = install_safety_layer(env, SafetyConfig(priority="index"))
+    assert layer is not None
+    assert layer._yielding(0, 1) == (1, 0)
+
+
+def test_the_layer_is_removed_and_read_from_an_artifact() -> None:
+    env = _head_on()
+    install_safety_layer(env, SafetyConfig().to_dict())
+    assert env.action_filter is not None
+    install_safety_layer(env, None)
+    assert env.action_filter is None
+    assert deployed_safety({"deployment": {"safety_layer": None}}) is None
+    assert deployed_safety({}) is None  # artifacts from before the layer existed
+    recorded = SafetyConfig(clearance=0.03).to_dict()
+    assert SafetyConfig.from_dict(deployed_safety({"deployment": {"safety_layer": recorded}}) or {}).clearance == 0.03
