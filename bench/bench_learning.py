@@ -12,6 +12,12 @@ from ``TrainConfig`` / ``EnvConfig`` / ``EvalConfig``, like ``ikg marl train``.
     .venv/bin/python bench/bench_learning.py --seed 0 --demo-episodes 50 \\
         --budget-cpu-s 1740 --out var/runs/contested_s0 \\
         --json bench/results/learning_contested_s0.json
+
+Every run records the machine (CPU model, cores, load): a CPU-time budget buys a
+different number of transitions on another CPU, so the transitions are recorded too.
+The final evaluation runs as the policy is deployed (with the safety layer it records, if
+any) and again the other way, on the ``EvalConfig`` episodes and on its held-out range,
+and the policy's decision time per step is measured on the same machine.
 """
 
 from __future__ import annotations
@@ -25,10 +31,10 @@ from typing import Any
 import typer
 
 from services.cli.dataclass_options import OptionGroup, with_options
-from services.cli.marl import ENV_OPTIONS, TRAIN_OPTIONS, train_config_from
+from services.cli.marl import ENV_OPTIONS, SAFETY_OPTIONS, TRAIN_OPTIONS, train_config_from
 from services.marl.callbacks import ProgressCallback
 from services.marl.config import EvalConfig, TrainConfig
-from services.marl.evaluate import evaluate
+from services.marl.evaluate import decision_timing, evaluate, machine
 from services.marl.train import train
 from services.sim.config import EnvConfig
 from services.sim.scene import LayoutSpec
@@ -38,6 +44,16 @@ FINAL_EVAL_OPTIONS = OptionGroup(EvalConfig, prefix="final_")
 FLEX_ARMS = (2, 3, 5, 8)
 UNSEEN_LAYOUTS = (101, 102, 103)
 """Shuffle seeds of the 4-arm layouts never used in training (``LayoutSpec.shuffled``)."""
+
+
+CURVE_CPU_S = (1800.0, 3600.0)
+"""CPU seconds at which the learning curve is read for the tables (30 and 60 min)."""
+
+
+def at_cpu(rows: list[dict[str, float]], cpu_s: float) -> dict[str, float] | None:
+    """The last periodic evaluation at or before ``cpu_s`` of training CPU time."""
+    before = [r for r in rows if r.get("cpu_s", float("inf")) <= cpu_s]
+    return before[-1] if before else None
 
 
 def first_at(rows: list[dict[str, float]], key: str, level: float) -> dict[str, float] | None:
@@ -82,10 +98,37 @@ def flexibility(policy: Path, ev: EvalConfig, distribution: str, trained_arms: i
     return rows
 
 
-@with_options(TRAIN_OPTIONS, ENV_OPTIONS, FINAL_EVAL_OPTIONS, extra=EXTRA)
+def final_evaluations(policy: Path, cfg: TrainConfig, ev: EvalConfig) -> dict[str, Any]:
+    """As deployed and the other way (with / without the safety layer), on the evaluation
+    episodes and on the held-out range, plus the deployed policy on ``spread``."""
+    layer = cfg.safety if cfg.safety_layer else None
+    other = None if cfg.safety_layer else cfg.safety
+    dist = cfg.env.target_distribution
+    out: dict[str, Any] = {}
+    for name, safety in (("deployed", layer), ("other_layer", other)):
+        out[name] = evaluate(
+            policy, episodes=ev.episodes, seed=ev.seed, env_overrides={"target_distribution": dist}, safety=safety
+        ).to_dict()
+        print(name, out[name]["success_rate"], out[name]["collision_rate"], flush=True)
+    out["holdout"] = evaluate(
+        policy,
+        episodes=ev.holdout_episodes,
+        seed=ev.holdout_seed,
+        env_overrides={"target_distribution": dist},
+        safety=layer,
+    ).to_dict()
+    out["spread"] = evaluate(
+        policy, episodes=ev.episodes, seed=ev.seed, env_overrides={"target_distribution": "spread"}, safety=layer
+    ).to_dict()
+    return out
+
+
+@with_options(TRAIN_OPTIONS, ENV_OPTIONS, SAFETY_OPTIONS, FINAL_EVAL_OPTIONS, extra=EXTRA)
 def main(**values: Any) -> None:
     cfg: TrainConfig = train_config_from(values)
     ev = EvalConfig(**FINAL_EVAL_OPTIONS.changes(values))
+    host = machine()
+    print(json.dumps(host), flush=True)
     cpu0, wall0 = time.process_time(), time.perf_counter()
     budget_wall = values["budget_wall_s"]
 
@@ -98,15 +141,8 @@ def main(**values: Any) -> None:
 
     result = train(cfg, callback=ProgressCallback(report, every=5_000))
     cpu_s, wall_s = time.process_time() - cpu0, time.perf_counter() - wall0
-    finals = {
-        dist: evaluate(
-            result.artifact_path,
-            episodes=ev.episodes,
-            seed=ev.seed,
-            env_overrides={"target_distribution": dist},
-        ).to_dict()
-        for dist in ("contested", "spread")
-    }
+    evals = final_evaluations(result.artifact_path, cfg, ev)
+    finals = {cfg.env.target_distribution: evals["deployed"], "spread": evals["spread"]}
     at90 = first_at(result.eval_curve, "success_rate", 0.9)
     out: dict[str, Any] = {
         "benchmark": "learning",
@@ -123,6 +159,12 @@ def main(**values: Any) -> None:
         "cpu_s_to_90pct_eval_success": None if at90 is None else at90["cpu_s"],
         "final_eval": finals[cfg.env.target_distribution],
         "final_eval_by_distribution": finals,
+        "final_eval_other_layer": evals["other_layer"],
+        "final_eval_holdout": evals["holdout"],
+        "safety_layer": cfg.safety.to_dict() if cfg.safety_layer else None,
+        "decision_time": decision_timing(result.artifact_path, seed=ev.seed),
+        "machine": {**host, "load_after": machine()["load_average"]},
+        "curve_at_cpu_s": {str(t): at_cpu(result.eval_curve, t) for t in CURVE_CPU_S},
     }
     print(json.dumps({d: (r["success_rate"], r["collision_rate"]) for d, r in finals.items()}), flush=True)
     if values["flex"]:

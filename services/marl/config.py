@@ -31,6 +31,9 @@ class SafetyConfig:
     other is finishing); ``index``, the one with the higher index."""
     table: bool = True
     """Also slow down an arm whose command is predicted to touch the table or an obstacle."""
+    screen_distance: float = 0.3
+    """No roll-out while every pair is farther apart than this (m): at 180 deg/s a UR5's
+    elbow moves under 0.15 m in the two-step look-ahead, so two arms close at most twice that."""
 
     def to_dict(self) -> dict[str, Any]:
         return {**asdict(self), "scales": list(self.scales)}
@@ -52,6 +55,11 @@ class EvalConfig:
     seed: int = 10_000
     """First evaluation seed (episodes use ``seed, seed + 1, ...``); far from the
     training stream and from the periodic evaluation's ``TrainConfig.eval_seed``."""
+    holdout_episodes: int = 200
+    """Episodes of the second, held-out evaluation range."""
+    holdout_seed: int = 40_000
+    """First seed of the held-out range: never used in training, by the periodic
+    evaluation, the demonstrations (training seed + 1,000,000) or the first range."""
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

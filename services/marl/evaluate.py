@@ -289,3 +289,73 @@ def baseline_report(
         report.extra["planning"] = plan_summary(plans, grades, horizon_s)
         report.extra["planner_config"] = controller.config.to_dict()
     return report
+
+
+def machine() -> dict[str, Any]:
+    """The CPU a measurement ran on: a CPU-time budget means another number of transitions
+    on another CPU."""
+    import os
+    import platform
+
+    model = platform.processor() or "unknown"
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as fh:
+            names = [line.split(":", 1)[1].strip() for line in fh if line.startswith("model name")]
+        model = names[0] if names else model
+    except OSError:
+        pass
+    load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
+    return {"cpu_model": model, "cpus": os.cpu_count(), "load_average": [round(v, 2) for v in load]}
+
+
+def decision_timing(policy_path: Path, *, seed: int, steps: int = 600) -> dict[str, Any]:
+    """Time of one decision for every arm (one batched forward pass of the deployed policy)
+    and of the safety layer's check, over ``steps`` control steps of evaluation episodes,
+    in ms (p50 / p95): thread CPU time, which a shared machine's load does not inflate, and
+    wall time. Single thread, as deployed."""
+    import torch
+
+    torch.set_num_threads(1)
+    model, meta = load_policy_artifact(policy_path)
+    env = MultiUR5Env(
+        eval_env_config(meta["env_config"], n_arms=int(meta["env_config"]["n_arms"]), layout=None, tolerance=None)
+    )
+    layer = install_safety_layer(env, deployed_safety(meta) or SafetyConfig())
+    assert layer is not None
+    controller = PolicyController(model, env.possible_agents)
+    policy: dict[str, list[float]] = {"cpu": [], "wall": []}
+    checks: dict[str, list[float]] = {"cpu": [], "wall": []}
+    env.action_filter = TimedFilter(layer, checks)
+    k = 0
+    while len(policy["cpu"]) < steps:
+        obs, _ = env.reset(seed=seed + k)
+        k += 1
+        while env.agents and len(policy["cpu"]) < steps:
+            c0, w0 = time.thread_time(), time.perf_counter()
+            actions = controller(obs)
+            policy["cpu"].append(1e3 * (time.thread_time() - c0))
+            policy["wall"].append(1e3 * (time.perf_counter() - w0))
+            obs, _, _, _, _ = env.step(actions)
+
+    def pcts(values: dict[str, list[float]]) -> dict[str, float]:
+        return {
+            f"{clock}_{q}": float(np.percentile(v, int(q[1:]))) for clock, v in values.items() for q in ("p50", "p95")
+        }
+
+    return {"arms": env.n, "steps": len(policy["cpu"]), "policy_ms": pcts(policy), "safety_layer_ms": pcts(checks)}
+
+
+class TimedFilter:
+    """An action filter that records how long the wrapped one takes (ms, thread CPU and wall)."""
+
+    def __init__(
+        self, inner: Callable[[NDArray[np.float64]], NDArray[np.float64]], out: dict[str, list[float]]
+    ) -> None:
+        self.inner, self.out = inner, out
+
+    def __call__(self, act: NDArray[np.float64]) -> NDArray[np.float64]:
+        c0, w0 = time.thread_time(), time.perf_counter()
+        result = self.inner(act)
+        self.out["cpu"].append(1e3 * (time.thread_time() - c0))
+        self.out["wall"].append(1e3 * (time.perf_counter() - w0))
+        return result

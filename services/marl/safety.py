@@ -56,20 +56,32 @@ class SafetyLayer:
     def __init__(self, env: MultiUR5Env, config: SafetyConfig | None = None) -> None:
         self.env = env
         self.config = config or SafetyConfig()
-        self.checker = ClearanceChecker(env, self.config.clearance)
+        self._build()
         self.stats = SafetyStats()
-        self._n_model = id(env.model)
 
     def install(self) -> SafetyLayer:
         self.env.action_filter = self
         return self
 
+    def _build(self) -> None:
+        self.checker = ClearanceChecker(self.env, self.config.clearance)
+        self.screen = ClearanceChecker(self.env, self.config.screen_distance)
+        self._model_id = id(self.env.model)
+
     def _pairs(self, qpos: FloatArray) -> dict[tuple[int, int], float]:
         """Closest distance of every pair (arm, arm) or (arm, -1 for the table) within the clearance."""
-        if id(self.env.model) != self._n_model:  # a randomised layout compiled a new scene
-            self.checker = ClearanceChecker(self.env, self.config.clearance)
-            self._n_model = id(self.env.model)
+        if id(self.env.model) != self._model_id:  # a randomised layout compiled a new scene
+            self._build()
         return self.checker.pairs(qpos)
+
+    def _anything_near(self) -> bool:
+        """Two arms within ``screen_distance``, or (with ``table``) an arm within half of it
+        of the table."""
+        if id(self.env.model) != self._model_id:
+            self._build()
+        near = self.screen.pairs(self.env.data.qpos)
+        half = self.config.screen_distance / 2  # one arm alone closes on the table
+        return any(b >= 0 or (self.config.table and d < half) for (_, b), d in near.items())
 
     def _predict(self, act: FloatArray) -> dict[tuple[int, int], float]:
         """Closest distance of each close pair over the look-ahead with ``act`` held."""
@@ -112,6 +124,8 @@ class SafetyLayer:
         """The actions to execute instead of ``act`` (arms x action size)."""
         env = self.env
         self.stats.steps += 1
+        if not self._anything_near():
+            return act
         levels = np.zeros(env.n, dtype=np.int64)  # index into (1.0, *scales)
         factors = np.array((1.0, *self.config.scales))
         now = self._pairs(env.data.qpos)
