@@ -98,19 +98,24 @@ class PlannedController:
         return PrioritisedController(self.env, clearance=clearance, order=order, gain=self.gain, pan_gain=self.pan_gain)
 
     def _simulate(self, order: tuple[int, ...], clearance: float, start: EnvSnapshot) -> Rollout:
-        """Play one schedule from ``start`` to the episode's end, then go back to it."""
+        """Play one schedule from ``start`` to the episode's end, then go back to it.
+
+        The simulation runs without the env's action filter (a safety layer the planner
+        does not know of, like any controller): it plans, the layer guards what it plays."""
         env = self.env
         ctrl = self._rule(order, clearance)
         ctrl.reset()
         obs = env.observe()
         info: dict[str, Any] = {}
         steps = 0
+        guard, env.action_filter = env.action_filter, None
         try:
             while env.agents:
                 obs, _, _, _, infos = env.step(ctrl(obs))
                 info, steps = infos[env.possible_agents[0]], steps + 1
         finally:
             env.restore(start)
+            env.action_filter = guard
         self.rollouts += 1
         reached = sum(bool(i["reached"]) for i in infos.values())
         return Rollout(order, clearance, bool(info["team_success"]), bool(info["team_collision"]), reached, steps)

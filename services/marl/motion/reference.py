@@ -53,6 +53,9 @@ class OmplReferenceController:
     env: MultiUR5Env
     config: OmplConfig = field(default_factory=OmplConfig)
     plans: list[EpisodePlan] = field(default_factory=list)
+    cache: dict[bytes, PlanResult] | None = None
+    """Plans by episode (start state and targets): a second pass over the same episodes
+    (e.g. under the safety layer) plays the same plans instead of planning anew."""
     _traj: JointTrajectory | None = None
     _flanges: FloatArray | None = None
     _k: int = 0
@@ -63,7 +66,11 @@ class OmplReferenceController:
 
     def reset(self) -> None:
         env = self.env
-        result: PlanResult = plan_episode(env, self.config)
+        key = env.data.qpos.tobytes() + env.targets.tobytes()
+        cached = None if self.cache is None else self.cache.get(key)
+        result: PlanResult = cached if cached is not None else plan_episode(env, self.config)
+        if self.cache is not None:
+            self.cache[key] = result
         self._k = 0
         self._traj = None
         duration = None
