@@ -99,8 +99,8 @@ def flexibility(policy: Path, ev: EvalConfig, distribution: str, trained_arms: i
 
 
 def final_evaluations(policy: Path, cfg: TrainConfig, ev: EvalConfig) -> dict[str, Any]:
-    """As deployed and the other way (with / without the safety layer), on the evaluation
-    episodes and on the held-out range, plus the deployed policy on ``spread``."""
+    """As deployed and the other way (with / without the safety layer) on the evaluation
+    episodes, and as deployed on the held-out range."""
     layer = cfg.safety if cfg.safety_layer else None
     other = None if cfg.safety_layer else cfg.safety
     dist = cfg.env.target_distribution
@@ -116,9 +116,6 @@ def final_evaluations(policy: Path, cfg: TrainConfig, ev: EvalConfig) -> dict[st
         seed=ev.holdout_seed,
         env_overrides={"target_distribution": dist},
         safety=layer,
-    ).to_dict()
-    out["spread"] = evaluate(
-        policy, episodes=ev.episodes, seed=ev.seed, env_overrides={"target_distribution": "spread"}, safety=layer
     ).to_dict()
     return out
 
@@ -142,7 +139,7 @@ def main(**values: Any) -> None:
     result = train(cfg, callback=ProgressCallback(report, every=5_000))
     cpu_s, wall_s = time.process_time() - cpu0, time.perf_counter() - wall0
     evals = final_evaluations(result.artifact_path, cfg, ev)
-    finals = {cfg.env.target_distribution: evals["deployed"], "spread": evals["spread"]}
+    finals = {cfg.env.target_distribution: evals["deployed"]}
     at90 = first_at(result.eval_curve, "success_rate", 0.9)
     out: dict[str, Any] = {
         "benchmark": "learning",

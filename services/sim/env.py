@@ -274,6 +274,18 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             workspace_high=np.array(self.layout.workspace_high),
         )
 
+    def move_targets(self) -> FloatArray:
+        """New targets mid-episode (Ha et al.'s moving targets): drawn like the episode's
+        from the env's stream, around the flanges where they are now. The reach bookkeeping
+        starts over; the step count does not."""
+        self.targets = self._sample_targets()
+        self.model.site_pos[self.target_ids] = self.targets
+        mujoco.mj_kinematics(self.model, self.data)
+        self._hold = 0
+        self._first_reach[:] = -1
+        self._prev_dist = self._distances()
+        return self.targets
+
     def difficulty(self) -> Difficulty:
         """How contested this episode is (from the start flanges and the targets)."""
         return difficulty(self._start_flanges, self.targets, self.config.crossing_distance)
