@@ -65,8 +65,9 @@ class OmplConfig:
     clearance: float = 0.02
     """Validity margin (m): no two arms, and no arm and the table, closer than this (1 cm
     left a tracking error touching in 1 of 10 probe episodes; 2 cm none)."""
-    time_limit_s: float = 10.0
-    """Planning time per episode (process CPU seconds)."""
+    time_limit_s: float = 3.0
+    """Planning time per episode (process CPU seconds). Probe: the episodes RRT-Connect
+    had not solved after 3 s were still unsolved after 20 s (2 of 2)."""
     resolution_rad: float = 0.02
     """Joint-space distance (rad) between two validity checks along a motion."""
     range_rad: float = 1.0
