@@ -22,6 +22,7 @@ def render(results_dir: Path) -> str:
                 env["target_distribution"],
                 baseline_label(r["controller"]),
                 env["action_mode"],
+                "on" if r["extra"].get("safety_layer") else "off",
                 pct(r["success_rate"]),
                 pct(r["collision_rate"]),
                 pct(r["mean_reach_rate"]),
@@ -34,6 +35,7 @@ def render(results_dir: Path) -> str:
         "targets",
         "baseline",
         "action mode",
+        "safety layer",
         "success",
         "collision episodes",
         "arms reached",
@@ -43,5 +45,6 @@ def render(results_dir: Path) -> str:
     return (
         table(header, rows) + f"\n{ev['episodes']} episodes each, seeds {ev['seed']}+, 4 arms. Reproduce: "
         "`.venv/bin/python bench/bench_baselines.py` (all rows) or one row with "
-        "`ikg marl baseline --kind KIND --target-distribution TARGETS --json`.\n"
+        "`ikg marl baseline --kind KIND --target-distribution TARGETS [--safety-layer] --json`. "
+        "The OMPL reference is in its own table.\n"
     )

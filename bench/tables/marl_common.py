@@ -12,13 +12,15 @@ HEADLINE_GLOB = "learning_contested_s*.json"
 """One JSON per training seed of the 4-arm contested headline (``bench/bench_learning.py``)."""
 
 
-PRIVILEGED = frozenset({"planned"})
-"""Baselines that look ahead in the simulator (references and demonstrators, not
-decentralised controllers): labelled as such in the tables."""
-
-
 def baseline_label(controller: str) -> str:
-    return f"{controller}, a privileged planner" if controller in PRIVILEGED else controller
+    """Privileged kinds (they look ahead in the simulator or see every arm: references and
+    demonstrators, not decentralised controllers) are labelled as such."""
+    from services.marl.baselines import CENTRALISED, PRIVILEGED
+
+    if controller in PRIVILEGED:
+        kind = "centralised, privileged" if controller in CENTRALISED else "privileged"
+        return f"{controller}, a {kind} planner"
+    return controller
 
 
 def headline_runs(results_dir: Path) -> list[dict[str, Any]]:
@@ -47,12 +49,16 @@ def config_arguments(train_config: dict[str, Any], base: Any) -> list[str]:
     """The options (``"--flag value"`` each) that turn ``base`` (a ``TrainConfig``) into a
     recorded ``train_config``, generated through the CLI's own option groups; the seed and
     the run directory are left to the caller."""
-    from services.cli.marl import ENV_OPTIONS, TRAIN_OPTIONS
+    from services.cli.marl import ENV_OPTIONS, SAFETY_OPTIONS, TRAIN_OPTIONS
     from services.marl.config import TrainConfig
 
     recorded = TrainConfig.from_dict(train_config).to_dict()
     own = {k: v for k, v in recorded.items() if k not in {"env", "seed", "out_dir"}}
-    return pairs(TRAIN_OPTIONS.arguments(own, base=base) + ENV_OPTIONS.arguments(recorded["env"], base=base.env))
+    return pairs(
+        TRAIN_OPTIONS.arguments(own, base=base)
+        + ENV_OPTIONS.arguments(recorded["env"], base=base.env)
+        + SAFETY_OPTIONS.arguments(recorded["safety"], base=base.safety)
+    )
 
 
 def learning_command(run: dict[str, Any], json_name: str, *, flex: bool = False) -> str:

@@ -158,3 +158,43 @@ def load_policy_artifact(path: Path, *, device: str = "cpu") -> tuple[SAC, dict[
         raise ValueError(f"sha256 mismatch for {zip_path}: {actual} != {meta.get('sha256')}")
     model = SAC.load(zip_path, device=device)
     return model, meta
+
+
+def evaluation_record(report: dict[str, Any], *, holdout: dict[str, Any] | None, results_json: str) -> dict[str, Any]:
+    """The ``evaluation`` a committed policy carries: what the seed registers with it (the
+    configuration it was measured on, the episodes, the rates, the layer it ran under)."""
+
+    def rates(r: dict[str, Any]) -> dict[str, Any]:
+        return {
+            "episodes": int(r["episodes"]),
+            "seed": int(r["seed"]),
+            "success_rate": float(r["success_rate"]),
+            "collision_rate": float(r["collision_rate"]),
+        }
+
+    return {
+        "target_distribution": report["env_config"]["target_distribution"],
+        "n_arms": int(report["n_arms"]),
+        **rates(report),
+        "safety_layer": report.get("extra", {}).get("safety_layer"),
+        "by_difficulty": report.get("by_difficulty", {}),
+        "holdout": None if holdout is None else rates(holdout),
+        "results_json": results_json,
+    }
+
+
+def commit_policy(source: Path, target_dir: Path, evaluation: dict[str, Any]) -> Path:
+    """Copy an artifact to ``target_dir`` (zip checked against its sha256) with ``evaluation``
+    added to its JSON; the zip is unchanged, so the digest still holds."""
+    zip_path, json_path = resolve_artifact(source)
+    meta: dict[str, Any] = json.loads(json_path.read_text())
+    if sha256_file(zip_path) != meta.get("sha256"):
+        raise ValueError(f"sha256 mismatch for {zip_path}")
+    target_dir = Path(target_dir)
+    target_dir.mkdir(parents=True, exist_ok=True)
+    (target_dir / "policy.zip").write_bytes(zip_path.read_bytes())
+    meta["zip"] = "policy.zip"
+    meta["evaluation"] = evaluation
+    out = target_dir / "policy.json"
+    out.write_text(json.dumps(meta, indent=2, default=str))
+    return out

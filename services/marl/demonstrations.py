@@ -4,14 +4,14 @@
 which the team succeeds are kept, so the buffer starts with examples of coordination
 rather than of the baseline's collisions.
 
-A demonstrator that commands another action mode than the policy's (the OMPL reference
-tracks joint paths in ``joint`` mode) plays in its own mode, and each transition stores the
+A joint-space demonstrator for a ``task``-mode policy (the OMPL reference tracks joint
+paths in ``joint`` mode) plays in its own mode, and each transition stores the
 ``task``-mode action that names the same flange motion: the flange's displacement over the
 step in the arm's base frame, over ``max_flange_speed`` and the control period, clipped to
 +-1 (``relabel_task_actions``). Replayed in ``task`` mode it moves the flange the same way;
 the elbow and wrist may then take another posture than the demonstration's, which the
-stored next observation does not show. Only a ``task``-mode policy can take such
-demonstrations.
+stored next observation does not show. Every other demonstrator plays in the policy's
+own action mode.
 """
 
 from __future__ import annotations
@@ -48,12 +48,8 @@ def add_demonstrations(
     ``episodes * max_attempts_factor`` attempts. ``safety``: the layer the policy trains
     under, applied to the demonstrator too. Returns counts for the run record.
     """
-    own_mode = BASELINE_MODES.get(controller, env_config.action_mode)
-    relabel = own_mode != env_config.action_mode
-    if relabel and (env_config.action_mode != "task" or own_mode != "joint"):
-        raise ValueError(
-            f"{controller} commands {own_mode} actions; only joint demonstrations relabel, into a task-mode policy"
-        )
+    relabel = BASELINE_MODES.get(controller) == "joint" and env_config.action_mode == "task"
+    own_mode = "joint" if relabel else env_config.action_mode
     env = MultiUR5Env(env_config.with_(seed=seed, action_mode=own_mode))
     install_safety_layer(env, safety)  # the policy's own conditions, when it trains under the layer
     venv = AgentSlotVecEnv(env, seed=seed)

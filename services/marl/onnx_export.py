@@ -1,7 +1,9 @@
 """The deterministic actor as ONNX, so a robot-side controller needs neither this
 package nor torch: ``action = tanh(mu(latent_pi(obs)))``, already in ``[-1, 1]``; the
 artifact JSON's ``action_scaling`` says what +-1 means in the action mode, and its
-``observation_layout`` how to build the observation.
+``observation_layout`` how to build the observation. The export is the actor only: a
+policy whose ``deployment.safety_layer`` is set is measured, and must be run, with that
+layer between the actor and the arms (``services.marl.safety``, docs/marl.md).
 """
 
 from __future__ import annotations

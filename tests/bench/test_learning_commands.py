@@ -43,9 +43,9 @@ def test_the_generated_command_rebuilds_the_recorded_config(path: Path) -> None:
     seen: dict[str, Any] = {}
     app = typer.Typer()
     app.command()(
-        with_options(bench.TRAIN_OPTIONS, bench.ENV_OPTIONS, bench.FINAL_EVAL_OPTIONS, extra=bench.EXTRA)(
-            lambda **values: seen.update(values)
-        )
+        with_options(
+            bench.TRAIN_OPTIONS, bench.ENV_OPTIONS, bench.SAFETY_OPTIONS, bench.FINAL_EVAL_OPTIONS, extra=bench.EXTRA
+        )(lambda **values: seen.update(values))
     )
     result = CliRunner().invoke(app, shlex.split(command.removeprefix(LEARNING_SCRIPT)))
     assert result.exit_code == 0, result.output

@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 from services.cli.marl import app
 from services.marl.artifact import load_policy_artifact
 from services.marl.callbacks import ProgressCallback, TeamEpisodeMonitor, ToleranceCurriculum
-from services.marl.config import CurriculumMetric, EvalConfig, TrainConfig
+from services.marl.config import CurriculumMetric, EvalConfig, SafetyConfig, TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.evaluate import evaluate
 from services.marl.onnx_export import export_onnx, onnx_actions
@@ -303,3 +303,56 @@ def test_cli_rejects_an_unknown_demonstration_controller_before_any_work(tmp_pat
     assert result.exit_code == 2
     assert "planned" in result.output and "nope" in result.output
     assert not (tmp_path / "run").exists()
+
+
+def test_a_policy_trained_under_the_safety_layer_is_evaluated_under_it(tmp_path: Path) -> None:
+    result = train(tiny(tmp_path / "safe", safety_layer=True, safety=SafetyConfig(clearance=0.03)))
+    meta = json.loads(Path(result.artifact_path).read_text())
+    assert meta["deployment"]["safety_layer"]["clearance"] == 0.03
+    deployed = evaluate(result.artifact_path, episodes=2)
+    assert deployed.extra["safety_layer"]["clearance"] == 0.03
+    assert deployed.extra["safety_stats"]["steps"] > 0
+    assert evaluate(result.artifact_path, episodes=2, safety=None).extra["safety_layer"] is None
+    res = CliRunner().invoke(
+        app, ["eval", "--policy", str(result.artifact_path), "--episodes", "1", "--no-safety-layer", "--json"]
+    )
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.output)["extra"]["safety_layer"] is None
+    res = CliRunner().invoke(
+        app, ["eval", "--policy", str(result.artifact_path), "--episodes", "1", "--safety-clearance", "0.05", "--json"]
+    )
+    assert json.loads(res.output)["extra"]["safety_layer"]["clearance"] == 0.05
+
+
+def test_a_policy_without_a_recorded_layer_runs_without_one_unless_asked(trained: TrainResult) -> None:
+    meta = json.loads(Path(trained.artifact_path).read_text())
+    assert meta["deployment"] == {"safety_layer": None}
+    assert evaluate(trained.artifact_path, episodes=1).extra["safety_layer"] is None
+    res = CliRunner().invoke(
+        app, ["eval", "--policy", str(trained.artifact_path), "--episodes", "1", "--safety-layer", "--json"]
+    )
+    assert json.loads(res.output)["extra"]["safety_layer"] == SafetyConfig().to_dict()
+
+
+def test_cli_baseline_ompl_is_labelled_centralised_and_privileged_and_takes_the_layer() -> None:
+    res = CliRunner().invoke(
+        app, ["baseline", "--kind", "ompl", "--episodes", "1", "--seed", "10006", "--safety-layer", "--json"]
+    )
+    assert res.exit_code == 0, res.output
+    data = json.loads(res.output)
+    assert data["env_config"]["action_mode"] == "joint"
+    assert data["extra"]["privileged"] and data["extra"]["centralised"]
+    assert data["extra"]["safety_layer"] == SafetyConfig().to_dict()
+    assert data["extra"]["planning"]["all"]["episodes"] == 1
+
+
+def test_ompl_demonstrations_are_relabelled_for_a_task_mode_policy() -> None:
+    cfg = EnvConfig(n_arms=2, target_distribution="spread")
+    venv = AgentSlotVecEnv(MultiUR5Env(cfg), seed=0)
+    model = make_model(tiny(Path("var/unused"), env=cfg, tensorboard=False), venv)
+    assert model.replay_buffer is not None
+    out = add_demonstrations(model.replay_buffer, cfg, controller="ompl", episodes=1, seed=10_000)
+    assert out["action_mode"] == "joint" and out["relabelled_to"] == "task"
+    assert out["episodes_stored"] == 1
+    stored = model.replay_buffer.actions[: model.replay_buffer.pos]
+    assert stored.shape[-1] == 3 and np.abs(stored).max() <= 1.0
