@@ -185,7 +185,9 @@ def evaluation_record(report: dict[str, Any], *, holdout: dict[str, Any] | None,
 
 def commit_policy(source: Path, target_dir: Path, evaluation: dict[str, Any]) -> Path:
     """Copy an artifact to ``target_dir`` (zip checked against its sha256) with ``evaluation``
-    added to its JSON; the zip is unchanged, so the digest still holds."""
+    added to its JSON and its deployment set to the safety layer it was evaluated under
+    (a policy trained without the layer can be deployed with it); the zip is unchanged,
+    so the digest still holds."""
     zip_path, json_path = resolve_artifact(source)
     meta: dict[str, Any] = json.loads(json_path.read_text())
     if sha256_file(zip_path) != meta.get("sha256"):
@@ -195,6 +197,7 @@ def commit_policy(source: Path, target_dir: Path, evaluation: dict[str, Any]) ->
     (target_dir / "policy.zip").write_bytes(zip_path.read_bytes())
     meta["zip"] = "policy.zip"
     meta["evaluation"] = evaluation
+    meta["deployment"] = {**meta.get("deployment", {}), "safety_layer": evaluation["safety_layer"]}
     out = target_dir / "policy.json"
     out.write_text(json.dumps(meta, indent=2, default=str))
     return out

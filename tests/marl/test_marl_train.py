@@ -12,7 +12,7 @@ from stable_baselines3.common.buffers import NStepReplayBuffer, ReplayBuffer
 from typer.testing import CliRunner
 
 from services.cli.marl import app
-from services.marl.artifact import load_policy_artifact
+from services.marl.artifact import commit_policy, evaluation_record, load_policy_artifact
 from services.marl.callbacks import ProgressCallback, TeamEpisodeMonitor, ToleranceCurriculum
 from services.marl.config import CurriculumMetric, EvalConfig, SafetyConfig, TrainConfig
 from services.marl.demonstrations import add_demonstrations
@@ -356,3 +356,16 @@ def test_ompl_demonstrations_are_relabelled_for_a_task_mode_policy() -> None:
     assert out["episodes_stored"] == 1
     stored = model.replay_buffer.actions[: model.replay_buffer.pos]
     assert stored.shape[-1] == 3 and np.abs(stored).max() <= 1.0
+
+
+def test_a_committed_policy_carries_its_evaluation_and_deployment(trained: TrainResult, tmp_path: Path) -> None:
+    report = evaluate(trained.artifact_path, episodes=2, safety=SafetyConfig()).to_dict()
+    record = evaluation_record(report, holdout=None, results_json="results.json")
+    assert record["target_distribution"] == "contested" and record["n_arms"] == 2
+    assert {"episodes", "seed", "success_rate", "collision_rate"} <= set(record)
+    out = commit_policy(trained.artifact_path, tmp_path / "committed", record)
+    meta = json.loads(out.read_text())
+    assert meta["evaluation"] == record
+    assert meta["deployment"]["safety_layer"] == SafetyConfig().to_dict()
+    _, loaded = load_policy_artifact(out)  # the zip's digest still holds
+    assert evaluate(out, episodes=1).extra["safety_layer"] == SafetyConfig().to_dict()
