@@ -24,6 +24,7 @@ RUN_JOB_TASK = "ikg.jobs.run"
 RECONCILE_TASK = "ikg.jobs.reconcile"
 PING_TASK = "ikg.ping"
 COMPLEMENT_TASK = "ikg.policies.complement"
+EMBEDDING_REFRESH_TASK = "ikg.embedding.refresh"
 
 
 def make_celery(settings: Settings, *, results: bool = True) -> Celery:
@@ -39,6 +40,7 @@ def make_celery(settings: Settings, *, results: bool = True) -> Celery:
             RECONCILE_TASK: {"queue": DEFAULT_QUEUE},
             PING_TASK: {"queue": DEFAULT_QUEUE},
             COMPLEMENT_TASK: {"queue": DEFAULT_QUEUE},
+            EMBEDDING_REFRESH_TASK: {"queue": DEFAULT_QUEUE},
         },
         task_serializer="json",
         result_serializer="json",

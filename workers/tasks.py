@@ -17,6 +17,7 @@ from celery import Task
 from celery.signals import worker_init, worker_process_init, worker_ready, worker_shutdown
 from pydantic import BaseModel, ConfigDict, Field
 
+from services.embedding.refresh_schedule import run_scheduled_refresh
 from services.ingest.models import NODE_ID_PATTERN
 from services.jobs.queue import enqueue
 from services.jobs.reconciler import ReconcileReport, reconcile
@@ -26,6 +27,7 @@ from services.policies.complement import run_complement
 from workers.app import (
     COMPLEMENT_TASK,
     DEFAULT_QUEUE,
+    EMBEDDING_REFRESH_TASK,
     PING_TASK,
     RECONCILE_TASK,
     RUN_JOB_TASK,
@@ -71,6 +73,12 @@ def complement_task(payload: dict[str, Any]) -> dict[str, Any]:
     report = run_complement(settings, configuration_id=body.configuration_id, new_node_ids=body.new_node_ids)
     process_graph(settings).write("jobs/set_job_props", id=body.job_id, props={"complement_json": json.dumps(report)})
     return report
+
+
+@app.task(name=EMBEDDING_REFRESH_TASK, acks_late=True)
+def embedding_refresh_task() -> dict[str, Any]:
+    """Re-embed what ingests made stale (debounced; queued by the API after a write)."""
+    return run_scheduled_refresh(settings_of(app))
 
 
 def reconcile_once() -> ReconcileReport:

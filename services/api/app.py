@@ -30,6 +30,7 @@ from services.api.routes import (
     semantic,
 )
 from services.core.settings import Settings, get_settings
+from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
 from services.ontology import get_ontology
@@ -97,6 +98,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     app.state.settings = settings
     app.state.celery = _make_celery(settings)
+    app.state.embedding_refresh = RefreshScheduler(settings, app.state.celery)
     app.state.artifacts = ArtifactStore(settings.artifact_store_dir)
 
     def openapi() -> dict[str, Any]:

@@ -27,6 +27,7 @@ from fastapi.routing import APIRoute, iter_route_contexts
 from fastapi.security import APIKeyHeader
 
 from services.core.settings import Scope, Settings
+from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient
 from services.ontology import Ontology
 
@@ -49,7 +50,14 @@ async def get_ontology_dep(request: Request) -> Ontology:
     return ontology
 
 
+async def get_refresh_scheduler(request: Request) -> RefreshScheduler:
+    scheduler: RefreshScheduler = request.app.state.embedding_refresh
+    return scheduler
+
+
 ClientDep = Annotated[GraphClient, Depends(get_client)]
+RefreshDep = Annotated[RefreshScheduler, Depends(get_refresh_scheduler)]
+"""Asks for the debounced embedding refresh after a write (``services.embedding.refresh_schedule``)."""
 SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
 OntologyDep = Annotated[Ontology, Depends(get_ontology_dep)]
 

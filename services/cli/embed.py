@@ -84,6 +84,43 @@ def train(
     )
 
 
+def ensure_trained(settings: Any) -> None:
+    """Train the default embedding model on the graph unless a usable current one covers
+    every node (what ``ikg seed`` runs, so Algorithm 1's semantic steps are on), with a
+    progress bar and one summary line."""
+    import time
+
+    from services.decomposition.semantic_index import ensure_embeddings
+    from services.graph.client import GraphClient
+
+    bar = None
+
+    def progress(epoch: int, loss: float) -> None:
+        nonlocal bar
+        if bar is None:
+            bar = _bar(_DEFAULTS.epochs, "embedding")
+        bar.update(epoch - bar.n)
+        bar.set_postfix(loss=f"{loss:.4f}")
+
+    async def run() -> int:
+        client = GraphClient(settings)
+        try:
+            return await ensure_embeddings(client, settings, progress=progress)
+        finally:
+            await client.close()
+
+    started = time.perf_counter()
+    try:
+        version = asyncio.run(run())
+    finally:
+        if bar is not None:
+            bar.close()
+    if bar is None:
+        typer.echo(f"embedding model v{version}: current (every node embedded)")
+    else:
+        typer.echo(f"embedding model v{version}: trained on the graph in {time.perf_counter() - started:.1f} s")
+
+
 @app.command()
 def status() -> None:
     """The current model and how many nodes are newer than it."""

@@ -30,6 +30,9 @@ def register(app: typer.Typer) -> None:
     def seed(
         files: list[Path] = typer.Argument(None, help="Batch files (YAML/JSON); default: every file in schema/seed/."),
         reset: bool = typer.Option(False, help="Delete every IKG node first."),
+        embed: bool = typer.Option(
+            True, "--embed/--no-embed", help="Then train the embedding model (Algorithm 1's semantic steps need it)."
+        ),
     ) -> None:
         from services.seed.loader import SeedError, seed_files
 
@@ -51,6 +54,11 @@ def register(app: typer.Typer) -> None:
 
             for row in register_committed(get_settings()):
                 typer.echo(f"policy {row['id']}: registered (artifact in the store, SOLVED_BY links)")
+        if embed:
+            from services.cli.embed import ensure_trained
+            from services.core.settings import get_settings
+
+            ensure_trained(get_settings())
 
     @ontology_app.command("docs")
     def docs(out: Path = typer.Option(REPO_ROOT / "docs" / "ontology.md", help="Where to write the page.")) -> None:

@@ -160,6 +160,9 @@ class Settings(BaseSettings):
     """torch threads for embedding training and inference (the machine is shared)."""
     embedding_holdout_fraction: float = Field(default=0.1, ge=0.0, lt=1.0)
     """Edges held out to measure link prediction when the IKG model is trained with evaluation."""
+    embedding_refresh_debounce_s: float = Field(default=2.0, ge=0.0)
+    """After an ingest that changed the graph, the embedding refresh (default queue) starts
+    this long after the first write of a burst; the writes within it share one refresh."""
     embedding_model_recheck_s: float = Field(default=5.0, ge=0.0)
     """How long Algorithm 1 keeps using the embedding model it found before looking again:
     a retrained, replaced or deleted model node is picked up within this time."""

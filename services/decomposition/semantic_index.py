@@ -3,12 +3,16 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 from services.core.settings import Settings
 from services.decomposition.embedding_index import GraphEmbeddingIndex
 from services.decomposition.semantic import SemanticIndex
 from services.graph.client import GraphClient
+
+Progress = Callable[[int, float], None]
+"""(epoch, mean loss), as ``services.embedding.train.Progress`` (not imported: it pulls in torch)."""
 
 
 def semantic_index(app: Any, client: GraphClient) -> SemanticIndex:
@@ -25,9 +29,10 @@ async def cli_semantic_index(client: GraphClient) -> SemanticIndex:
     return GraphEmbeddingIndex(client)
 
 
-async def ensure_embeddings(client: GraphClient, settings: Settings) -> int:
+async def ensure_embeddings(client: GraphClient, settings: Settings, *, progress: Progress | None = None) -> int:
     """Train the embedding model (seeded, default hyper-parameters) unless a usable current
-    one covers every node; returns the model version."""
+    one covers every node; returns the model version. ``progress`` is called after each
+    training epoch with (epoch, loss), and not at all when no training was needed."""
     from services.embedding import ModelUnusable, NoEmbeddingModel, status, train_model, trained_model
 
     try:
@@ -37,4 +42,4 @@ async def ensure_embeddings(client: GraphClient, settings: Settings) -> int:
             return int(st.model.version)
     except (NoEmbeddingModel, ModelUnusable):
         pass
-    return int((await train_model(client, settings)).version)
+    return int((await train_model(client, settings, progress=progress)).version)

@@ -4,13 +4,14 @@ Encoder, Eq. 1 of the paper::
 
     H^(l+1) = sigma( D~^(-1/2) A~ D~^(-1/2) H^(l) W^(l) ),   A~ = A + I
 
-with PyG's :class:`~torch_geometric.nn.GCNConv` (self-loops and symmetric
-normalisation), over the IKG's edges taken in both directions. ``H^(0)`` is a linear
-projection of the node features (label one-hot, hashed text, numeric properties), plus
-an optional free vector per training node. Outputs are L2-normalised, the entity-norm
-constraint of TransE; with unit targets ``||q - t||^2 = ||q||^2 + 1 - 2 q.t``, so the
-translation argmin over t is exactly a cosine search for ``q = h + e_r`` and can use the
-Neo4j cosine vector index.
+over the IKG's edges taken in both directions. The normalised adjacency is built once
+per graph (:func:`normalised_adjacency`) as a sparse CSR matrix, so each layer is one
+dense product and one sparse-dense product, in plain torch: no graph library is imported
+on the serving or seeding path. ``H^(0)`` is a linear projection of the node features
+(label one-hot, text block, numeric properties), plus an optional free vector per
+training node. Outputs are L2-normalised, the entity-norm constraint of TransE; with
+unit targets ``||q - t||^2 = ||q||^2 + 1 - 2 q.t``, so the translation argmin over t is
+exactly a cosine search for ``q = h + e_r`` and can use the Neo4j cosine vector index.
 
 Head, Eq. 2: a vector ``e_r`` per relationship type, distance ``||h + e_r - t||_p``.
 """
@@ -26,10 +27,23 @@ from torch import nn
 from services.embedding.config import EmbeddingConfig
 
 
+class GCNLayer(nn.Module):
+    """One propagation of Eq. 1 before the non-linearity: ``A_hat (H W) + b``, with
+    ``A_hat`` the precomputed :func:`normalised_adjacency`. Glorot-initialised ``W``, zero
+    bias added after the propagation (as in Kipf and Welling's GCN)."""
+
+    def __init__(self, in_dim: int, out_dim: int) -> None:
+        super().__init__()
+        self.weight = nn.Parameter(torch.empty(in_dim, out_dim))
+        self.bias = nn.Parameter(torch.zeros(out_dim))
+        nn.init.xavier_uniform_(self.weight)
+
+    def forward(self, h: torch.Tensor, propagation: torch.Tensor) -> torch.Tensor:
+        return propagation @ (h @ self.weight) + self.bias
+
+
 class GCNTransE(nn.Module):
     def __init__(self, in_dim: int, num_nodes: int, num_relations: int, config: EmbeddingConfig) -> None:
-        from torch_geometric.nn import GCNConv  # PyG is heavy to import: only when a model is built
-
         super().__init__()
         self.config = config
         self.project = nn.Linear(in_dim, config.hidden)
@@ -37,12 +51,7 @@ class GCNTransE(nn.Module):
         if self.node_vectors is not None:
             nn.init.normal_(self.node_vectors.weight, std=0.1)
         widths = [config.hidden] * config.layers + [config.dim]
-        self.convs = nn.ModuleList(
-            # Normalisation D~^-1/2 A~ D~^-1/2 is computed once per graph
-            # (normalised_adjacency()), not once per layer and step.
-            GCNConv(widths[i], widths[i + 1], add_self_loops=False, normalize=False)
-            for i in range(config.layers)
-        )
+        self.convs = nn.ModuleList(GCNLayer(widths[i], widths[i + 1]) for i in range(config.layers))
         self.skip = nn.Linear(config.hidden, config.dim, bias=False) if config.residual else None
         self.relations = nn.Embedding(max(num_relations, 1), config.dim)
         nn.init.uniform_(self.relations.weight, -6.0 / config.dim**0.5, 6.0 / config.dim**0.5)
@@ -96,16 +105,21 @@ def undirected(edge_index: torch.Tensor) -> torch.Tensor:
 def normalised_adjacency(edge_index: torch.Tensor, edge_weight: torch.Tensor | None, num_nodes: int) -> torch.Tensor:
     """D~^-1/2 (A + I) D~^-1/2 of Eq. 1 as a sparse CSR matrix.
 
-    The weights are PyG's ``gcn_norm``, which keeps an existing self-loop's weight (how
-    a cut subgraph carries true degrees). As a matrix, each GCN layer is one sparse-dense
-    product instead of per-edge messages gathered and scattered: about 5x faster at 100k
-    edges (``bench/bench_embedding_scale.py``)."""
-    from torch_geometric.nn.conv.gcn_conv import gcn_norm
-
-    index, weight = gcn_norm(edge_index, edge_weight, num_nodes, add_self_loops=True)
-    assert weight is not None
-    # Row i of the matrix aggregates into node i: the transposed adjacency GCNConv expects.
-    return sparse_matrix(index.flip(0), weight, num_nodes)
+    A node that already has a self-loop keeps its weight (how a cut subgraph carries a
+    border node's true degree, see ``encode_subgraph``); every other node gets a unit one.
+    Row i of the matrix aggregates the messages into node i. As a matrix, each layer is
+    one sparse-dense product instead of per-edge messages gathered and scattered: about
+    5x faster at 100k edges (``bench/bench_embedding_scale.py``)."""
+    row, col = edge_index[0], edge_index[1]
+    weight = edge_weight if edge_weight is not None else torch.ones(row.shape[0])
+    has_loop = torch.zeros(num_nodes, dtype=torch.bool)
+    has_loop[row[row == col]] = True
+    missing = torch.nonzero(~has_loop).flatten()
+    row, col = torch.cat([row, missing]), torch.cat([col, missing])
+    weight = torch.cat([weight.to(torch.float32), torch.ones(missing.shape[0])])
+    degree = torch.zeros(num_nodes).index_add_(0, col, weight)
+    inv_sqrt = degree.pow(-0.5).masked_fill(degree == 0, 0.0)
+    return sparse_matrix(torch.stack([col, row]), inv_sqrt[row] * weight * inv_sqrt[col], num_nodes)
 
 
 def identity_adjacency(num_nodes: int) -> torch.Tensor:

@@ -17,6 +17,7 @@ import torch
 from services.embedding.config import EmbeddingConfig
 from services.embedding.features import FeatureSpace
 from services.embedding.model import GCNTransE, identity_adjacency, normalised_adjacency, undirected
+from services.embedding.optim import Adam
 
 Progress = Callable[[int, float], None]
 """Called after every epoch with (epoch, mean loss)."""
@@ -154,7 +155,7 @@ def train(
     alone_propagation = identity_adjacency(data.num_nodes)
     node_index = torch.arange(data.num_nodes)
     model = GCNTransE(features.dim, data.num_nodes, len(data.relations), config)
-    optimiser = torch.optim.Adam(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+    optimiser = Adam(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     epoch_seconds: list[float] = []
     epoch_cpu_seconds: list[float] = []
     losses: list[float] = []

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from fastapi import APIRouter, HTTPException
+from fastapi import APIRouter, BackgroundTasks, HTTPException
 
-from services.api.deps import ClientDep, WriteScope
+from services.api.deps import ClientDep, RefreshDep, WriteScope
 from services.api.routes.ingest import _ERRORS
 from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import TextIngestRequest, TextIngestResponse
@@ -35,15 +35,19 @@ _TEXT_ERRORS: dict[int | str, dict[str, Any]] = {
     responses=_TEXT_ERRORS,  # type: ignore[arg-type]
     summary="Extract knowledge from text and ingest it",
 )
-async def ingest_text_route(request: TextIngestRequest, client: ClientDep) -> TextIngestResponse:
+async def ingest_text_route(
+    request: TextIngestRequest, client: ClientDep, refresher: RefreshDep, background: BackgroundTasks
+) -> TextIngestResponse:
     """Named entities from the domain term corpus (ontology vocabulary, graph names, curated
     manufacturing terms), relations typed by the ontology, attributes normalised to SI,
     entity resolution against the graph, and provenance (document, span, extractor,
     confidence) on every node and edge. `dry_run: true` returns the batch without writing;
     otherwise it goes through the same validated, transactional ingest as `POST /v1/ingest`."""
     try:
-        return await ingest_text(client, request)
+        response = await ingest_text(client, request)
     except TooManyDocuments as exc:
         raise HTTPException(413, str(exc)) from exc
     except ModelNotInstalled as exc:
         raise HTTPException(503, str(exc)) from exc
+    background.add_task(refresher.after_ingest, response.result)
+    return response

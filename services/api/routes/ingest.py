@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, File, UploadFile
+from fastapi import APIRouter, BackgroundTasks, File, UploadFile
 from starlette.concurrency import run_in_threadpool
 
-from services.api.deps import ClientDep, OntologyDep, SettingsDep, WriteScope
+from services.api.deps import ClientDep, OntologyDep, RefreshDep, SettingsDep, WriteScope
 from services.extraction.spec_sheet import spec_sheet_batch
 from services.ingest import writer
 from services.ingest.csv_reader import parse_csv, to_csv_locations
@@ -50,10 +50,15 @@ _ERRORS = {
 
 
 @router.post("", response_model=IngestResult, responses=_ERRORS, summary="Ingest a batch of nodes and edges")  # type: ignore[arg-type]
-async def ingest_json(batch: IngestBatch, client: ClientDep, ontology: OntologyDep) -> IngestResult:
+async def ingest_json(
+    batch: IngestBatch, client: ClientDep, ontology: OntologyDep, refresher: RefreshDep, background: BackgroundTasks
+) -> IngestResult:
     """Validate against the ontology and write in one transaction (batched `UNWIND … MERGE`).
-    Idempotent: re-posting the same batch reports everything as unchanged."""
-    return await writer.ingest(client, batch, ontology=ontology)
+    Idempotent: re-posting the same batch reports everything as unchanged. A write that
+    changed the graph queues a debounced refresh of the embeddings it made stale."""
+    result = await writer.ingest(client, batch, ontology=ontology)
+    background.add_task(refresher.after_ingest, result)
+    return result
 
 
 @router.post("/csv", response_model=IngestResult, responses=_ERRORS, summary="Ingest nodes and edges from CSV files")  # type: ignore[arg-type]
@@ -61,6 +66,8 @@ async def ingest_csv(
     client: ClientDep,
     ontology: OntologyDep,
     settings: SettingsDep,
+    refresher: RefreshDep,
+    background: BackgroundTasks,
     nodes: Annotated[UploadFile | None, File(description="nodes.csv: id,label,<property>...")] = None,
     edges: Annotated[UploadFile | None, File(description="edges.csv: source,target,type,<property>...")] = None,
     spec_sheet: Annotated[UploadFile | None, File(description="A spec-sheet table, one row per entity")] = None,
@@ -81,9 +88,11 @@ async def ingest_csv(
             mapping_text = _utf8(await mapping.read(), "mapping") if mapping else None
             sheet = await spec_sheet_batch(client, sheet_text, mapping_text)
             batch = IngestBatch(nodes=[*batch.nodes, *sheet.nodes], edges=batch.edges)
-        return await writer.ingest(client, batch, ontology=ontology)
+        result = await writer.ingest(client, batch, ontology=ontology)
     except ViolationError as exc:
         raise to_csv_locations(exc) from exc
+    background.add_task(refresher.after_ingest, result)
+    return result
 
 
 def _utf8(raw: bytes, file: str) -> str:
