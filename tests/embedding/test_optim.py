@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pytest
 import torch
 
 from services.embedding.optim import Adam
@@ -19,12 +20,12 @@ def _run(make: object, steps: int = 50) -> list[torch.Tensor]:
     return [p.detach().clone() for p in model.parameters()]
 
 
-def test_same_steps_as_torch_adam_with_and_without_weight_decay() -> None:
-    for decay in (0.0, 0.01):
-        ours = _run(lambda ps: Adam(ps, lr=0.01, weight_decay=decay))
-        reference = _run(lambda ps: torch.optim.Adam(ps, lr=0.01, weight_decay=decay))
-        for a, b in zip(ours, reference, strict=True):
-            assert torch.allclose(a, b, atol=1e-6), (decay, (a - b).abs().max())
+@pytest.mark.parametrize("decay", [0.0, 0.01])
+def test_same_steps_as_torch_adam_with_and_without_weight_decay(decay: float) -> None:
+    ours = _run(lambda ps: Adam(ps, lr=0.01, weight_decay=decay))
+    reference = _run(lambda ps: torch.optim.Adam(ps, lr=0.01, weight_decay=decay))
+    for a, b in zip(ours, reference, strict=True):
+        assert torch.allclose(a, b, atol=1e-6), (a - b).abs().max()
 
 
 def test_parameters_without_a_gradient_are_left_alone() -> None:
