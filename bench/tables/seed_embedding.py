@@ -20,6 +20,7 @@ def render(results_dir: Path) -> str:
     ]  # fmt: skip
     config = data["embedding_config"]
     load_average = data["load_average"][0]
+    command = data["command"].removeprefix("python ")
     cache = "cached" if data.get("bytecode_cached") else "not cached (PYTHONDONTWRITEBYTECODE)"
     return (
         table(["command", "wall (s)", "CPU (s)", "embedding step as printed (s)"], rows)
@@ -27,5 +28,5 @@ def render(results_dir: Path) -> str:
         + f"{cache}). Training adds {data['added_cpu_s']:.1f} CPU-seconds ({data['ratio_cpu']:.1f}x the plain "
         + f"seed), with the default configuration ({config['epochs']} epochs, dim {config['dim']}) on 1 torch "
         + f"thread. Load average {load_average:.1f} on {data['cpu_count']} cores while measuring, so the wall "
-        + f"times are longer than on an idle machine. Reproduce: `.venv/bin/python {data['command'].removeprefix('python ')}`\n"
+        + f"times are longer than on an idle machine. Reproduce: `.venv/bin/python {command}`\n"
     )
