@@ -16,6 +16,7 @@ from services.api.guard import RequestGuard
 from services.api.openapi import complete_openapi
 from services.api.problems import install_problem_handlers
 from services.api.routes import (
+    auth,
     decomposition,
     embeddings,
     extraction,
@@ -29,6 +30,7 @@ from services.api.routes import (
     query,
     semantic,
 )
+from services.console.router import mount_console
 from services.core.settings import Settings, get_settings
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
@@ -94,6 +96,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "policies", "description": "Trained policies, their artifacts and learning curves."},
             {"name": "quality", "description": "Quality check: uniqueness, validity, consistency, dangling, orphan."},
             {"name": "health", "description": "Liveness and readiness."},
+            {"name": "auth", "description": "The scope of the presented API key."},
         ],
     )
     app.state.settings = settings
@@ -121,6 +124,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(policies.router)
     app.include_router(extraction.router)
     app.include_router(quality.router)
+    app.include_router(auth.router)
+    mount_console(app)
     return app
 
 

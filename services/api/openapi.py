@@ -26,7 +26,7 @@ from services.ontology import Ontology
 from services.ontology.validation import label_model, relationship_model
 
 REF = "#/components/schemas/{model}"
-NO_NEO4J = {"/healthz"}
+NO_NEO4J = {"/healthz", "/v1/whoami"}
 
 
 class ViolationOut(BaseModel):

@@ -20,6 +20,8 @@ from tests.conftest import READ_KEY, WRITE_KEY
 
 OPEN_API_ROUTES = {"/healthz", "/readyz"}
 DOCS_ROUTES = {"/docs", "/docs/oauth2-redirect", "/redoc", "/openapi.json", "/static-offline-docs"}
+CONSOLE_ROUTES = {"/console"}
+"""The web console's static files: open, like the docs; every call it makes needs a key."""
 _PARAM = re.compile(r"\{(\w+)(?::\w+)?\}")
 
 
@@ -39,7 +41,7 @@ def _cases() -> list[tuple[str, str, str | None]]:
 def test_only_health_and_docs_are_open() -> None:
     undeclared = []
     for entry in _table():
-        if entry.path in DOCS_ROUTES:
+        if entry.path in DOCS_ROUTES | CONSOLE_ROUTES:
             assert entry.scope is None
         elif not entry.is_api:
             raise AssertionError(f"{entry.path} is neither an endpoint nor a docs page")

@@ -1,0 +1,146 @@
+// What is around this node? Its properties and its neighbourhood as a node-link view
+// (GET /v1/nodes/{id} and /neighbors); expanding a node merges its neighbours in.
+
+import { api } from "../api.js";
+import { clear, facts, field, h, link, plain, problemBox, route, table } from "../dom.js";
+import { labelColor } from "../widgets/colors.js";
+import { graphView } from "../widgets/graph_view.js";
+
+export const title = (id) => id;
+
+const LISTED = 200; // rows in the neighbour table; the drawing holds all of them
+
+export function propertyRows(properties) {
+  return Object.entries(properties || {})
+    .filter(([name]) => name !== "id")
+    .sort(([a], [b]) => a.localeCompare(b))
+    .map(([name, value]) => [
+      name,
+      Array.isArray(value) && value.length > 8 ? `[${value.length} values]` : plain(value),
+    ]);
+}
+
+function chip(label) {
+  return h("span", { class: "label-chip", style: `--chip:${labelColor(label)}` }, label);
+}
+
+export async function render(main, { id, query }) {
+  const node = await api(`/v1/nodes/${encodeURIComponent(id)}`);
+  const name = String(node.properties?.name ?? node.id);
+  const depth = h(
+    "select",
+    { id: "nb-depth", name: "depth" },
+    [1, 2, 3].map((d) => h("option", { value: d, selected: String(d) === (query.get("depth") || "1") }, `${d} hop${d > 1 ? "s" : ""}`)),
+  );
+  const limit = h("input", {
+    id: "nb-limit",
+    name: "limit",
+    type: "number",
+    min: 1,
+    max: 1000,
+    value: query.get("limit") || 200,
+  });
+  const direction = h(
+    "select",
+    { id: "nb-direction", name: "direction" },
+    ["both", "out", "in"].map((d) => h("option", { value: d, selected: d === (query.get("direction") || "both") }, d)),
+  );
+  const controls = h(
+    "form",
+    { class: "toolbar", "aria-label": "Neighbourhood" },
+    field("Depth", depth),
+    field("Most neighbours", limit),
+    field("Direction", direction),
+    h("button", { type: "submit" }, "Show"),
+  );
+  const canvas = h("div", {
+    id: "graph-canvas",
+    class: "graph-canvas",
+    role: "img",
+    "aria-label": `Node-link view of the neighbourhood of ${name}; the table below lists the same nodes.`,
+  });
+  const selected = h("aside", { class: "selected card", "aria-live": "polite", "aria-label": "Selected node" });
+  const status = h("p", { class: "muted", id: "graph-status", "aria-live": "polite" });
+  const listing = h("section", { "aria-label": "Neighbours" });
+  main.append(
+    h("h1", null, name, " ", chip(node.label)),
+    h("p", null, h("code", null, node.id), " · ", link(route("quality"), "Quality report"), " · ", link(route("graph"), "Search")),
+    controls,
+    status,
+    h("div", { class: "graph-layout" }, canvas, selected),
+    h("details", { class: "props" }, h("summary", null, "Properties"), facts(null, propertyRows(node.properties))),
+    listing,
+  );
+
+  const known = new Map([[node.id, node]]);
+  let view = null;
+
+  function showSelected(nodeId) {
+    const item = known.get(nodeId);
+    clear(selected);
+    if (!item) return;
+    selected.append(
+      h("h2", null, String(item.properties?.name ?? item.id)),
+      h("p", null, chip(item.label), " ", h("code", null, item.id)),
+      h(
+        "div",
+        { class: "actions" },
+        link(route("graph", item.id), "Open"),
+        h("button", { type: "button", onclick: () => expand(item.id) }, "Expand neighbours"),
+      ),
+      facts(null, propertyRows(item.properties).slice(0, 12)),
+    );
+  }
+
+  async function expand(nodeId) {
+    status.textContent = `Loading the neighbours of ${nodeId}…`;
+    try {
+      const hood = await api(`/v1/nodes/${encodeURIComponent(nodeId)}/neighbors`, {
+        query: { depth: depth.value, limit: limit.value, direction: direction.value },
+      });
+      for (const n of hood.neighbors) if (!known.has(n.id)) known.set(n.id, n);
+      const added = await view.addNeighborhood(hood);
+      status.textContent =
+        `${hood.neighbors.length} neighbour(s) of ${nodeId}, ${added.nodes} new; ${hood.edges.length} edge(s)` +
+        `${hood.edges_truncated ? " (more not shown)" : ""}; drawn in ${Math.round(added.ms)} ms.`;
+      if (nodeId === node.id) listNeighbours(hood);
+      view.select(nodeId);
+      showSelected(nodeId);
+    } catch (error) {
+      status.replaceChildren(problemBox(error));
+    }
+  }
+
+  function listNeighbours(hood) {
+    clear(listing).append(
+      table(
+        `Neighbours (${hood.neighbors.length}${hood.neighbors.length > LISTED ? `, first ${LISTED} listed` : ""})`,
+        ["Name", "Label", "Hops", ""],
+        hood.neighbors.slice(0, LISTED).map((n) => [
+          link(route("graph", n.id), String(n.properties?.name ?? n.id)),
+          chip(n.label),
+          String(n.distance),
+          h("button", { type: "button", class: "small", onclick: () => expand(n.id) }, "Expand"),
+        ]),
+        { class: "results" },
+      ),
+    );
+  }
+
+  controls.addEventListener("submit", (event) => {
+    event.preventDefault();
+    const params = new URLSearchParams({ depth: depth.value, limit: limit.value, direction: direction.value });
+    location.hash = `${route("graph", node.id)}?${params}`;
+  });
+
+  try {
+    view = await graphView(canvas, {
+      onSelect: (nodeId, { expand: more }) => (more ? expand(nodeId) : showSelected(nodeId)),
+    });
+  } catch (error) {
+    canvas.replaceChildren(problemBox(error));
+    return undefined;
+  }
+  await expand(node.id);
+  return () => view.destroy();
+}

@@ -1,0 +1,161 @@
+"""The console in a real headless Chromium against the real stack (tests/console/conftest.py).
+
+Chromium resolves no host but 127.0.0.1 (``--host-resolver-rules``), so every flow here
+also shows that the console works air-gapped."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+from playwright.sync_api import Page, expect
+
+from tests.conftest import READ_KEY, WRITE_KEY
+from tests.console.conftest import ConsoleStack, browser
+
+UNLABELLED_CONTROLS = """() => [...document.querySelectorAll("main input, main select, main textarea")]
+  .filter((el) => el.type !== "hidden")
+  .filter((el) => !(el.labels && el.labels.length))
+  .filter((el) => !el.getAttribute("aria-label") && !el.getAttribute("aria-labelledby"))
+  .map((el) => el.outerHTML)"""
+
+
+def open_console(chromium: Any, stack: ConsoleStack, key: str | None = None, scope: str = "read") -> Page:
+    page: Page = chromium.new_page()
+    if key is not None:
+        browser.with_key(page, key, scope)
+    return page
+
+
+def assert_every_control_labelled(page: Page) -> None:
+    assert page.evaluate(UNLABELLED_CONTROLS) == [], "form controls without a label"
+
+
+def configure(page: Page) -> None:
+    """Press Configure; wait for the answer (a decision, or a problem shown as such)."""
+    page.get_by_role("button", name="Configure", exact=True).click()
+    page.wait_for_selector("#decision, #answer .problem", timeout=180_000)
+    problem = page.locator("#answer .problem")
+    assert problem.count() == 0, problem.first.inner_text()
+
+
+def shot(page: Page, directory: Path, name: str) -> None:
+    page.screenshot(path=str(directory / f"{name}.png"), full_page=True)
+
+
+def test_the_key_is_entered_with_the_keyboard_and_every_view_is_labelled(
+    console_stack: ConsoleStack, chromium: Any, shots: Path
+) -> None:
+    page = open_console(chromium, console_stack)
+    page.goto(console_stack.console)
+    key = page.get_by_label("API key", exact=True)
+    expect(key).to_be_focused()
+    assert key.get_attribute("type") == "password"
+    assert_every_control_labelled(page)
+    shot(page, shots, "key")
+    page.keyboard.type("not-a-key")
+    page.keyboard.press("Enter")
+    expect(page.get_by_role("alert")).to_contain_text("Not accepted")
+    expect(key).to_be_focused()
+    key.fill("")
+    page.keyboard.type(WRITE_KEY)
+    page.keyboard.press("Enter")
+    expect(page.locator("#task-form")).to_be_visible()
+    expect(page.locator("#scope-badge")).to_have_text("write key")
+    assert page.evaluate("sessionStorage.getItem('ikg.apiKey')") == WRITE_KEY
+    assert_every_control_labelled(page)
+
+    # The skip link is the first stop of the page and jumps to the content; after it the
+    # views, in order.
+    skip = page.get_by_role("link", name="Skip to content")
+    first = "document.querySelector('a[href], button, input, select, textarea')"
+    assert page.evaluate(f"{first} === document.querySelector('.skip-link')")
+    skip.focus()
+    expect(skip).to_be_in_viewport()
+    page.keyboard.press("Enter")
+    expect(page.locator("main")).to_be_focused()
+    expect(page).to_have_url(re.compile(r"#/task$"))  # the hash stays the view's
+    skip.focus()
+    reached = []
+    for _ in range(6):
+        page.keyboard.press("Tab")
+        reached.append(page.evaluate("document.activeElement.textContent"))
+    assert reached[:4] == ["Task", "Jobs", "Graph", "Quality"], reached
+    for _ in range(len(reached) - 1 - reached.index("Graph")):
+        page.keyboard.press("Shift+Tab")
+    assert page.evaluate("document.activeElement.textContent") == "Graph"
+    page.keyboard.press("Enter")
+    expect(page).to_have_url(re.compile(r"#/graph$"))
+    expect(page.get_by_label("Search nodes")).to_be_focused()
+    assert page.get_by_role("link", name="Graph").get_attribute("aria-current") == "page"
+    for view, ready in (("jobs", "#jobs-list[aria-busy=false]"), ("quality", "table.facts")):
+        page.evaluate(f"location.hash = '#/{view}'")
+        page.wait_for_selector(ready)
+        assert_every_control_labelled(page)
+    page.close()
+
+
+def test_the_graph_browser_searches_opens_and_expands(console_stack: ConsoleStack, chromium: Any, shots: Path) -> None:
+    page = open_console(chromium, console_stack, READ_KEY)
+    page.goto(f"{console_stack.console}#/graph")
+    page.get_by_label("Search nodes").fill("UR5")
+    page.get_by_label("Label").select_option("Resource")
+    page.keyboard.press("Enter")
+    results = page.locator("table.results")
+    expect(results).to_contain_text("resource:ur5")
+    shot(page, shots, "graph-search")
+    results.get_by_role("link", name="UR5", exact=True).click()
+    canvas = page.locator("#graph-canvas[data-render-ms]")
+    expect(canvas).to_be_visible()
+    first = int(canvas.get_attribute("data-nodes") or 0)
+    with console_stack.api(READ_KEY) as api:
+        around = api.get("/v1/nodes/resource:ur5/neighbors", params={"limit": 200}).json()
+    assert first == len(around["neighbors"]) + 1
+    expect(page.locator("#graph-status")).to_contain_text(f"{len(around['neighbors'])} neighbour(s) of resource:ur5")
+    shot(page, shots, "graph-node")
+    # Expand a neighbour from the table with the keyboard: its own neighbours join the drawing.
+    row = page.locator("section[aria-label=Neighbours] tr", has_text="Multi-robot reaching")
+    row.get_by_role("button", name="Expand").focus()
+    page.keyboard.press("Enter")
+    done = re.compile(r"neighbour\(s\) of task:multi_robot_reaching, \d+ new")
+    expect(page.locator("#graph-status")).to_contain_text(done)
+    assert int(canvas.get_attribute("data-nodes") or 0) > first
+    expect(page.locator("aside.selected")).to_contain_text("task:multi_robot_reaching")
+    page.get_by_role("link", name="Quality report").first.click()
+    expect(page.locator("table.facts")).to_contain_text("orphan")
+    shot(page, shots, "quality")
+    page.close()
+
+
+def test_nothing_is_requested_from_another_host(console_stack: ConsoleStack, chromium: Any) -> None:
+    page = open_console(chromium, console_stack, WRITE_KEY, "write")
+    local = console_stack.server.url
+    seen: list[str] = []
+    outside: list[str] = []
+
+    def guard(route: Any) -> None:
+        url = route.request.url
+        if url.startswith(local) or url.startswith(("data:", "blob:")):
+            route.continue_()
+        else:
+            outside.append(url)
+            route.abort()
+
+    page.route("**/*", guard)
+    page.on("request", lambda request: seen.append(request.url))
+    page.goto(f"{console_stack.console}#/task")
+    configure(page)
+    for hash_, ready in (
+        ("#/policies/policy%3Aur5x4", "#policy-metrics"),
+        ("#/jobs", "#jobs-list[aria-busy=false]"),
+        ("#/graph/resource%3Aur5", "#graph-canvas[data-render-ms]"),
+        ("#/quality", "table.facts"),
+    ):
+        page.evaluate(f"location.hash = '{hash_}'")
+        page.wait_for_selector(ready)
+    page.wait_for_timeout(500)
+    assert outside == [], outside
+    assert seen and all(u.startswith((local, "data:", "blob:")) for u in seen), seen
+    assert any("/vendor/cytoscape-3.35.0/" in u for u in seen) and any("/vendor/uplot-1.6.32/" in u for u in seen)
+    page.close()
