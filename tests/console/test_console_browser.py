@@ -32,12 +32,17 @@ def assert_every_control_labelled(page: Page) -> None:
     assert page.evaluate(UNLABELLED_CONTROLS) == [], "form controls without a label"
 
 
+def wait_view(page: Page, ready: str, timeout: float = 120_000) -> None:
+    """Wait until ``ready`` shows, or fail with the problem the page shows instead."""
+    page.wait_for_selector(f"{ready}, main .problem", timeout=timeout)
+    problem = page.locator("main .problem")
+    assert problem.count() == 0, problem.first.inner_text()
+
+
 def configure(page: Page) -> None:
     """Press Configure; wait for the answer (a decision, or a problem shown as such)."""
     page.get_by_role("button", name="Configure", exact=True).click()
-    page.wait_for_selector("#decision, #answer .problem", timeout=180_000)
-    problem = page.locator("#answer .problem")
-    assert problem.count() == 0, problem.first.inner_text()
+    wait_view(page, "#decision", timeout=180_000)
 
 
 def shot(page: Page, directory: Path, name: str) -> None:
@@ -91,7 +96,7 @@ def test_the_key_is_entered_with_the_keyboard_and_every_view_is_labelled(
     assert page.get_by_role("link", name="Graph").get_attribute("aria-current") == "page"
     for view, ready in (("jobs", "#jobs-list[aria-busy=false]"), ("quality", "table.facts")):
         page.evaluate(f"location.hash = '#/{view}'")
-        page.wait_for_selector(ready)
+        wait_view(page, ready)
         assert_every_control_labelled(page)
     page.close()
 
@@ -123,6 +128,7 @@ def test_the_graph_browser_searches_opens_and_expands(console_stack: ConsoleStac
     assert int(canvas.get_attribute("data-nodes") or 0) > first
     expect(page.locator("aside.selected")).to_contain_text("task:multi_robot_reaching")
     page.get_by_role("link", name="Quality report").first.click()
+    wait_view(page, "table.facts")
     expect(page.locator("table.facts")).to_contain_text("orphan")
     shot(page, shots, "quality")
     page.close()
@@ -153,7 +159,7 @@ def test_nothing_is_requested_from_another_host(console_stack: ConsoleStack, chr
         ("#/quality", "table.facts"),
     ):
         page.evaluate(f"location.hash = '{hash_}'")
-        page.wait_for_selector(ready)
+        wait_view(page, ready)
     page.wait_for_timeout(500)
     assert outside == [], outside
     assert seen and all(u.startswith((local, "data:", "blob:")) for u in seen), seen
