@@ -169,8 +169,9 @@ class Settings(BaseSettings):
 
     # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
     decomposition_lambda: float = Field(default=0.2, ge=-1.0, le=1.0)
-    """lambda of Find_maxprob_task: the best cosine (Eq. 3) must reach it to be kept. The
-    seed's embeddings put true component-task pairs at cosines of about 0.2-0.5."""
+    """lambda: the least cosine of every embedding sub-task, Find_maxprob_task's best match
+    (Eq. 3) and Task_search_semantic's cos(h + e, t) (Eq. 2). The seed's embeddings put true
+    component-task pairs at cosines of about 0.2-0.5."""
     decomposition_semantic_max_distance: float = Field(default=0.8, ge=0.0)
     """Task_search_semantic: largest ||h + e - t|| (Eq. 2) accepted as a translation hit. On the
     seed graph the HAS_PROPERTY edges the model learned lie at 0.36-0.71."""

@@ -67,7 +67,9 @@ class Thresholds(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    lambda_maxprob: float | None = Field(default=None, ge=-1.0, le=1.0, description="lambda (Find_maxprob_task).")
+    lambda_maxprob: float | None = Field(
+        default=None, ge=-1.0, le=1.0, description="lambda: least cosine of a semantic or max-prob sub-task."
+    )
     semantic_max_distance: float | None = Field(default=None, ge=0.0, le=100.0, description="Eq. 2 cut-off.")
     rho: float | None = Field(default=None, ge=-2.0, le=2.0, description="rho (Conflict, Eq. 4).")
     damping: float | None = Field(default=None, gt=0.0, lt=1.0, description="d (PageRank, Eq. 5).")
@@ -168,7 +170,10 @@ class SubTask(BaseModel):
     component: str = Field(description="Key of the component it belongs to.")
     task: GraphRef
     method: Method
-    score: float = Field(description="rule: 1 (precise) or the fuzzy match; semantic: -distance; maxprob: cosine.")
+    score: float = Field(
+        description="rule: 1 (precise) or the fuzzy match; semantic: cos(h + e, t); maxprob: cosine. "
+        "An embedding sub-task's cosine is at least lambda."
+    )
     path: list[PathStep]
 
 

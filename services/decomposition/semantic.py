@@ -19,6 +19,8 @@ class Hit:
     id: str
     name: str
     score: float
+    cosine: float | None = None
+    """translate only: cos(h + e_r, t) in [-1, 1], the scale lambda is on."""
 
 
 class SemanticIndex(Protocol):
@@ -30,7 +32,7 @@ class SemanticIndex(Protocol):
     async def translate(
         self, *, head_id: str | None, text: str, relation: str, candidates: list[str] | None
     ) -> Hit | None:
-        """Eq. 2: the Task t minimising ||h + e - t|| (score = that distance)."""
+        """Eq. 2: the Task t minimising ||h + e - t|| (score = that distance, cosine = cos(h + e, t))."""
 
     async def most_similar(self, *, node_id: str | None, text: str, candidates: list[str] | None) -> Hit | None:
         """Eq. 3: the Task with the highest cosine to the component (score = cosine)."""
@@ -62,17 +64,19 @@ def _start(component: Component) -> GraphRef:
 
 
 async def task_search_semantic(
-    index: SemanticIndex, component: Component, candidates: list[str] | None, max_distance: float
+    index: SemanticIndex, component: Component, candidates: list[str] | None, max_distance: float, lam: float
 ) -> SubTask | None:
     """Task_search_semantic(comp): t = argmin ||h + e_HAS_PROPERTY - t|| (Eq. 2), kept when
-    the distance is at most ``max_distance``."""
+    the distance is at most ``max_distance`` and the translated head points at t with a
+    cosine cos(h + e, t) of at least lambda, the bar every embedding answer meets (Eq. 3's
+    scale). The sub-task's score is that cosine."""
     head = component.node.id if component.node is not None else None
     hit = await index.translate(head_id=head, text=component.text, relation="HAS_PROPERTY", candidates=candidates)
-    if hit is None or hit.score > max_distance:
+    if hit is None or hit.score > max_distance or hit.cosine is None or hit.cosine < lam:
         return None
     task = GraphRef(id=hit.id, label="Task", name=hit.name)
     path = [PathStep(node=_start(component)), PathStep(node=task, via="TRANSE(HAS_PROPERTY)")]
-    return SubTask(component=component.key, task=task, method="semantic", score=round(-hit.score, 4), path=path)
+    return SubTask(component=component.key, task=task, method="semantic", score=round(hit.cosine, 4), path=path)
 
 
 async def find_maxprob_task(

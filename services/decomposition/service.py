@@ -63,7 +63,7 @@ async def _search(
     if found:
         return found, None
     candidates = None if scope.allowed is None else sorted(scope.allowed)
-    semantic = await task_search_semantic(index, component, candidates, th.semantic_max_distance)
+    semantic = await task_search_semantic(index, component, candidates, th.semantic_max_distance, th.lambda_maxprob)
     if semantic is not None:
         return [semantic], None
     best, why = await find_maxprob_task(index, component, candidates, th.lambda_maxprob)

@@ -126,3 +126,23 @@ def test_read_scope_is_enough_and_a_key_is_needed(dec_api: TestClient) -> None:
 
     assert dec_api.post("/v1/decompose", json=PAPER_EXAMPLE, headers={"X-API-Key": READ_KEY}).status_code == 200
     assert dec_api.post("/v1/decompose", json=PAPER_EXAMPLE, headers={"X-API-Key": ""}).status_code == 401
+
+
+def test_every_embedding_subtask_meets_lambda_on_every_case(dec_api: TestClient) -> None:
+    """Semantic and max-prob sub-tasks are answers only when their cosine reaches lambda,
+    on every seed case, with the embedding model trained (semantic steps on)."""
+    from services.cli.decompose import DEFAULT_CASES
+    from services.decomposition.evaluation import load_cases
+
+    methods: set[str] = set()
+    for case in load_cases(DEFAULT_CASES):
+        r = dec_api.post("/v1/decompose", json=case.request.model_dump(mode="json", exclude_none=True))
+        assert r.status_code == 200, (case.name, r.text)
+        body = r.json()
+        assert body["semantic_available"] is True
+        lam = body["thresholds"]["lambda_maxprob"]  # the setting, or the case's override
+        for s in body["subtasks"]:
+            methods.add(s["method"])
+            if s["method"] in ("semantic", "maxprob"):
+                assert s["score"] >= lam, (case.name, s)
+    assert {"rule", "semantic"} <= methods  # the semantic step really ran and was held to lambda
