@@ -73,7 +73,9 @@ def chromium(*, air_gapped: bool = True, profile: Path | None = None) -> Iterato
             viewport=VIEWPORT,
             accept_downloads=True,
         )
-        context.set_default_timeout(60_000)
+        # Generous: on a busy machine a page may take long to load; slow is not broken.
+        context.set_default_timeout(120_000)
+        context.set_default_navigation_timeout(240_000)
         try:
             yield context
         finally:

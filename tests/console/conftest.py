@@ -80,7 +80,7 @@ def console_stack(
     worker = launch_worker(settings, "console", root)
     env = {k: v for k, v in settings_env(settings).items() if k.startswith("IKG_")}
     try:
-        worker.wait_ready()
+        worker.wait_ready(timeout=600)  # it imports torch, SB3 and MuJoCo; the machine may be busy
         # A longer read timeout than the default: on a loaded machine a slow answer is still an answer.
         keys = f"{WRITE_KEY}:write,{READ_KEY}:read"
         with serve(settings, **env, IKG_API_KEYS=keys, IKG_NEO4J_READ_TIMEOUT_S="60") as server:

@@ -5,12 +5,16 @@ also shows that the console works air-gapped."""
 
 from __future__ import annotations
 
+import hashlib
 import re
+import time
 from pathlib import Path
 from typing import Any
+from urllib.parse import unquote
 
 from playwright.sync_api import Page, expect
 
+from services.decomposition.models import PAPER_EXAMPLE
 from tests.conftest import READ_KEY, WRITE_KEY
 from tests.console.conftest import ConsoleStack, browser
 
@@ -165,3 +169,108 @@ def test_nothing_is_requested_from_another_host(console_stack: ConsoleStack, chr
     assert seen and all(u.startswith((local, "data:", "blob:")) for u in seen), seen
     assert any("/vendor/cytoscape-3.35.0/" in u for u in seen) and any("/vendor/uplot-1.6.32/" in u for u in seen)
     page.close()
+
+
+def sha256_of(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def test_the_paper_example_is_configured_its_policy_opened_and_a_job_watched_and_cancelled(
+    console_stack: ConsoleStack, chromium: Any, shots: Path
+) -> None:
+    page = open_console(chromium, console_stack)
+    page.goto(console_stack.console)
+    page.get_by_label("API key", exact=True).fill(WRITE_KEY)
+    page.keyboard.press("Enter")
+    page.get_by_role("button", name="Use the paper's example").click()
+    assert page.get_by_label("Description").input_value() == PAPER_EXAMPLE["description"]
+    assert page.get_by_label("Resource 1 name").input_value() == "UR5"
+    assert page.get_by_label("Resource 1 count").input_value() == "4"
+    configure(page)
+    with console_stack.api() as api:
+        answer = api.post("/v1/configure", json=PAPER_EXAMPLE).json()
+    decision = page.locator("#decision")
+    subtasks = answer["decomposition"]["subtasks"]
+    expect(page.locator("#subtasks tbody tr")).to_have_count(len(subtasks))
+    assert page.locator("#subtasks svg.path-view").count() == len(subtasks)
+    for method in {s["method"] for s in subtasks}:
+        expect(page.locator(f"#subtasks .badge.method-{method}").first).to_be_visible()
+    if answer["reused"]:
+        assert decision.get_attribute("data-decision") == "reused"
+        expect(decision).to_contain_text("reused a stored policy")
+        policy_id = answer["policy_id"]
+    else:  # no stored policy meets the reuse thresholds: the candidates are listed with why
+        assert decision.get_attribute("data-decision") == "training-needed", answer
+        expect(decision).to_contain_text("training needed")
+        policy_id = decision.locator("a[href^='#/policies/']").first.inner_text()
+    shot(page, shots, "task")
+
+    decision.get_by_role("link", name=policy_id).first.click()
+    wait_view(page, "#policy-metrics")
+    with console_stack.api() as api:
+        policy = api.get(f"/v1/policies/{policy_id}").json()
+    success = f"{round(100 * policy['metrics']['success_rate'])} %"
+    expect(page.locator("#policy-metrics")).to_contain_text(success)
+    expect(page.locator("#policy-curve canvas, #policy-curve img").first).to_be_visible()
+    expect(page.locator("#policy-episode")).to_be_visible()
+    with page.expect_download() as download:
+        page.get_by_role("button", name="Download artifact (SB3 zip)").click()
+    assert sha256_of(Path(download.value.path())) == policy["sha256"]
+    shot(page, shots, "policy")
+
+    page.get_by_role("link", name="Jobs", exact=True).click()
+    page.get_by_label("Arms").fill("2")
+    page.get_by_label("Budget (timesteps)").fill("50000")
+    page.get_by_role("button", name="Queue job").click()
+    expect(page).to_have_url(re.compile(r"#/jobs/job"))
+    job_id = unquote(page.url.rsplit("/", 1)[1])
+    timesteps = page.locator("#job-timesteps")
+    expect(page.locator("main")).to_have_attribute("data-state", "running", timeout=240_000)
+    first = steps_shown(timesteps)
+    deadline = time.monotonic() + 180
+    while steps_shown(timesteps) <= max(first, 0) and time.monotonic() < deadline:
+        page.wait_for_timeout(500)
+    assert steps_shown(timesteps) > max(first, 0), "the job page never showed progress"
+    expect(page.locator("#job-progress progress")).not_to_have_attribute("value", "0")
+    shot(page, shots, "job")
+    page.get_by_role("button", name="Cancel job").click()
+    expect(page.locator("main")).to_have_attribute("data-state", "cancelled", timeout=240_000)
+    with console_stack.api() as api:
+        assert api.get(f"/v1/jobs/{job_id}").json()["state"] == "cancelled"
+    page.get_by_role("link", name="All jobs").click()
+    row = page.locator("#jobs-list tr", has_text=job_id)
+    expect(row).to_contain_text("cancelled")
+    shot(page, shots, "jobs")
+    page.close()
+
+
+def steps_shown(locator: Any) -> int:
+    """The timesteps the job page shows ("1,230 / 50,000 timesteps")."""
+    text = locator.inner_text().strip()
+    return int(text.split("/")[0].replace(",", "").strip() or 0)
+
+
+def test_a_read_key_sees_every_view_and_no_action(console_stack: ConsoleStack, chromium: Any) -> None:
+    with console_stack.api() as api:
+        job = api.post("/v1/jobs", json={"spec": {"env": {"n_arms": 1}}, "budget": {"timesteps": 50_000}}).json()
+    page = open_console(chromium, console_stack)
+    page.goto(console_stack.console)
+    page.get_by_label("API key", exact=True).fill(READ_KEY)
+    page.keyboard.press("Enter")
+    expect(page.locator("#scope-badge")).to_have_text("read key")
+    expect(page.locator("#task-form")).to_be_visible()
+    assert page.locator("#training-options").count() == 0
+    configure(page)
+    page.evaluate("location.hash = '#/jobs'")
+    wait_view(page, "#jobs-list[aria-busy=false]")
+    assert page.locator("#new-job").count() == 0
+    expect(page.locator("#jobs-list")).to_contain_text(job["id"])
+    page.evaluate(f"location.hash = '#/jobs/{job['id'].replace(':', '%3A')}'")
+    wait_view(page, "#job-progress")
+    assert page.get_by_role("button", name="Cancel job").count() == 0
+    page.evaluate("location.hash = '#/policies/policy%3Aur5x4'")
+    wait_view(page, "#policy-metrics")
+    expect(page.get_by_role("button", name="Download artifact (SB3 zip)")).to_be_visible()
+    page.close()
+    with console_stack.api() as api:
+        assert api.delete(f"/v1/jobs/{job['id']}").status_code == 200
