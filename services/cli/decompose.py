@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import asyncio
 import json
+import sys
 from pathlib import Path
 
 import typer
 
 from services.core.settings import REPO_ROOT
+from services.decomposition.semantic import METHOD_SETS
 
 app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 DEFAULT_CASES = REPO_ROOT / "tests" / "data" / "decomposition_cases.yaml"
@@ -71,54 +73,77 @@ def run_cmd(
 def eval_cmd(
     cases: Path = typer.Option(DEFAULT_CASES, help="Task cases with expected answers (YAML)."),
     seed: bool = typer.Option(
-        True, help="Load schema/seed/ first (idempotent), train the embeddings if stale, refresh the analytics."
+        True,
+        help="Seed as `ikg seed` does first (schema/seed/ and the committed policies; idempotent), "
+        "train the embeddings if stale, refresh the analytics.",
+    ),
+    methods: list[str] = typer.Option(
+        list(METHOD_SETS),
+        "--methods",
+        help="Method sets to run, each over every case: " + ", ".join(METHOD_SETS),
     ),
     out: Path | None = typer.Option(DEFAULT_EVAL_OUT, help="Write the report JSON here."),
-    verbose: bool = typer.Option(False, "--verbose", "-v", help="One line per case."),
+    verbose: bool = typer.Option(False, "--verbose", "-v", help="One line per case (last method set)."),
 ) -> None:
-    """Precision and recall of decomposition and the exact-match rate of configurations."""
-    from services.cli.graph_commands import default_seed_files
+    """Precision and recall of decomposition and the configuration exact-match rate, per
+    method set (rules only; + semantic; + max-prob) and per split (tune, held-out)."""
     from services.core.settings import get_settings
     from services.decomposition import analytics
-    from services.decomposition.evaluation import evaluate, load_cases
+    from services.decomposition.evaluation import Report, evaluate, load_cases
     from services.decomposition.semantic_index import cli_semantic_index, ensure_embeddings
     from services.graph.client import GraphClient
-    from services.seed.loader import seed_files
+    from services.seed.default import seed_default
 
+    unknown = sorted(set(methods) - set(METHOD_SETS))
+    if unknown:
+        raise typer.BadParameter(f"unknown method set(s) {unknown}; choose from {list(METHOD_SETS)}")
     settings = get_settings().model_copy(update={"decomposition_cache_ttl_s": 0.0})
     loaded = load_cases(cases)
+    if seed:
+        seed_default(settings)
 
-    async def run() -> str:
-        if seed:
-            await seed_files(default_seed_files(), settings=settings)
+    async def run() -> tuple[list[Report], int | None]:
         client = GraphClient(settings)
         try:
+            version = None
             if seed:
-                await ensure_embeddings(client, settings)
+                version = await ensure_embeddings(client, settings)
                 await analytics.refresh(client, damping=settings.decomposition_damping)
             index = await cli_semantic_index(client)
-            report = await evaluate(client, loaded, settings, index)
-            return report.model_dump_json(indent=2)
+            reports = []
+            for method_set in (m for m in METHOD_SETS if m in methods):
+                with typer.progressbar(length=len(loaded), label=f"{method_set:<24}", file=sys.stderr) as bar:
+                    report = await evaluate(
+                        client, loaded, settings, index, method_set=method_set, progress=lambda _: bar.update(1)
+                    )
+                reports.append(report)
+            return reports, version
         finally:
             await client.close()
 
-    text = asyncio.run(run())
-    data = json.loads(text)
+    reports, version = asyncio.run(run())
     if out is not None:
         out.parent.mkdir(parents=True, exist_ok=True)
-        payload = {"command": "ikg decompose eval", "cases_file": str(cases.relative_to(REPO_ROOT)), **data}
+        payload = {
+            "command": "ikg decompose eval",
+            "cases_file": str(cases.resolve().relative_to(REPO_ROOT)),
+            "seeded_like_make_run": seed,
+            "embedding_model_version": version,
+            "reports": [r.model_dump(mode="json") for r in reports],
+        }
         out.write_text(json.dumps(payload, indent=2) + "\n", encoding="utf-8")
-    if verbose:
-        for r in data["results"]:
-            flag = "ok " if not r["checks_failed"] and r["config_exact"] is not False else "MISS"
+    if verbose and reports:
+        for r in reports[-1].results:
+            flag = "ok " if not r.checks_failed and r.config_exact is not False else "MISS"
             typer.echo(
-                f"{flag} {r['name']:<42} tp={r['true_positives']} fp={r['false_positives']} "
-                f"fn={r['false_negatives']} config={r['config_exact']} {r['checks_failed']} {r['config_mismatches']}"
+                f"{flag} {r.split:<7} {r.name:<44} tp={r.true_positives} fp={r.false_positives} "
+                f"fn={r.false_negatives} config={r.configuration} {r.checks_failed} {r.config_mismatches}"
             )
-    typer.echo(
-        f"cases {data['cases']}  precision {data['precision']:.3f}  recall {data['recall']:.3f}  "
-        f"config exact-match {data['config_exact_match']:.3f} ({data['config_cases']} cases)  "
-        f"status accuracy {data['status_accuracy']:.3f}  "
-        f"all checks passed {data['all_checks_passed']}/{data['cases']}  "
-        f"methods {','.join(data['methods_seen'])}"
-    )
+    for report in reports:
+        for split, s in report.summaries.items():
+            typer.echo(
+                f"{report.method_set:<24} {split:<8} cases {s.cases:>3}  precision {s.precision:.3f}  "
+                f"recall {s.recall:.3f}  config exact-match {s.config_exact_match:.3f} ({s.config_cases})  "
+                f"context {s.context_accuracy:.3f}  status {s.status_accuracy:.3f}  "
+                f"all checks {s.all_checks_passed}/{s.cases}"
+            )

@@ -9,17 +9,9 @@ import typer
 
 from services.cli.commands import summary
 from services.core.settings import REPO_ROOT
+from services.seed.default import default_seed_files
 
-SEED_DIR = REPO_ROOT / "schema" / "seed"
-# The paper's main example first: the battery scenario reuses some of its nodes.
-SEED_ORDER = ("ur5_reaching.yaml", "battery_disassembly.yaml")
-
-
-def default_seed_files() -> list[Path]:
-    def rank(path: Path) -> tuple[int, str]:
-        return (SEED_ORDER.index(path.name) if path.name in SEED_ORDER else len(SEED_ORDER), path.name)
-
-    return sorted(SEED_DIR.glob("*.yaml"), key=rank)
+__all__ = ["default_seed_files", "register"]
 
 
 def register(app: typer.Typer) -> None:
@@ -34,11 +26,17 @@ def register(app: typer.Typer) -> None:
             True, "--embed/--no-embed", help="Then train the embedding model (Algorithm 1's semantic steps need it)."
         ),
     ) -> None:
+        from services.core.settings import get_settings
+        from services.seed.default import seed_default
         from services.seed.loader import SeedError, seed_files
 
-        paths = files or default_seed_files()
+        policies: list[dict[str, object]] = []
         try:
-            results = asyncio.run(seed_files(paths, reset=reset))
+            if files:
+                results = asyncio.run(seed_files(files, reset=reset))
+            else:
+                seeded = seed_default(get_settings(), reset=reset)
+                results, policies = seeded.files, seeded.policies
         except SeedError as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(1) from exc
@@ -48,15 +46,10 @@ def register(app: typer.Typer) -> None:
                 f"{path.name}: nodes {n.created} created, {n.updated} updated, {n.unchanged} unchanged; "
                 f"edges {e.created} created, {e.updated} updated, {e.unchanged} unchanged"
             )
-        if not files:
-            from services.core.settings import get_settings
-            from services.policies.seed import register_committed
-
-            for row in register_committed(get_settings()):
-                typer.echo(f"policy {row['id']}: registered (artifact in the store, SOLVED_BY links)")
+        for row in policies:
+            typer.echo(f"policy {row['id']}: registered (artifact in the store, SOLVED_BY links)")
         if embed:
             from services.cli.embed import ensure_trained
-            from services.core.settings import get_settings
 
             ensure_trained(get_settings())
 

@@ -234,6 +234,7 @@ class ReuseDecision(BaseModel):
 class ConfigureResult(BaseModel):
     decomposition: DecomposeResult
     configurations: list[CandidateConfig]
+    base: GraphRef | None = Field(description="The Configuration the marl_spec is built from (None: the fallback).")
     conflicts: list[ConflictReport]
     marl_spec: MarlSpec
     defaults: list[str] = Field(description="Fields of marl_spec that come from defaults, not from the graph.")

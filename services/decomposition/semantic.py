@@ -9,7 +9,7 @@ sub-tasks when there is a context, as for rule search.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Protocol
+from typing import Literal, Protocol
 
 from services.decomposition.models import Component, GraphRef, PathStep, SubTask, Unresolved
 
@@ -57,6 +57,42 @@ class NoEmbeddings:
 
     async def cosine(self, a: str, b: str) -> float | None:
         return None
+
+
+MethodSet = Literal["rules", "rules+semantic", "rules+semantic+maxprob"]
+METHOD_SETS: tuple[MethodSet, ...] = ("rules", "rules+semantic", "rules+semantic+maxprob")
+"""Which of Algorithm 1's search steps run: what the evaluation compares."""
+
+
+class WithoutMaxprob:
+    """The embeddings with Find_maxprob_task switched off (the ``rules+semantic`` set)."""
+
+    def __init__(self, index: SemanticIndex) -> None:
+        self.index = index
+
+    async def available(self) -> bool:
+        return await self.index.available()
+
+    async def translate(
+        self, *, head_id: str | None, text: str, relation: str, candidates: list[str] | None
+    ) -> Hit | None:
+        return await self.index.translate(head_id=head_id, text=text, relation=relation, candidates=candidates)
+
+    async def most_similar(self, *, node_id: str | None, text: str, candidates: list[str] | None) -> Hit | None:
+        return None
+
+    async def cosine(self, a: str, b: str) -> float | None:
+        return await self.index.cosine(a, b)
+
+
+def index_for(method_set: MethodSet, index: SemanticIndex) -> SemanticIndex:
+    """Rules only: no embeddings at all (no Eq. 2, no Eq. 3, no SEM_D); + semantic: Eq. 2
+    and SEM_D; + max-prob: everything."""
+    if method_set == "rules":
+        return NoEmbeddings()
+    if method_set == "rules+semantic":
+        return WithoutMaxprob(index)
+    return index
 
 
 def _start(component: Component) -> GraphRef:

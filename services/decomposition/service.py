@@ -173,15 +173,15 @@ async def configure(
         if (c := find_configuration(tid, rows.get(tid, []), resource_id=resource.node.id, n_agents=n_agents))
     ]
     cfgs, conflicts = await _integrate(client, found, th, settings, index)
+    base = max(cfgs, key=lambda c: (c.fit, c.node.id)) if cfgs else None
     spec, defaults = build_spec(
         task=task,
         resource_id=resource.node.id,
         resource=division.resource_specs[resource.node.id],
         n_agents=n_agents,
-        cfgs=cfgs,
+        base=base,
         path=path,
     )
-    base = max(cfgs, key=lambda c: (c.fit, c.node.id)) if cfgs else None
     reuse = await choose_policy(
         policies,
         spec,
@@ -192,6 +192,7 @@ async def configure(
     return ConfigureResult(
         decomposition=result,
         configurations=cfgs,
+        base=base.node if base else None,
         conflicts=conflicts,
         marl_spec=spec,
         defaults=defaults,

@@ -58,11 +58,11 @@ def build_spec(
     resource_id: str,
     resource: dict[str, Any],
     n_agents: int,
-    cfgs: list[CandidateConfig],
+    base: CandidateConfig | None,
     path: Pathway,
 ) -> tuple[MarlSpec, list[str]]:
-    """The marl_spec of an integrated configuration set, and the fields that are defaults."""
-    base = max(cfgs, key=lambda c: (c.fit, c.node.id)) if cfgs else None
+    """The marl_spec built on the integrated configuration set's ``base`` (None: the
+    fallback), and the fields that are defaults."""
     props: dict[str, Any] = dict(base.properties) if base else {}
     src = base.node.id if base else DEFAULT
     f = _Fields()

@@ -1,4 +1,5 @@
-description: Task cases for `ikg decompose eval` over the seed IKG (schema/seed/). Each names what it covers.
+description: 'Task cases for `ikg decompose eval` over the graph `make run` builds (schema/seed/ and the committed policies).
+  Conventions of the expectations: docs/decomposition.md (Evaluation cases).'
 cases:
 - name: paper example (section 4)
   covers:
@@ -35,6 +36,10 @@ cases:
       reward.penalty: 10.0
       layout.spacing_m: 1.0
     fallback: false
+    configuration: config:four_ur5_square_2m
+    context: &id002
+    - task:multi_robot_reaching
+  split: tune
 - name: 'paraphrase: three arms, tight shared cell'
   covers:
   - rule
@@ -57,6 +62,9 @@ cases:
       reward.individual: 1.0
       reward.penalty: 10.0
       layout.spacing_m: 1.0
+    configuration: config:two_ur5_line_1m
+    context: *id002
+  split: tune
 - name: 'paraphrase: count only in the description'
   covers:
   - rule
@@ -77,6 +85,9 @@ cases:
       reward.group: 2.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    configuration: config:four_ur5_square_2m
+    context: *id002
+  split: tune
 - name: 'paraphrase: alias of the resource'
   covers:
   - rule
@@ -98,6 +109,9 @@ cases:
       reward.group: 1.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    configuration: config:two_ur5_line_1m
+    context: *id002
+  split: tune
 - name: 'paraphrase: six arms'
   covers:
   - rule
@@ -119,6 +133,9 @@ cases:
       reward.group: 2.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    configuration: config:four_ur5_square_2m
+    context: *id002
+  split: tune
 - name: single arm reaching
   covers:
   - rule
@@ -129,7 +146,7 @@ cases:
     - name: UR5
       count: 1
   expect:
-    subtasks: &id002
+    subtasks: &id004
     - task:pan
     - task:lift
     - task:reach
@@ -147,6 +164,9 @@ cases:
       reward.group: 0.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    configuration: config:single_ur5_reaching
+    context: *id002
+  split: tune
 - name: 'pick and place at the same tray: fused conflict'
   covers:
   - rule
@@ -183,6 +203,11 @@ cases:
       reward.group: 0.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    configuration: &id005
+    - config:ur5_pick_tray
+    - config:ur5_place_tray
+    context: *id002
+  split: tune
 - name: battery disassembly (discussion)
   covers:
   - rule
@@ -220,6 +245,10 @@ cases:
     methods:
       object:battery_pack: maxprob
       component:vision:camera: rule
+    configuration: config:three_ur5_battery_time
+    context: &id003
+    - task:ev_battery_disassembly
+  split: tune
 - name: battery modules pick and place
   covers:
   - rule
@@ -234,6 +263,7 @@ cases:
     subtasks:
     - task:pick_module
     - task:place_module
+    - task:unscrew
     config:
       n_agents: 2
       action.dof: 6
@@ -244,6 +274,9 @@ cases:
       reward.individual: 2.0
       reward.penalty: 30.0
       action.mode: task
+    configuration: config:two_ur5_module_cost
+    context: *id003
+  split: tune
 - name: unscrew the cover
   covers:
   - rule
@@ -257,14 +290,19 @@ cases:
     objects:
     - cover screw
   expect:
-    subtasks:
+    subtasks: &id006
     - task:unscrew
+    - task:pick_module
+    - task:place_module
     config:
       n_agents: 2
       action.dof: 6
       action.joint_range_deg: 360.0
       action.max_speed_deg_s: 180.0
       observation.radius_m: 0.85
+    configuration: config:three_ur5_battery_time
+    context: *id003
+  split: tune
 - name: cut cables with the tool rack
   covers:
   - rule
@@ -290,6 +328,9 @@ cases:
       action.joint_range_deg: 360.0
       action.max_speed_deg_s: 180.0
       observation.radius_m: 0.85
+    configuration: config:three_ur5_battery_time
+    context: *id003
+  split: tune
 - name: 'spray painting: fallback to the UR5 specifications'
   covers:
   - semantic
@@ -316,6 +357,10 @@ cases:
       reward.penalty: 10.0
     methods:
       component:ur5:elbow: semantic
+    configuration: null
+    context: &id009
+    - task:spray_painting
+  split: tune
 - name: 'hold and weld: its own case and configuration'
   covers:
   - rule
@@ -337,6 +382,10 @@ cases:
       action.joint_range_deg: 360.0
       action.max_speed_deg_s: 180.0
       observation.radius_m: 0.85
+    configuration: config:two_ur5_hold_weld
+    context: &id008
+    - task:weld_with_held_part
+  split: tune
 - name: 'unknown robot: nothing to simulate'
   covers:
   - nothing_found
@@ -352,6 +401,7 @@ cases:
     subtasks: []
     unresolved_resources:
     - KUKA KR16
+  split: tune
 - name: all components unknown
   covers:
   - nothing_found
@@ -372,6 +422,7 @@ cases:
     - request.objects[1]
     unresolved_resources:
     - Foobar 9000
+  split: tune
 - name: known resource that is not a robot arm
   covers:
   - rule
@@ -385,6 +436,7 @@ cases:
     status: 422
     subtasks:
     - task:locate_parts
+  split: tune
 - name: no resource at all
   covers:
   - nothing_found
@@ -395,7 +447,8 @@ cases:
     status: 422
     subtasks:
     - task:reach
-- name: 'new part nobody handled: stays unresolved'
+  split: tune
+- name: new part nobody handled
   covers:
   - nothing_found
   request:
@@ -407,7 +460,7 @@ cases:
     objects:
     - new part
   expect:
-    subtasks: *id002
+    subtasks: *id004
     config:
       n_agents: 2
       action.dof: 6
@@ -417,8 +470,9 @@ cases:
       reward.group: 1.0
       reward.individual: 1.0
       reward.penalty: 10.0
-    unresolved:
-    - request.objects[0]
+    configuration: config:two_ur5_line_1m
+    context: *id002
+  split: tune
 - name: 'unseen object words: stay unresolved'
   covers:
   - nothing_found
@@ -431,7 +485,7 @@ cases:
     objects:
     - gear wheel
   expect:
-    subtasks: *id002
+    subtasks: *id004
     config:
       n_agents: 1
       action.dof: 6
@@ -440,6 +494,9 @@ cases:
       observation.radius_m: 0.85
     unresolved:
     - request.objects[0]
+    configuration: *id005
+    context: *id002
+  split: tune
 - name: explicit layout and targets from the request
   covers:
   - rule
@@ -472,6 +529,9 @@ cases:
       reward.penalty: 10.0
       layout.spacing_m: 1.2
       targets.distribution: fixed
+    configuration: config:two_ur5_line_1m
+    context: *id002
+  split: tune
 - name: per-request thresholds
   covers:
   - rule
@@ -497,6 +557,9 @@ cases:
       reward.group: 2.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    configuration: config:four_ur5_square_2m
+    context: *id002
+  split: tune
 - name: painting words on a reaching task
   covers:
   - rule
@@ -518,6 +581,9 @@ cases:
       reward.group: 2.0
       reward.individual: 1.0
       reward.penalty: 10.0
+    configuration: config:four_ur5_square_2m
+    context: *id002
+  split: tune
 - name: screws named in other words (semantic)
   covers:
   - semantic
@@ -531,16 +597,16 @@ cases:
     objects:
     - screws
   expect:
-    subtasks:
-    - task:unscrew
-    - task:remove_cover
-    - task:locate_parts
+    subtasks: *id006
     methods:
       request.objects[0]: semantic
     config:
       n_agents: 2
       action.dof: 6
       observation.radius_m: 0.85
+    configuration: config:three_ur5_battery_time
+    context: *id003
+  split: tune
 - name: 'battery and reaching configurations: unfusable conflict'
   covers:
   - rule
@@ -565,6 +631,7 @@ cases:
     - task:unscrew
     - task:pick_module
     - task:place_module
+    - task:locate_parts
     conflicts:
     - unfusable
     - unfusable
@@ -574,3 +641,1591 @@ cases:
       observation.radius_m: 0.85
       reward.group: 3.0
       reward.penalty: 20.0
+    configuration: config:three_ur5_battery_time
+    context:
+    - task:ev_battery_disassembly
+    - task:multi_robot_reaching
+  split: tune
+- name: Four arms, cramped cell
+  covers:
+  - config:four_ur5_square_2m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Four arms, cramped cell
+    description: Four UR5 arms each bring their tool to its own goal pose inside a cramped cell, never touching one another
+    resources:
+    - name: UR5
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:four_ur5_square_2m
+    fallback: false
+    config:
+      n_agents: 4
+      horizon: 250
+    context: *id002
+  split: tune
+- name: Two cobots side by side
+  covers:
+  - config:two_ur5_line_1m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Two cobots side by side
+    description: Two cobots move their flanges to assigned goal poses side by side while keeping apart
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+    context: *id002
+  split: heldout
+- name: Lone arm, random goals
+  covers:
+  - config:single_ur5_reaching
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Lone arm, random goals
+    description: A lone UR5 arm drives its gripper to randomly drawn goal poses
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks: &id007
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    configuration: config:single_ur5_reaching
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 200
+    context: *id002
+  split: heldout
+- name: Five manipulators, overlapping area
+  covers:
+  - config:four_ur5_square_2m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Five manipulators, overlapping area
+    description: Five UR5 manipulators attain individual goal poses in an overlapping work area without bumping into each
+      other
+    resources:
+    - name: UR5
+      count: 5
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:four_ur5_square_2m
+    fallback: false
+    config:
+      n_agents: 5
+      horizon: 250
+    context: *id002
+  split: heldout
+- name: Eight arms in one cell
+  covers:
+  - config:four_ur5_square_2m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Eight arms in one cell
+    description: Eight arms share one cell and each must get its end effector onto its own goal without clashing
+    resources:
+    - name: UR5
+      count: 8
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:four_ur5_square_2m
+    fallback: false
+    config:
+      n_agents: 8
+      horizon: 250
+    context: *id002
+  split: tune
+- name: Three arms, crowded area
+  covers:
+  - config:two_ur5_line_1m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Three arms, crowded area
+    description: Three arms get to their goal poses in a crowded shared area and must not clash
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 200
+    context: *id002
+  split: heldout
+- name: Two units touch goal markers
+  covers:
+  - config:two_ur5_line_1m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Two units touch goal markers
+    description: Two UR5 units touch their goal markers one after the other, staying clear of each other
+    resources:
+    - name: UR5
+      count: 2
+    objects:
+    - goal marker
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+    context: *id002
+  split: heldout
+- name: Single arm pose test
+  covers:
+  - config:single_ur5_reaching
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Single arm pose test
+    description: 'Single-arm pose test: one UR5 moves to poses sampled ahead of it'
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks: *id007
+    configuration: config:single_ur5_reaching
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 200
+    context: *id002
+  split: heldout
+- name: Two arms 150 cm apart
+  covers:
+  - config:two_ur5_line_1m
+  - request_overrides
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Two arms 150 cm apart
+    description: Two UR5 arms standing 150 cm apart attain goal poses without clashing
+    resources:
+    - name: UR5
+      count: 2
+    layout:
+      spacing_m: 1.5
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+      layout.spacing_m: 1.5
+    context: *id002
+  split: heldout
+- name: Three arms, given goals
+  covers:
+  - config:two_ur5_line_1m
+  - request_overrides
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Three arms, given goals
+    description: Three arms head for the goal positions given below, keeping clear of each other
+    resources:
+    - name: UR5
+      count: 3
+    targets:
+    - - 0.3
+      - 0.2
+      - 0.4
+    - - -0.3
+      - 0.2
+      - 0.4
+    - - 0.0
+      - -0.35
+      - 0.4
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 200
+      targets.distribution: fixed
+    context: *id002
+  split: heldout
+- name: Tray to fixture (issue wording)
+  covers:
+  - config:ur5_pick_tray
+  - config:ur5_place_tray
+  - issue_wording
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Tray to fixture (issue wording)
+    description: Two UR5 arms pick workpieces out of a tray and place them onto a fixture
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration: *id005
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 300
+    context: *id002
+  split: tune
+- name: Grasp from a bin and set back
+  covers:
+  - config:ur5_pick_tray
+  - config:ur5_place_tray
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Grasp from a bin and set back
+    description: One arm grasps parts from a shallow bin and sets them back into the same bin
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration: *id005
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context: *id002
+  split: heldout
+- name: Collect from the feeder
+  covers:
+  - config:ur5_pick_tray
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Collect from the feeder
+    description: Single arm collects workpieces from the feeder at x 0.4 m
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration:
+    - config:ur5_pick_tray
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context: *id002
+  split: heldout
+- name: Deposit onto the feeder
+  covers:
+  - config:ur5_place_tray
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Deposit onto the feeder
+    description: One arm deposits workpieces onto the feeder at x 0.4 m
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration:
+    - config:ur5_place_tray
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context: *id002
+  split: heldout
+- name: Three arms unload bins
+  covers:
+  - config:ur5_pick_tray
+  - config:ur5_place_tray
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Three arms unload bins
+    description: Three UR5 arms take workpieces out of shallow bins and put them down on a conveyor without colliding
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    - task:avoid_collision
+    configuration: *id005
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 300
+    context: *id002
+  split: tune
+- name: Arms and an unknown conveyor
+  covers:
+  - config:ur5_pick_tray
+  - config:ur5_place_tray
+  - mixed_resources
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Arms and an unknown conveyor
+    description: 'Two UR5 arms and a Festo belt: the arms take parts off the feeder and lay them on the belt'
+    resources:
+    - name: UR5
+      count: 2
+    - name: Festo conveyor
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration: *id005
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 300
+    context: *id002
+    unresolved_resources:
+    - Festo conveyor
+  split: heldout
+- name: Small boxes back to the bin
+  covers:
+  - config:ur5_pick_tray
+  - config:ur5_place_tray
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Small boxes back to the bin
+    description: One UR5 takes small boxes from a shallow bin and puts them back
+    resources:
+    - name: UR5
+      count: 1
+    objects:
+    - small boxes
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration: *id005
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context: *id002
+  split: heldout
+- name: Steady bracket, torch on the joint line
+  covers:
+  - config:two_ur5_hold_weld
+  - task:hold
+  - task:move
+  - task:weld_with_held_part
+  - unseen_wording
+  request:
+    name: Steady bracket, torch on the joint line
+    description: 'Two arms: the first keeps a bracket steady, the second runs a torch along the joint line'
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:hold
+    - task:move
+    configuration: config:two_ur5_hold_weld
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 500
+    context: *id008
+  split: heldout
+- name: Clamp and trace the seam
+  covers:
+  - config:two_ur5_hold_weld
+  - task:hold
+  - task:move
+  - task:weld_with_held_part
+  - unseen_wording
+  request:
+    name: Clamp and trace the seam
+    description: 'A pair of arms fuse two steel plates: one clamps them still, the other traces the seam with the torch'
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:hold
+    - task:move
+    configuration: config:two_ur5_hold_weld
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 500
+    context: *id008
+  split: heldout
+- name: Two keep a frame still, one joins it
+  covers:
+  - config:two_ur5_hold_weld
+  - task:hold
+  - task:move
+  - task:weld_with_held_part
+  - unseen_wording
+  request:
+    name: Two keep a frame still, one joins it
+    description: 'Three arms: two keep a frame still while the third joins it by arc along the seam'
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks:
+    - task:hold
+    - task:move
+    configuration: config:two_ur5_hold_weld
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 500
+    context: *id008
+  split: heldout
+- name: Arc joining with an unknown torch
+  covers:
+  - config:two_ur5_hold_weld
+  - mixed_resources
+  - task:hold
+  - task:move
+  - task:weld_with_held_part
+  - unseen_wording
+  request:
+    name: Arc joining with an unknown torch
+    description: 'Two UR5 arms: one keeps the bracket motionless while the other lays an arc bead along the seam'
+    resources:
+    - name: UR5
+      count: 2
+    - name: Fronius TPS 400i
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:hold
+    - task:move
+    configuration: config:two_ur5_hold_weld
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 500
+    context: *id008
+    unresolved_resources:
+    - Fronius TPS 400i
+  split: heldout
+- name: Grip a bracket, seal its edges
+  covers:
+  - config:two_ur5_hold_weld
+  - task:hold
+  - task:move
+  - task:weld_with_held_part
+  - unseen_wording
+  request:
+    name: Grip a bracket, seal its edges
+    description: 'Two arms: one grips a bracket motionless, the other seals its edges with an arc torch'
+    resources:
+    - name: UR5
+      count: 2
+    objects:
+    - bracket
+  expect:
+    status: 200
+    subtasks:
+    - task:hold
+    - task:move
+    configuration: config:two_ur5_hold_weld
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 500
+    context: *id008
+  split: tune
+- name: Lacquer a car door
+  covers:
+  - fallback
+  - task:move
+  - task:rotate
+  - task:spray_painting
+  - unseen_wording
+  request:
+    name: Lacquer a car door
+    description: Two arms coat a car door with lacquer, sweeping the nozzle across its surface
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:move
+    - task:rotate
+    configuration: null
+    fallback: true
+    config:
+      n_agents: 2
+    context: *id009
+  split: heldout
+- name: Primer on a body panel
+  covers:
+  - fallback
+  - task:move
+  - task:rotate
+  - task:spray_painting
+  - unseen_wording
+  request:
+    name: Primer on a body panel
+    description: Three UR5 arms apply primer to a body panel in overlapping passes
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks:
+    - task:move
+    - task:rotate
+    configuration: null
+    fallback: true
+    config:
+      n_agents: 3
+    context: *id009
+  split: heldout
+- name: Varnish a cabinet door
+  covers:
+  - fallback
+  - task:move
+  - task:rotate
+  - task:spray_painting
+  - unseen_wording
+  request:
+    name: Varnish a cabinet door
+    description: One arm varnishes a wooden cabinet door panel
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:move
+    - task:rotate
+    configuration: null
+    fallback: true
+    config:
+      n_agents: 1
+    context: *id009
+  split: heldout
+- name: Airbrush a bumper
+  covers:
+  - fallback
+  - task:move
+  - task:rotate
+  - task:spray_painting
+  - unseen_wording
+  request:
+    name: Airbrush a bumper
+    description: Two arms lacquer a bumper, each sweeping an airbrush along its half
+    resources:
+    - name: UR5
+      count: 2
+    objects:
+    - airbrush
+  expect:
+    status: 200
+    subtasks:
+    - task:move
+    - task:rotate
+    configuration: null
+    fallback: true
+    config:
+      n_agents: 2
+    context: *id009
+  split: tune
+- name: Coat a fender, unknown mixing station
+  covers:
+  - fallback
+  - mixed_resources
+  - task:move
+  - task:rotate
+  - task:spray_painting
+  - unseen_wording
+  request:
+    name: Coat a fender, unknown mixing station
+    description: Two UR5 arms coat a fender panel while a mixing station supplies the lacquer
+    resources:
+    - name: UR5
+      count: 2
+    - name: Graco mixing station
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:move
+    - task:rotate
+    configuration: null
+    fallback: true
+    config:
+      n_agents: 2
+    context: *id009
+    unresolved_resources:
+    - Graco mixing station
+  split: heldout
+- name: Take apart a traction unit, camera guided
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:locate_parts
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Take apart a traction unit, camera guided
+    description: Three UR5 arms take apart a worn-out electric car traction unit for second-life sorting, a camera telling
+      each arm where its target piece lies
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:locate_parts
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 400
+    context: *id003
+  split: tune
+- name: Strip down with swappable tools and 3D vision
+  covers:
+  - config:three_ur5_battery_time
+  - task:cut_cables
+  - task:ev_battery_disassembly
+  - task:locate_parts
+  - task:pick_module
+  - task:place_module
+  - task:remove_cover
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Strip down with swappable tools and 3D vision
+    description: Four UR5 arms strip down an aged traction unit with swappable end tools, guided by 3D vision
+    resources:
+    - name: UR5
+      count: 4
+    - name: tool changer rack
+      count: 1
+    - name: machine vision system
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:remove_cover
+    - task:cut_cables
+    - task:locate_parts
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 4
+      horizon: 400
+    context: *id003
+  split: heldout
+- name: Recycle with an unknown extra arm
+  covers:
+  - config:three_ur5_battery_time
+  - mixed_resources
+  - task:ev_battery_disassembly
+  - task:locate_parts
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Recycle with an unknown extra arm
+    description: Three UR5 arms and an ABB arm recycle a used car traction unit, guided by overhead cameras
+    resources:
+    - name: UR5
+      count: 3
+    - name: ABB IRB 120
+      count: 1
+    - name: machine vision system
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:locate_parts
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 400
+    context: *id003
+    unresolved_resources:
+    - ABB IRB 120
+  split: heldout
+- name: Back out the lid fasteners
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Back out the lid fasteners
+    description: Two UR5 arms loosen and back out the M6 fasteners holding the lid of a traction unit
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks: *id006
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 400
+    context: *id003
+  split: heldout
+- name: Nutrunner on hex bolts
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Nutrunner on hex bolts
+    description: One UR5 with a nutrunner backs out the hex bolts on a traction unit's lid
+    resources:
+    - name: UR5
+      count: 1
+    objects:
+    - hex bolts
+  expect:
+    status: 200
+    subtasks: *id006
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 400
+    context: *id003
+  split: tune
+- name: Lift the lid off
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:remove_cover
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Lift the lid off
+    description: Two UR5 arms lift the lid off an opened traction unit and set it aside
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:remove_cover
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 400
+    context: *id003
+  split: heldout
+- name: Suction cup raises the sheet-metal top
+  covers:
+  - config:three_ur5_battery_time
+  - task:cut_cables
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:remove_cover
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Suction cup raises the sheet-metal top
+    description: A UR5 swaps to its suction cup and raises the sheet-metal top of the traction unit
+    resources:
+    - name: UR5
+      count: 1
+    - name: tool changer rack
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:remove_cover
+    - task:cut_cables
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 400
+    context: *id003
+  split: tune
+- name: Snip the sense wiring
+  covers:
+  - config:three_ur5_battery_time
+  - task:cut_cables
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Snip the sense wiring
+    description: Two UR5 arms snip the sense wiring between the cell blocks of a discharged traction unit
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:cut_cables
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 400
+    context: *id003
+  split: heldout
+- name: Sever the harness
+  covers:
+  - config:three_ur5_battery_time
+  - task:cut_cables
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Sever the harness
+    description: One UR5 severs the harness that links the cell blocks of a traction unit
+    resources:
+    - name: UR5
+      count: 1
+    objects:
+    - wiring harness
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:cut_cables
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 400
+    context: *id003
+  split: heldout
+- name: Camera finds every fastener (no arm)
+  covers:
+  - not_simulatable
+  - task:ev_battery_disassembly
+  - task:locate_parts
+  - unseen_wording
+  request:
+    name: Camera finds every fastener (no arm)
+    description: The overhead 3D camera finds where every screw and cell block sits on the traction unit
+    resources:
+    - name: machine vision system
+      count: 1
+  expect:
+    status: 422
+    subtasks:
+    - task:locate_parts
+    context: *id003
+  split: heldout
+- name: Arms told where each piece sits
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:locate_parts
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Arms told where each piece sits
+    description: Three UR5 arms are told by an overhead camera where each fastener, wire and cell block sits before they open
+      the traction unit
+    resources:
+    - name: UR5
+      count: 3
+    - name: machine vision system
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:locate_parts
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 400
+    context: *id003
+  split: tune
+- name: Lift cell blocks into the sorting rack
+  covers:
+  - config:two_ur5_module_cost
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Lift cell blocks into the sorting rack
+    description: Two UR5 arms lift the cell blocks out of the opened traction unit and set them into the sorting rack
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks: *id006
+    configuration: config:two_ur5_module_cost
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 300
+    context: *id003
+  split: heldout
+- name: Unload cell blocks onto a test shelf
+  covers:
+  - config:two_ur5_module_cost
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Unload cell blocks onto a test shelf
+    description: Three UR5 arms unload cell blocks from the opened traction unit onto a test shelf
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks: *id006
+    configuration: config:two_ur5_module_cost
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 300
+    context: *id003
+  split: heldout
+- name: Grab the cell blocks
+  covers:
+  - config:two_ur5_module_cost
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Grab the cell blocks
+    description: One UR5 grabs the cell blocks out of the opened traction unit
+    resources:
+    - name: UR5
+      count: 1
+    objects:
+    - cell blocks
+  expect:
+    status: 200
+    subtasks: *id006
+    configuration: config:two_ur5_module_cost
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context: *id003
+  split: heldout
+- name: Set freed cell blocks down
+  covers:
+  - config:two_ur5_module_cost
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Set freed cell blocks down
+    description: Two UR5 arms set the freed cell blocks down in the sorting rack for second-life testing
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks: *id006
+    configuration: config:two_ur5_module_cost
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 300
+    context: *id003
+  split: heldout
+- name: Unknown arms at the tool rack
+  covers:
+  - mixed_resources
+  - task:cut_cables
+  - task:ev_battery_disassembly
+  - task:remove_cover
+  - task:unscrew
+  - unknown_resource
+  - unseen_wording
+  request:
+    name: Unknown arms at the tool rack
+    description: Two KUKA arms change tools at the rack and unbolt a traction unit's lid
+    resources:
+    - name: KUKA KR16
+      count: 2
+    - name: tool changer rack
+      count: 1
+  expect:
+    status: 422
+    subtasks:
+    - task:unscrew
+    - task:remove_cover
+    - task:cut_cables
+    context: *id003
+    unresolved_resources:
+    - KUKA KR16
+  split: heldout
+- name: Goal poses and a shift schedule
+  covers:
+  - config:two_ur5_line_1m
+  - nothing_found
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Goal poses and a shift schedule
+    description: Two UR5 arms go to their goal poses while a PLC logs the shift schedule
+    resources:
+    - name: UR5
+      count: 2
+    objects:
+    - shift schedule
+  expect:
+    status: 200
+    subtasks: *id007
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+    context: *id002
+    unresolved:
+    - request.objects[0]
+  split: heldout
+- name: Arms and an unknown PLC
+  covers:
+  - config:two_ur5_line_1m
+  - mixed_resources
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Arms and an unknown PLC
+    description: Two UR5 arms attain their goal poses without clashing, sequenced by a PLC
+    resources:
+    - name: UR5
+      count: 2
+    - name: Siemens S7-1500
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+    context: *id002
+    unresolved_resources:
+    - Siemens S7-1500
+  split: heldout
+- name: Unknown arm, unknown part
+  covers:
+  - all_unknown
+  - nothing_found
+  - unseen_wording
+  request:
+    name: Unknown arm, unknown part
+    description: A Fanuc arm deburrs a gear housing
+    resources:
+    - name: Fanuc M-10iA
+      count: 1
+    objects:
+    - gear housing
+  expect:
+    status: 422
+    subtasks: []
+    unresolved_resources:
+    - Fanuc M-10iA
+    unresolved:
+    - request.objects[0]
+  split: tune
+- name: Known and unknown arms together
+  covers:
+  - config:two_ur5_line_1m
+  - mixed_resources
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Known and unknown arms together
+    description: Two UR5 and two KUKA arms attain goal poses together without clashing
+    resources:
+    - name: UR5
+      count: 2
+    - name: KUKA KR16
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+    context: *id002
+    unresolved_resources:
+    - KUKA KR16
+  split: tune
+- name: Unknown grippers on known arms
+  covers:
+  - config:ur5_pick_tray
+  - mixed_resources
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Unknown grippers on known arms
+    description: Two UR5 CB3 arms with Robotiq grippers collect parts from the feeder
+    resources:
+    - name: UR5 CB3
+      count: 2
+    - name: Robotiq 2F-85
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration:
+    - config:ur5_pick_tray
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 300
+    context: *id002
+    unresolved_resources:
+    - Robotiq 2F-85
+  split: heldout

@@ -1,4 +1,5 @@
-"""A seeded IKG (every file of schema/seed/, analytics refreshed) and the API over it.
+"""The IKG a user has after ``make run`` (``ikg seed``: every file of schema/seed/ and the
+committed policies; an embedding model; analytics refreshed) and the API over it.
 
 Seeding takes about a second, so one graph serves a whole test module; tests that write
 to it restore what they change."""
@@ -12,12 +13,11 @@ import neo4j
 import pytest
 from fastapi.testclient import TestClient
 
-from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.decomposition import analytics
 from services.decomposition.semantic_index import ensure_embeddings
 from services.graph.client import GraphClient
-from services.seed.loader import seed_files
+from services.seed.default import seed_default
 from tests.conftest import WRITE_KEY, wipe
 
 
@@ -27,8 +27,7 @@ def dec_settings(neo4j_settings: Settings) -> Settings:
     return neo4j_settings.model_copy(update={"decomposition_cache_ttl_s": 0.0})
 
 
-async def _seed(settings: Settings) -> None:
-    await seed_files(default_seed_files(), settings=settings)
+async def _train_and_refresh(settings: Settings) -> None:
     client = GraphClient(settings)
     try:
         await ensure_embeddings(client, settings)
@@ -40,7 +39,8 @@ async def _seed(settings: Settings) -> None:
 @pytest.fixture(scope="module")
 def seeded(dec_settings: Settings, sync_driver: neo4j.Driver) -> Settings:
     wipe(sync_driver, dec_settings.neo4j_database)
-    asyncio.run(_seed(dec_settings))
+    seed_default(dec_settings)
+    asyncio.run(_train_and_refresh(dec_settings))
     return dec_settings
 
 

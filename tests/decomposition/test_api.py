@@ -30,7 +30,7 @@ def test_paper_example_yields_the_papers_configuration(dec_api: TestClient) -> N
     assert spec["provenance"]["action.dof"] == "resource:ur5"
     assert spec["provenance"]["layout"] == "env:compact_workspace_layout"
     assert body["defaults"] == ["budget"] and body["fallback"] is False
-    assert body["training_needed"] is True and body["reuse"]["policy"] is None
+    assert body["base"]["id"] == "config:four_ur5_square_2m"
     subtasks = _subtasks(body["decomposition"])
     assert {"task:rotate", "task:support", "task:reach", "task:pick"} <= subtasks
     wrist = [s for s in body["decomposition"]["subtasks"] if s["component"] == "component:ur5:wrist_1"]
