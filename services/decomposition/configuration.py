@@ -17,6 +17,7 @@ A candidate that uses another resource model than the request's is dropped (the 
 from __future__ import annotations
 
 from collections import defaultdict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -75,7 +76,11 @@ async def candidate_configurations(
 
 
 def find_configuration(
-    subtask_id: str, rows: list[dict[str, Any]], *, resource_id: str | None, n_agents: int
+    subtask_id: str,
+    rows: list[dict[str, Any]],
+    *,
+    resource_id: str | None,
+    n_agents: int,
 ) -> CandidateConfig | None:
     """Find_configuration(sub-task): the best-fitting candidate, or None."""
     best: CandidateConfig | None = None
@@ -100,6 +105,44 @@ def find_configuration(
             path=_path(row["nodes"], row["types"]),
         )
     return best
+
+
+def configurations_for(
+    rows: dict[str, list[dict[str, Any]]],
+    *,
+    subtasks: list[str],
+    named: list[str],
+    instances: frozenset[str],
+    resource_id: str | None,
+    n_agents: int,
+) -> list[CandidateConfig]:
+    """Find_configuration over the sub-task set, most specific evidence first:
+
+    1. the sub-tasks the request names (not only its resources' components carry them),
+       through their own cases and the cases of the context tasks it is an instance of;
+    2. else every sub-task, through the cases of those context tasks;
+    3. else every sub-task, through any case it reaches.
+
+    A component-only sub-task says what the robot *can* do, not what the task asks: the
+    gripper's "hold" case (hold and weld) is no evidence for a reaching task."""
+
+    def search(ids: list[str], keep: Callable[[dict[str, Any]], bool]) -> list[CandidateConfig]:
+        out = []
+        for tid in ids:
+            usable = [r for r in rows.get(tid, []) if keep(r)]
+            found = find_configuration(tid, usable, resource_id=resource_id, n_agents=n_agents)
+            if found is not None:
+                out.append(found)
+        return out
+
+    def of_instance(row: dict[str, Any]) -> bool:
+        return row.get("via") is not None and str(row["via"]) in instances
+
+    return (
+        search(named, lambda r: r.get("via") is None or of_instance(r))
+        or search(subtasks, of_instance)
+        or search(subtasks, lambda r: True)
+    )
 
 
 async def pathway(client: GraphClient, ids: list[str]) -> Pathway:

@@ -16,7 +16,8 @@ ontology, schema, and systematic structure" (section 3.1.2). Here:
 from __future__ import annotations
 
 import asyncio
-from dataclasses import dataclass, field
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from services.decomposition.models import (
@@ -35,8 +36,11 @@ TASK_MENTION_MIN = 0.45
 """A Task named by at least half its words (scattered) is a component; rule search keeps
 it only inside the task context."""
 CONTEXT_SHARE = 0.75
-"""Context tasks score at least this share of the best one."""
+"""Context tasks score at least this share of the best one (or are named in full)."""
 SIMULATABLE_KINDS = {"robot"}
+SUBTASK_EVIDENCE = frozenset({"HAS_SUBTASK"})
+"""A context Task reached only through its sub-tasks (and the resources) is where those
+sub-tasks belong, not what the request is an instance of."""
 
 
 @dataclass
@@ -98,10 +102,11 @@ async def divide_component(client: GraphClient, task: TaskRequest, lexicon: Lexi
         (i, *resolve_resource(lexicon, r.name)) for i, r in enumerate(task.resources)
     ]
     ids = sorted({ref.id for _, ref, _ in resolved if ref is not None})
-    mentions = lexicon.mentions(f"{task.name}. {task.description}", MENTION_LABELS)
+    text = f"{task.name}. {task.description}"
+    mentions = lexicon.mentions(text, MENTION_LABELS)
     # Both queries only need what the lexicon resolved: they run concurrently.
     (specs, components), (context, subtasks) = await asyncio.gather(
-        _resources(client, ids), task_context(client, ids, mentions)
+        _resources(client, ids), task_context(client, ids, mentions, lexicon, text)
     )
     said = count_in_text(task.description)
     resources = [
@@ -196,11 +201,49 @@ def _dedupe(components: list[Component]) -> list[Component]:
     return out
 
 
+@dataclass(frozen=True)
+class ContextCandidate:
+    """A top-level Task the request points at, with what the choice of context needs."""
+
+    task: KnownTask
+    named: bool
+    """Named in full (its name or an alias, all words in order)."""
+    subtasks: frozenset[str]
+
+
+def choose_context(
+    ranked: list[ContextCandidate], described: Callable[[list[str]], dict[str, float]]
+) -> list[ContextCandidate]:
+    """The context among the ranked candidates (best first):
+
+    - the Tasks the request is an instance of, when there are any (a Task reached only
+      through shared sub-tasks is where they belong, not what is asked);
+    - of those, every one scoring at least ``CONTEXT_SHARE`` of the best, and every one
+      named in full;
+    - when that leaves several and none is an instance (only resources and shared
+      sub-tasks point at them), the one whose own text the description's words describe
+      best (``described``: id -> TF-IDF cosine), if any shares a word."""
+    pool = [c for c in ranked if c.task.instance] or ranked
+    if not pool:
+        return []
+    top = pool[0].task.score
+    chosen = [c for c in pool if c.task.score >= CONTEXT_SHARE * top or c.named]
+    if len(chosen) > 1 and not any(c.task.instance for c in chosen):
+        scores = described([c.task.node.id for c in chosen])
+        best = max(scores.values(), default=0.0)
+        winners = [c for c in chosen if best > 0 and scores.get(c.task.node.id) == best]
+        if len(winners) == 1:
+            task = winners[0].task
+            evidence = sorted([*task.evidence, f"DESCRIBED {best:.3f}"])
+            return [replace(winners[0], task=task.model_copy(update={"evidence": evidence, "instance": True}))]
+    return chosen
+
+
 async def task_context(
-    client: GraphClient, resource_ids: list[str], mentions: list[Mention]
+    client: GraphClient, resource_ids: list[str], mentions: list[Mention], lexicon: Lexicon, text: str
 ) -> tuple[list[KnownTask], frozenset[str] | None]:
-    """Top-level Tasks pointing at what the request names, best first (ties kept), and
-    the union of their sub-tasks (None when there is no context)."""
+    """Top-level Tasks pointing at what the request names (:func:`choose_context`), best
+    first, and the union of their sub-tasks (None when there is no context)."""
     anchors: dict[str, float] = dict.fromkeys(resource_ids, 1.0)
     for m in mentions:
         anchors[m.entry.id] = max(anchors.get(m.entry.id, 0.0), m.score)
@@ -212,15 +255,16 @@ async def task_context(
     ranked = []
     for row in rows:
         weights = {str(e["anchor"]): float(e["weight"]) for e in row["evidence"]}
-        evidence = sorted(f"{e['rel']} {e['anchor']}" for e in row["evidence"])
-        ranked.append((round(sum(weights.values()), 3), str(row["id"]), str(row["name"]), evidence, row["subtasks"]))
-    ranked.sort(key=lambda x: (-x[0], x[1]))
-    if not ranked:
+        task = KnownTask(
+            node=GraphRef(id=str(row["id"]), label="Task", name=str(row["name"])),
+            score=round(sum(weights.values()), 3),
+            evidence=sorted(f"{e['rel']} {e['anchor']}" for e in row["evidence"]),
+            instance=any(e["rel"] not in SUBTASK_EVIDENCE and e["anchor"] not in resource_ids for e in row["evidence"]),
+        )
+        named = any(e["rel"] == "NAMED" and float(e["weight"]) >= 1.0 for e in row["evidence"])
+        ranked.append(ContextCandidate(task, named, frozenset(str(s) for s in row["subtasks"])))
+    ranked.sort(key=lambda c: (-c.task.score, c.task.node.id))
+    chosen = choose_context(ranked, lambda ids: lexicon.describes(text, ids))
+    if not chosen:
         return [], None
-    top = ranked[0][0]
-    chosen = [r for r in ranked if r[0] >= CONTEXT_SHARE * top]
-    context = [
-        KnownTask(node=GraphRef(id=tid, label="Task", name=name), score=score, evidence=evidence)
-        for score, tid, name, evidence, _ in chosen
-    ]
-    return context, frozenset(str(s) for r in chosen for s in r[4])
+    return [c.task for c in chosen], frozenset(s for c in chosen for s in c.subtasks)

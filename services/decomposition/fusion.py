@@ -62,7 +62,8 @@ def _merge(winner: CandidateConfig, others: list[CandidateConfig]) -> CandidateC
             if props.get(key) is None and value is not None:
                 props[key] = value
     subtasks = list(dict.fromkeys(winner.subtasks + [s for o in others for s in o.subtasks]))
-    return winner.model_copy(update={"properties": props, "subtasks": subtasks})
+    fit = max([winner.fit, *(o.fit for o in others)])  # it serves all their sub-tasks
+    return winner.model_copy(update={"properties": props, "subtasks": subtasks, "fit": fit})
 
 
 def fusion(

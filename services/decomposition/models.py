@@ -164,6 +164,11 @@ class KnownTask(BaseModel):
     node: GraphRef
     score: float
     evidence: list[str]
+    instance: bool = Field(
+        description="The task names something of this Task besides its sub-tasks and the resources (its "
+        "objects, spaces, constraints, functions, environment or the Task itself): its recorded cases "
+        "describe the request as a whole."
+    )
 
 
 class SubTask(BaseModel):

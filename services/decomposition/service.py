@@ -8,10 +8,11 @@ concurrently on the driver's connection pool.
 from __future__ import annotations
 
 import asyncio
+from collections.abc import Callable
 
 from services.core.settings import Settings
 from services.decomposition.analytics import EdgeList
-from services.decomposition.configuration import candidate_configurations, find_configuration, pathway
+from services.decomposition.configuration import candidate_configurations, configurations_for, pathway
 from services.decomposition.conflict import ConflictContext, conflict
 from services.decomposition.divide import Division, divide_component
 from services.decomposition.fusion import fusion, rank
@@ -167,13 +168,17 @@ async def configure(
         pathway(client, path_ids),
         stored_policies(client, min_success=th.reuse_min_success),
     )
-    found = [
-        c
-        for tid in task_ids
-        if (c := find_configuration(tid, rows.get(tid, []), resource_id=resource.node.id, n_agents=n_agents))
-    ]
-    cfgs, conflicts = await _integrate(client, found, th, settings, index)
-    base = max(cfgs, key=lambda c: (c.fit, c.node.id)) if cfgs else None
+    named = named_subtasks(result)
+    found = configurations_for(
+        rows,
+        subtasks=task_ids,
+        named=named,
+        instances=frozenset(k.node.id for k in result.context if k.instance),
+        resource_id=resource.node.id,
+        n_agents=n_agents,
+    )
+    cfgs, conflicts = await _integrate(client, found, th, settings, index, frozenset(named))
+    base = cfgs[0] if cfgs else None
     spec, defaults = build_spec(
         task=task,
         resource_id=resource.node.id,
@@ -203,12 +208,26 @@ async def configure(
     )
 
 
+def named_subtasks(result: DecomposeResult) -> list[str]:
+    """Sub-tasks found for what the request names (its objects, the Tasks and Object entities
+    its description names), not only for its resources' components; in answer order."""
+    kinds = {c.key: c.kind for c in result.components}
+    return list(dict.fromkeys(s.task.id for s in result.subtasks if kinds.get(s.component) != "resource_component"))
+
+
+def precedence(named: frozenset[str]) -> Callable[[CandidateConfig], tuple[int, float, str]]:
+    """Sort key of the integrated set, best first: the configuration serving most of the
+    named sub-tasks, then the best fit. The marl_spec is built on the first."""
+    return lambda c: (-len(named.intersection(c.subtasks)), -c.fit, c.node.id)
+
+
 async def _integrate(
     client: GraphClient,
     found: list[CandidateConfig],
     th: ResolvedThresholds,
     settings: Settings,
     index: SemanticIndex,
+    named: frozenset[str],
 ) -> tuple[list[CandidateConfig], list[ConflictReport]]:
     """Lines 26-40: add each configuration, or fuse it with those it conflicts with."""
     merged: dict[str, CandidateConfig] = {}
@@ -218,7 +237,8 @@ async def _integrate(
             merged[c.node.id] = old.model_copy(update={"subtasks": old.subtasks + c.subtasks})
         else:
             merged[c.node.id] = c
-    candidates = sorted(merged.values(), key=lambda c: (-c.fit, c.node.id))
+    order = precedence(named)
+    candidates = sorted(merged.values(), key=order)
     if len(candidates) < 2:
         return candidates, []
     ids = [c.node.id for c in candidates]
@@ -240,4 +260,4 @@ async def _integrate(
         if fused is not None:
             gone = {c.other.node.id for c in conflicted}
             cfgs = [c for c in cfgs if c.node.id not in gone] + [fused]
-    return sorted(cfgs, key=lambda c: (-c.fit, c.node.id)), reports
+    return sorted(cfgs, key=order), reports

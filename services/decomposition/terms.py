@@ -10,6 +10,7 @@ once it is older than ``decomposition_cache_ttl_s``.
 from __future__ import annotations
 
 import asyncio
+import math
 import re
 import time
 from collections import defaultdict
@@ -28,6 +29,10 @@ WORDS_FOR_NUMBERS = {
     "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9, "ten": 10,
 }  # fmt: skip
 PARTIAL_MIN_COVERAGE = 0.5
+"""A partial match must cover at least this share of its phrase, each word weighted by how
+specific it is in the graph (its inverse document frequency over every node's name,
+aliases and description): "arm" alone does not name "turn the arm", "traction" alone
+names "traction battery"."""
 SCATTERED = 0.9
 """Score factor of a partial match (a whole phrase in order scores 1)."""
 PARTIAL_MAX_DF = 50
@@ -79,14 +84,24 @@ class Lexicon:
     by_word: dict[str, list[Entry]] = field(default_factory=dict)
     built_at: float = 0.0
     max_phrase: int = 1
+    idf: dict[str, float] = field(default_factory=dict)
+    """ln(N / (1 + df)) of each word over the N nodes' names, aliases and descriptions."""
+    documents: dict[str, frozenset[str]] = field(default_factory=dict)
+    """The words of each top-level Task's name, aliases and description."""
 
     @classmethod
     def from_rows(cls, rows: list[dict[str, object]]) -> Lexicon:
         lex = cls(built_at=time.monotonic())
         phrases: dict[tuple[str, ...], list[Entry]] = defaultdict(list)
         words: dict[str, list[Entry]] = defaultdict(list)
+        df: dict[str, int] = defaultdict(int)
         for row in rows:
             names = [str(row["name"])] + [str(a) for a in (row.get("aliases") or [])]  # type: ignore[attr-defined]
+            document = frozenset(tokens(" ".join([*names, str(row.get("description") or "")])))
+            for word in document:
+                df[word] += 1
+            if row.get("label") == "Task" and row.get("level") == "task":
+                lex.documents[str(row["id"])] = document
             seen: set[tuple[str, ...]] = set()
             for name in names:
                 phrase = tuple(tokens(name))
@@ -104,7 +119,30 @@ class Lexicon:
         lex.by_phrase = dict(phrases)
         lex.by_word = dict(words)
         lex.max_phrase = max((len(p) for p in phrases), default=1)
+        lex.idf = {w: math.log(len(rows) / (1 + n)) for w, n in df.items()}
         return lex
+
+    def weight(self, word: str) -> float:
+        """How specific a word is (its idf; a word no node uses counts as the rarest)."""
+        return max(self.idf.get(word, math.log(max(len(self.entries), 2))), 0.05)
+
+    def coverage(self, phrase: tuple[str, ...], present: set[str]) -> float:
+        """Share of the phrase's specificity that the present words cover."""
+        unique = set(phrase)
+        return sum(self.weight(w) for w in unique & present) / sum(self.weight(w) for w in unique)
+
+    def describes(self, text: str, ids: list[str]) -> dict[str, float]:
+        """How well the words of ``text`` describe each top-level Task: the cosine of their
+        idf-weighted word sets (the fuzzy rule over a Task's own text)."""
+        words = set(tokens(text)) - WORDS_FOR_NUMBERS.keys()  # a count says nothing about the kind of task
+        norm = math.sqrt(sum(self.weight(w) ** 2 for w in words))
+        out = {}
+        for node_id in ids:
+            document = self.documents.get(node_id, frozenset())
+            dnorm = math.sqrt(sum(self.weight(w) ** 2 for w in document))
+            shared = sum(self.weight(w) ** 2 for w in words & document)
+            out[node_id] = round(shared / (norm * dnorm), 4) if norm and dnorm else 0.0
+        return out
 
     def lookup(self, text: str, labels: set[str] | None = None) -> list[Mention]:
         """Nodes named exactly by ``text`` (all its words, in order); labels filter."""
@@ -112,10 +150,14 @@ class Lexicon:
         return [Mention(e, 1.0, phrase) for e in self.by_phrase.get(phrase, []) if labels is None or e.label in labels]
 
     def mentions(self, text: str, labels: set[str] | None = None, *, partial: bool = True) -> list[Mention]:
-        """Every node the text names: whole phrases first, then (if ``partial``) phrases whose
-        rarer words cover at least half of them. One mention per node, best score kept."""
+        """Every node the text names: whole phrases first, longest first, then (if ``partial``)
+        phrases whose words present cover at least half of their specificity (:meth:`coverage`).
+        Words a longer whole phrase of one label claims name nothing shorter of that label
+        ("pick battery modules" is Pick battery module, not also Pick). One mention per node,
+        best score kept."""
         words = tokens(text)
         best: dict[str, Mention] = {}
+        claimed: dict[str, set[int]] = defaultdict(set)
 
         def keep(m: Mention) -> None:
             if labels is not None and m.entry.label not in labels:
@@ -127,17 +169,24 @@ class Lexicon:
         for n in range(min(self.max_phrase, len(words)), 0, -1):
             for i in range(len(words) - n + 1):
                 gram = tuple(words[i : i + n])
+                span = set(range(i, i + n))
                 for entry in self.by_phrase.get(gram, []):
+                    if span <= claimed[entry.label] and entry.id not in best:
+                        continue
                     keep(Mention(entry, 1.0, gram))
+                for entry in self.by_phrase.get(gram, []):
+                    claimed[entry.label] |= span
         if partial:
-            present = set(words)
-            for word in present:
+            for word in set(words):
                 hits = self.by_word.get(word, [])
                 if len(hits) > PARTIAL_MAX_DF:
                     continue
                 for entry in hits:
-                    covered = tuple(w for w in entry.phrase if w in present)
-                    coverage = len(set(covered)) / len(set(entry.phrase))
+                    free = {w for i, w in enumerate(words) if i not in claimed[entry.label]}
+                    if word not in free:
+                        continue
+                    covered = tuple(w for w in entry.phrase if w in free)
+                    coverage = self.coverage(entry.phrase, free)
                     if coverage >= PARTIAL_MIN_COVERAGE:  # all words but not in order: a little less
                         keep(Mention(entry, round(coverage * SCATTERED, 3), covered))
         return sorted(best.values(), key=lambda m: (-m.score, m.entry.id))
