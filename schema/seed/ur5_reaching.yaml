@@ -208,7 +208,7 @@ nodes:
     label: Task
     properties:
       name: "Avoid collision"
-      aliases: ["collision avoidance", "keep clear"]
+      aliases: ["collision avoidance", "keep clear", "without collision"]
       description: >-
         Keep every link of a robot clear of the neighbouring robots and obstacles while it
         moves; a collision ends the episode with a penalty.

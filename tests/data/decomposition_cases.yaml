@@ -192,8 +192,6 @@ cases:
     - task:move
     conflicts:
     - fused
-    - fused
-    - fused
     config:
       n_agents: 1
       action.dof: 6

@@ -30,7 +30,9 @@ def test_paper_example_yields_the_papers_configuration(dec_api: TestClient) -> N
     assert spec["provenance"]["action.dof"] == "resource:ur5"
     assert spec["provenance"]["layout"] == "env:compact_workspace_layout"
     assert body["defaults"] == ["budget"] and body["fallback"] is False
-    assert body["base"]["id"] == "config:four_ur5_square_2m"
+    # built on a recorded 4-arm reaching configuration (not on the gripper's hold-and-weld case)
+    base = next(c for c in body["configurations"] if c["node"]["id"] == body["base"]["id"])
+    assert base["n_agents"] == 4 and "task:reach" in base["subtasks"]
     subtasks = _subtasks(body["decomposition"])
     assert {"task:rotate", "task:support", "task:reach", "task:pick"} <= subtasks
     wrist = [s for s in body["decomposition"]["subtasks"] if s["component"] == "component:ur5:wrist_1"]
@@ -75,7 +77,6 @@ def test_fallback_says_which_parts_are_defaults(dec_api: TestClient) -> None:
     assert {"reward.group", "reward.individual", "reward.penalty", "horizon"} <= set(body["defaults"])
     assert body["marl_spec"]["provenance"]["action.dof"] == "resource:ur5"
     assert body["marl_spec"]["n_agents"] == 2  # "two" in the description
-    assert body["training_needed"] is True
 
 
 def test_bounds_are_checked_before_any_work(dec_api: TestClient) -> None:

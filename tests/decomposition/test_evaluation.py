@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import asyncio
 
+import neo4j
+
 from services.cli.decompose import DEFAULT_CASES
 from services.core.settings import Settings
 from services.decomposition.evaluation import Report, evaluate, load_cases
@@ -31,11 +33,22 @@ def _evaluate(settings: Settings, method_set: MethodSet) -> Report:
     return asyncio.run(run())
 
 
-def test_evaluation_on_the_make_run_graph(seeded: Settings) -> None:
+def _best_four_arm_reaching_configuration(driver: neo4j.Driver) -> str:
+    """What Find_configuration should pick for the paper's example on this graph: the
+    4-arm configuration of a reaching case with the highest recorded success."""
+    records, _, _ = driver.execute_query(
+        "MATCH (:Task {id: 'task:multi_robot_reaching'})-[:HAS_CASE]->(k:Case)-[:HAS_CONFIGURATION]->(c) "
+        "WHERE c.n_agents = 4 RETURN c.id AS id ORDER BY k.success_rate DESC, c.id LIMIT 1"
+    )
+    return str(records[0]["id"])
+
+
+def test_evaluation_on_the_make_run_graph(seeded: Settings, sync_driver: neo4j.Driver) -> None:
     full = _evaluate(seeded, "rules+semantic+maxprob")
     by_name = {r.name: r for r in full.results}
     paper = by_name["paper example (section 4)"]
-    assert paper.config_exact and paper.false_negatives == 0
+    assert paper.false_negatives == 0 and paper.false_positives == 0
+    assert paper.configuration == _best_four_arm_reaching_configuration(sync_driver)
     assert full.summaries["all"].status_accuracy == 1.0
     assert {"rule", "semantic"} <= set(full.summaries["all"].methods_seen)
     rules = _evaluate(seeded, "rules")

@@ -40,3 +40,35 @@ def test_counts_in_words_or_digits() -> None:
     assert count_in_text("three UR5 arms") == 3
     assert count_in_text("4 UR5 robots") == 4
     assert count_in_text("robots reach") is None
+
+
+def test_a_common_word_alone_names_no_phrase_and_a_longer_phrase_claims_its_words() -> None:
+    rows = ROWS + [
+        {"id": "task:pan", "label": "Task", "name": "Pan", "aliases": ["turn the arm"], "level": "subtask"},
+        {"id": "task:pick", "label": "Task", "name": "Pick", "aliases": None, "level": "subtask"},
+        {"id": "task:pick_module", "label": "Task", "name": "Pick battery module", "aliases": None, "level": "subtask"},
+        {"id": "object:module", "label": "ObjectEntity", "name": "Battery module", "aliases": None, "level": None},
+    ]
+    rows += [
+        {"id": f"x{i}", "label": "Component", "name": f"part {i}", "description": "an arm link", "level": None}
+        for i in range(6)
+    ]
+    lex = Lexicon.from_rows(rows)
+    assert lex.weight("arm") < lex.weight("turn")
+    assert "task:pan" not in {m.entry.id for m in lex.mentions("two arms weld a seam")}
+    assert "task:pan" in {m.entry.id for m in lex.mentions("they turn the arm")}
+    found = {m.entry.id for m in lex.mentions("two robots pick battery modules")}
+    assert {"task:pick_module", "object:module"} <= found and "task:pick" not in found
+    assert "task:pick" in {m.entry.id for m in lex.mentions("pick battery modules, then pick a part")}
+
+
+def test_describes_scores_a_top_level_task_by_its_own_words() -> None:
+    rows = [
+        {"id": "task:weld", "label": "Task", "name": "Weld a held part", "level": "task",
+         "description": "a second robot guides the welding torch along the seam"},
+        {"id": "task:paint", "label": "Task", "name": "Spray painting", "level": "task",
+         "description": "robots spray paint a panel"},
+    ]  # fmt: skip
+    lex = Lexicon.from_rows(rows)
+    scores = lex.describes("two arms: one grips a bracket, the other runs a torch", ["task:weld", "task:paint"])
+    assert scores["task:weld"] > 0 and scores["task:paint"] == 0
