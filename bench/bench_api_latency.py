@@ -18,7 +18,7 @@ transaction with BEGIN pipelined); ``driver_node_session`` is the classic sessio
 ``execute_read`` form for comparison. Rounds alternate the targets; figures are medians over rounds.
 
 Usage:  .venv/bin/python bench/bench_api_latency.py [--cells 2000] [--rounds 3]
-Writes bench/results/api_latency.json.
+Writes var/bench/api_latency.json (`--update-results`: bench/results/api_latency.json).
 """
 
 from __future__ import annotations
@@ -62,12 +62,12 @@ from bench_ingest_throughput import (  # noqa: E402
 )
 from neo4j import AsyncManagedTransaction  # noqa: E402
 
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
 from services.query.compiler import compile_rule_query  # noqa: E402
 from services.query.models import RuleQuery  # noqa: E402
 
-RESULT_PATH = REPO_ROOT / "bench" / "results" / "api_latency.json"
 API_KEY = "bench-read-key"
 Request = Callable[[int], Awaitable[None]]
 
@@ -346,7 +346,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     p.add_argument("--total-time-cap-s", type=float, default=900.0, help="no new round starts after this")
     p.add_argument("--keep", action="store_true", help="keep the var/bench store directory")
     p.add_argument("--keep-data", action="store_true")
-    p.add_argument("--out", type=Path, default=RESULT_PATH)
+    add_output_options(p, "api_latency", flag="--out")
     return p.parse_args(argv)
 
 
@@ -354,8 +354,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parse_args(argv)
     install_sigterm()
     result = asyncio.run(run(args))
-    write_json(args.out, result)
-    print(f"wrote {args.out}")
+    out = output_path(args, "api_latency")
+    write_json(out, result)
+    print(f"wrote {out}")
     return 0
 
 

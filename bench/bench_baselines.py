@@ -15,9 +15,9 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 from typing import Any
 
+from services.core.results import add_output_options, output_path
 from services.marl.baselines import BASELINE_MODES, BASELINES
 from services.marl.config import EvalConfig, SafetyConfig
 from services.marl.evaluate import baseline_report
@@ -43,7 +43,7 @@ def row_key(row: dict[str, Any]) -> tuple[str, str, bool]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--out", type=Path, default=Path("bench/results/baselines.json"))
+    add_output_options(parser, "baselines", flag="--out")
     parser.add_argument("--arms", type=int, default=EnvConfig.n_arms)
     parser.add_argument(
         "--kinds",
@@ -53,6 +53,7 @@ def main() -> None:
     parser.add_argument("--distributions", default=",".join(DISTRIBUTIONS))
     parser.add_argument("--layer", choices=sorted(LAYERS), default="both", help="Without, with or both.")
     args = parser.parse_args()
+    args.out = output_path(args, "baselines")
     kinds = [k for k in args.kinds.split(",") if k]
     unknown = sorted(set(kinds) - set(BASELINES))
     if unknown:

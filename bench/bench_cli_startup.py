@@ -22,7 +22,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from outputs import add_output_options, output_path
+from services.core.results import add_output_options, output_path
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 IKG = str(Path(sys.executable).with_name("ikg"))

@@ -16,7 +16,7 @@ and Dijkstra (STR_D) between configuration pairs, both on the whole graph and on
 bounded neighbourhood a configure request uses.
 
 Usage:  .venv/bin/python bench/bench_decompose.py [--requests 200] [--cells 2000]
-Writes bench/results/decompose.json.
+Writes var/bench/decompose.json (`--update-results`: bench/results/decompose.json).
 """
 
 from __future__ import annotations
@@ -53,13 +53,13 @@ from bench_ingest_throughput import (  # noqa: E402
 )
 
 from services.cli.graph_commands import default_seed_files  # noqa: E402
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.decomposition import analytics  # noqa: E402
 from services.decomposition.models import PAPER_EXAMPLE, PARAPHRASE_EXAMPLE  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
 from services.seed.loader import seed_files  # noqa: E402
 
-RESULT_PATH = REPO_ROOT / "bench" / "results" / "decompose.json"
 NEO4J_PORT = 18640
 API_PORT = 18641
 BENCH_VAR = REPO_ROOT / "var" / "bench"
@@ -206,6 +206,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--requests", type=int, default=200, help="Timed requests per endpoint and graph.")
     parser.add_argument("--warmup", type=int, default=20)
     parser.add_argument("--cells", type=int, default=2000, help="Generated cells (50 nodes each).")
+    add_output_options(parser, "decompose")
     args = parser.parse_args(argv)
     install_sigterm()
     started = datetime.now(UTC).isoformat()
@@ -225,8 +226,9 @@ def main(argv: list[str] | None = None) -> int:
         },  # fmt: skip
         **results,
     }
-    write_json(RESULT_PATH, payload)
-    print(f"wrote {RESULT_PATH}", flush=True)
+    out = output_path(args, "decompose")
+    write_json(out, payload)
+    print(f"wrote {out}", flush=True)
     return 0
 
 

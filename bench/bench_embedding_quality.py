@@ -10,7 +10,7 @@ Datasets:
 * ``ikg_generated``: a generated IKG of robot cells (``bench_ingest_throughput``'s
   deterministic generator), 10% held out.
 
-    .venv/bin/python bench/bench_embedding_quality.py          # writes bench/results/embedding_quality.json
+    .venv/bin/python bench/bench_embedding_quality.py   # var/bench/; --update-results: bench/results/
 """
 
 from __future__ import annotations
@@ -33,14 +33,13 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 sys.path.insert(0, str(REPO / "bench"))
 
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.embedding.config import EmbeddingConfig  # noqa: E402
 from services.embedding.evaluate import filtered_ranks, summarise, translation_scorers  # noqa: E402
 from services.embedding.service import holdout_split  # noqa: E402
 from services.embedding.store import NodeRow, graph_from_rows  # noqa: E402
 from services.embedding.train import GraphData, train  # noqa: E402
 from services.embedding.triples import graph_from_triples, index_triples, read_triples  # noqa: E402
-
-RESULTS = REPO / "bench" / "results" / "embedding_quality.json"
 
 
 def nations_dir() -> Path:
@@ -186,8 +185,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     parser.add_argument("--cells", type=int, default=40, help="Robot cells of the generated IKG (150 edges each).")
     parser.add_argument("--datasets", nargs="+", default=["nations", "ikg_seed", "ikg_generated"])
-    parser.add_argument("--out", type=Path, default=RESULTS)
+    add_output_options(parser, "embedding_quality", flag="--out")
     args = parser.parse_args(argv)
+    args.out = output_path(args, "embedding_quality")
     torch.set_num_threads(1)
     results: dict[str, Any] = {}
     for name in args.datasets:

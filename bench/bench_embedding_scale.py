@@ -6,7 +6,8 @@ from ``--threads`` (default: the ``embedding_torch_threads`` setting; the target
 
 Each size runs in its own process, so its peak resident memory (ru_maxrss) is its own.
 
-    .venv/bin/python bench/bench_embedding_scale.py --threads 2   # bench/results/embedding_scale.json + .png
+    .venv/bin/python bench/bench_embedding_scale.py --threads 2   # var/bench/embedding_scale.json + .png
+    (--update-results: bench/results/, which the docs read)
 """
 
 from __future__ import annotations
@@ -24,10 +25,9 @@ from typing import Any
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 sys.path.insert(0, str(REPO / "bench"))
+from services.core.results import add_update_option, measured_args, results_dir  # noqa: E402
 from services.core.settings import get_settings  # noqa: E402
 
-RESULTS = REPO / "bench" / "results" / "embedding_scale.json"
-PLOT = REPO / "bench" / "results" / "embedding_scale.png"
 EDGES_PER_CELL = 150
 TARGET_S_PER_EPOCH_AT_100K = 1.0
 
@@ -106,12 +106,14 @@ def plot(rows: list[dict[str, Any]], path: Path, threads: int) -> None:
     fig.savefig(path, dpi=110)
 
 
-def write(rows: list[dict[str, Any]], argv: Sequence[str] | None, planned: list[int], threads: int) -> None:
+def write(
+    rows: list[dict[str, Any]], argv: Sequence[str] | None, planned: list[int], threads: int, out_dir: Path
+) -> None:
     """Results so far (written after every size, so a long 1M run cannot lose the others)."""
     at_100k = next((r for r in rows if abs(r["edges"] - 100_000) < 1000), None)
     payload = {
         "benchmark": "embedding_scale",
-        "command": "python bench/bench_embedding_scale.py " + " ".join(argv or sys.argv[1:]),
+        "command": "python bench/bench_embedding_scale.py " + " ".join(measured_args(list(argv or sys.argv[1:]))),
         "threads": threads,
         "rows": rows,
         "planned_edges": planned,
@@ -121,10 +123,11 @@ def write(rows: list[dict[str, Any]], argv: Sequence[str] | None, planned: list[
             "met_cpu": bool(at_100k and at_100k["cpu_seconds_per_epoch"] <= TARGET_S_PER_EPOCH_AT_100K),
         },
     }
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    plot(rows, PLOT, threads)
-    print(f"wrote {RESULTS} and {PLOT}", flush=True)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path, png = out_dir / "embedding_scale.json", out_dir / "embedding_scale.png"
+    path.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    plot(rows, png, threads)
+    print(f"wrote {path} and {png}", flush=True)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -133,6 +136,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--epochs", type=int, default=3, help="Epochs timed per size (the median is reported).")
     parser.add_argument("--threads", type=int, default=get_settings().embedding_torch_threads, help="torch threads.")
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)
+    add_update_option(parser)
     args = parser.parse_args(argv)
     if args.one is not None:
         print(json.dumps(measure(args.one, args.epochs, args.threads)))
@@ -153,7 +157,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             f"{r['peak_rss_mb']:.0f} MB",
             flush=True,
         )
-        write(rows, argv, args.edges, args.threads)
+        write(rows, argv, args.edges, args.threads, results_dir(update_results=args.update_results))
     return 0
 
 

@@ -6,7 +6,7 @@ For each method (translation ``HAS_PROPERTY`` -> Task, and cosine Component -> T
 requests from random Components are sent one at a time (closed loop, concurrency 1),
 once with the vector index (``exact: false``) and once brute force (``exact: true``).
 
-    .venv/bin/python bench/bench_embedding_serving.py   # bench/results/embedding_serving.json
+    .venv/bin/python bench/bench_embedding_serving.py   # var/bench/; --update-results: bench/results/
 """
 
 from __future__ import annotations
@@ -31,13 +31,13 @@ import httpx  # noqa: E402
 from bench_api_latency import API_KEY, api_server  # noqa: E402
 from bench_ingest_throughput import generate_graph, to_batches  # noqa: E402
 
+from services.core.results import add_output_options, measured_args, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.embedding.config import EmbeddingConfig  # noqa: E402
 from services.embedding.service import train_model  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
 from services.ingest.writer import ingest  # noqa: E402
 
-RESULTS = REPO / "bench" / "results" / "embedding_serving.json"
 NEO4J_PORT = 18631
 API_PORT = 18632
 
@@ -86,6 +86,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--requests", type=int, default=200)
     parser.add_argument("--warmup", type=int, default=20)
     parser.add_argument("--top-k", type=int, default=10)
+    add_output_options(parser, "embedding_serving")
     args = parser.parse_args(argv)
     from services.neo4j_local import launcher
 
@@ -114,7 +115,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         shutil.rmtree(var_dir, ignore_errors=True)
     payload = {
         "benchmark": "embedding_serving",
-        "command": "python bench/bench_embedding_serving.py " + " ".join(argv or sys.argv[1:]),
+        "command": "python bench/bench_embedding_serving.py " + " ".join(measured_args(list(argv or sys.argv[1:]))),
         "graph": graph_info,
         "task_nodes": args.cells * 20,
         "top_k": args.top_k,
@@ -125,9 +126,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             for m in ("translation", "cosine")
         },
     }
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    print(f"wrote {RESULTS}")
+    out = output_path(args, "embedding_serving")
+    out.write_text(json.dumps(payload, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    print(f"wrote {out}")
     return 0
 
 

@@ -13,11 +13,11 @@ import argparse
 import json
 import platform
 import time
-from pathlib import Path
 
 import mujoco
 import numpy as np
 
+from services.core.results import add_output_options, output_path
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 
@@ -59,8 +59,9 @@ def main() -> None:
     parser = argparse.ArgumentParser()
     parser.add_argument("--steps", type=int, default=3000)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--out", type=Path, default=Path("bench/results/env_throughput.json"))
+    add_output_options(parser, "env_throughput", flag="--out")
     args = parser.parse_args()
+    args.out = output_path(args, "env_throughput")
     rows = [measure(n, mode, args.steps, args.seed) for n in (1, 2, 4) for mode in ("joint", "cylindrical")]
     for r in rows:
         print(

@@ -14,7 +14,8 @@ spaCy pipeline, and entity-resolution time against graph size.
     sample of queries, per query and extrapolated to the full query set.
 
 Usage:  .venv/bin/python bench/bench_extraction.py [--repeats 20] [--sizes 1000 10000 100000]
-Writes bench/results/extraction_throughput.json and bench/results/extraction_resolution.json.
+Writes extraction_throughput.json and extraction_resolution.json under var/bench/ (`--update-results`:
+bench/results/, which the docs read).
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 if str(REPO_ROOT) not in sys.path:
     sys.path.insert(0, str(REPO_ROOT))
 
+from services.core.results import add_update_option, results_dir  # noqa: E402
 from services.extraction.evaluation import HALVES, load_half  # noqa: E402
 from services.extraction.models import TextDocument  # noqa: E402
 from services.extraction.pipeline import TermMatcher, extract_documents, load_nlp  # noqa: E402
@@ -43,7 +45,6 @@ from services.extraction.resolution import KnownEntity, ResolutionIndex  # noqa:
 from services.extraction.terms import build_corpus  # noqa: E402
 from services.ontology import get_ontology  # noqa: E402
 
-RESULTS = REPO_ROOT / "bench" / "results"
 SEED = 20261214
 WORDS = (
     "gripper vacuum suction camera sensor torque force motor gearbox brake encoder flange wrist elbow shoulder base "
@@ -190,17 +191,19 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--sizes", type=int, nargs="+", default=[1_000, 10_000, 100_000])
     parser.add_argument("--brute-sample", type=int, default=50, help="Queries timed with brute force per size.")
     parser.add_argument("--threshold", type=float, default=None, help="Merge threshold (default: settings).")
+    add_update_option(parser)
     args = parser.parse_args(argv)
+    results = results_dir(update_results=args.update_results)
     from services.core.settings import get_settings
 
     threshold = args.threshold if args.threshold is not None else get_settings().extraction_merge_threshold
-    RESULTS.mkdir(parents=True, exist_ok=True)
+    results.mkdir(parents=True, exist_ok=True)
     common = {"date": datetime.now(UTC).isoformat(timespec="seconds"), "machine": machine(), "versions": versions()}
     throughput = {**bench_throughput(args.repeats), **common}
-    (RESULTS / "extraction_throughput.json").write_text(json.dumps(throughput, indent=2) + "\n", encoding="utf-8")
+    (results / "extraction_throughput.json").write_text(json.dumps(throughput, indent=2) + "\n", encoding="utf-8")
     print(json.dumps({k: throughput[k] for k in ("docs_per_s", "tokens_per_s", "ratio_to_baseline")}))
     resolution = {**bench_resolution(args.sizes, threshold, args.brute_sample), **common}
-    (RESULTS / "extraction_resolution.json").write_text(json.dumps(resolution, indent=2) + "\n", encoding="utf-8")
+    (results / "extraction_resolution.json").write_text(json.dumps(resolution, indent=2) + "\n", encoding="utf-8")
     for row in resolution["rows"]:
         print(json.dumps(row))
     print("growth exponent", resolution["growth_exponent"])

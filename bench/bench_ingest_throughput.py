@@ -20,7 +20,7 @@ stopped at the end; or ``IKG_NEO4J_URI`` if set, wiped with maintenance/delete_a
       only the transaction boundaries differ. Both rates and their ratio are reported.
 
 Usage:  .venv/bin/python bench/bench_ingest_throughput.py [--cells 2000] [--repeats 3]
-Writes bench/results/ingest_throughput.json.
+Writes var/bench/ingest_throughput.json (`--update-results`: bench/results/ingest_throughput.json).
 """
 
 from __future__ import annotations
@@ -50,12 +50,12 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 if str(REPO_ROOT) not in sys.path:
     sys.path.insert(0, str(REPO_ROOT))
 
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
 from services.ingest.models import EdgeIn, IngestBatch, NodeIn  # noqa: E402
 from services.ingest.writer import ingest, ingest_per_item  # noqa: E402
 
-RESULT_PATH = REPO_ROOT / "bench" / "results" / "ingest_throughput.json"
 BENCH_VAR = REPO_ROOT / "var" / "bench"
 TARGET_ITEMS_PER_S = 50_000
 NODES_PER_CELL = 50
@@ -489,7 +489,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     p.add_argument("--total-time-cap-s", type=float, default=1200.0, help="no new repeat starts after this")
     p.add_argument("--keep", action="store_true", help="keep the var/bench store directory")
     p.add_argument("--keep-data", action="store_true", help="do not wipe the graph at the end")
-    p.add_argument("--out", type=Path, default=RESULT_PATH)
+    add_output_options(p, "ingest_throughput", flag="--out")
     return p.parse_args(argv)
 
 
@@ -497,9 +497,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parse_args(argv)
     install_sigterm()
     result = asyncio.run(run(args))
-    write_json(args.out, result)
+    out = output_path(args, "ingest_throughput")
+    write_json(out, result)
     print(json.dumps({k: result[k] for k in ("median_items_per_s", "ratio_batched_vs_per_item_same_sample")}))
-    print(f"wrote {args.out}")
+    print(f"wrote {out}")
     return 0
 
 

@@ -14,8 +14,8 @@ Workload (per repeat, against an already running Neo4j, ``IKG_NEO4J_URI``):
   * round trips: 2,000 sequential auto-commit ``RETURN $x AS x`` -> round-trips/s.
 
 Usage:  .venv/bin/python bench/bench_neo4j_driver_rust_ext.py [--rounds 2] [--repeats 3]
-Writes bench/results/neo4j_driver_rust_ext.json. Starts no server: exits 2 if Neo4j does not
-answer (start it with ``ikg neo4j start``).
+Writes var/bench/neo4j_driver_rust_ext.json (`--update-results`: bench/results/). Starts no
+server: exits 2 if Neo4j does not answer (start it with ``ikg neo4j start``).
 """
 
 from __future__ import annotations
@@ -38,7 +38,6 @@ from types import ModuleType
 from typing import Any
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
-RESULT_PATH = REPO_ROOT / "bench" / "results" / "neo4j_driver_rust_ext.json"
 FETCH_QUERY = "UNWIND range(1, $n) AS i RETURN i, toString(i) AS s"
 ROUND_TRIP_QUERY = "RETURN $x AS x"
 MODES = ("rust", "pure")
@@ -210,14 +209,18 @@ def _summary(samples: list[float]) -> dict[str, float]:
 
 
 def main() -> int:
+    # Imported here: nothing of the service (nor the driver) may load before the worker's import guard.
+    from services.core.results import add_output_options, measured_args, output_path
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--records", type=int, default=200_000)
     parser.add_argument("--round-trips", type=int, default=2_000)
     parser.add_argument("--repeats", type=int, default=3, help="measurements per worker")
     parser.add_argument("--rounds", type=int, default=2, help="rust/pure worker pairs")
-    parser.add_argument("--output", type=Path, default=RESULT_PATH)
+    add_output_options(parser, "neo4j_driver_rust_ext", flag="--output")
     parser.add_argument("--worker", choices=MODES, help=argparse.SUPPRESS)
     args = parser.parse_args()
+    args.output = output_path(args, "neo4j_driver_rust_ext")
 
     # Reading settings is the only thing this script needs from the service.
     sys.path.insert(0, str(REPO_ROOT))
@@ -266,7 +269,7 @@ def main() -> int:
     report = {
         "benchmark": "neo4j_driver_rust_ext",
         "date": datetime.now(UTC).isoformat(timespec="seconds"),
-        "command": " ".join([Path(sys.executable).name, *sys.argv]),
+        "command": " ".join([Path(sys.executable).name, *measured_args(sys.argv)]),
         "machine": {
             **_machine(),
             "loadavg_before": [round(x, 2) for x in load_before],

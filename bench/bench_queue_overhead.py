@@ -8,7 +8,8 @@ and awaited through the Redis result backend: what Celery alone costs. All proce
 are real (Neo4j, redis-server, ``ikg worker`` with one prefork child, uvicorn).
 
 Usage:  .venv/bin/python bench/bench_queue_overhead.py [--latency-jobs 30] [--burst-jobs 100]
-Writes bench/results/queue_overhead.json.
+Writes var/bench/queue_overhead.json; `--update-results` writes bench/results/queue_overhead.json,
+`--json PATH` anywhere.
 """
 
 from __future__ import annotations
@@ -31,9 +32,9 @@ import httpx  # noqa: E402
 from bench_ingest_throughput import install_sigterm, machine_info, package_versions, write_json  # noqa: E402
 from worker_stack import Stack, stack  # noqa: E402
 
+from services.core.results import add_output_options, output_path  # noqa: E402
 from workers.app import PING_TASK, make_celery  # noqa: E402
 
-RESULT_PATH = REPO_ROOT / "bench" / "results" / "queue_overhead.json"
 POLL_S = 0.01
 
 
@@ -137,14 +138,17 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--latency-jobs", type=int, default=30, help="Sequential jobs per round and path.")
     parser.add_argument("--burst-jobs", type=int, default=100, help="Jobs posted at once for throughput.")
     parser.add_argument("--rounds", type=int, default=2)
+    add_output_options(parser, "queue_overhead")
     return parser.parse_args(argv)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     install_sigterm()
-    result = run(parse_args(argv))
-    write_json(RESULT_PATH, result)
-    print(f"wrote {RESULT_PATH}")
+    args = parse_args(argv)
+    result = run(args)
+    out = output_path(args, "queue_overhead")
+    write_json(out, result)
+    print(f"wrote {out}")
     return 0
 
 

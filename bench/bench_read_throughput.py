@@ -21,7 +21,7 @@ targets (so drift hits all of them) and figures are medians over rounds. Neo4j, 
 and this process share the machine's cores.
 
 Usage:  .venv/bin/python bench/bench_read_throughput.py [--rounds 3] [--duration-s 10]
-Writes bench/results/read_throughput.json.
+Writes var/bench/read_throughput.json (`--update-results`: bench/results/read_throughput.json).
 """
 
 from __future__ import annotations
@@ -64,10 +64,10 @@ from bench_ingest_throughput import (  # noqa: E402
     write_json,
 )
 
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
 from services.nodes import service as nodes_service  # noqa: E402
 
-RESULT_PATH = REPO_ROOT / "bench" / "results" / "read_throughput.json"
 TARGET_RPS = 1000.0
 TARGET_P99_MS = 25.0
 TARGET_DRIVER_RATIO = 0.8
@@ -273,7 +273,7 @@ def _shown_args(argv: Sequence[str]) -> list[str]:
             skip = False
         elif arg == "--out":
             skip = True
-        elif not arg.startswith("--out="):
+        elif arg != "--update-results" and not arg.startswith("--out="):
             shown.append(arg)
     return shown
 
@@ -289,7 +289,7 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     p.add_argument("--api-port", type=int, default=0, help="uvicorn port (default: a free one)")
     p.add_argument("--keep", action="store_true", help="keep the var/bench store directory")
     p.add_argument("--keep-data", action="store_true")
-    p.add_argument("--out", type=Path, default=RESULT_PATH)
+    add_output_options(p, "read_throughput", flag="--out")
     return p.parse_args(argv)
 
 
@@ -297,9 +297,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parse_args(argv)
     install_sigterm()
     result = asyncio.run(run(args))
-    write_json(args.out, result)
+    out = output_path(args, "read_throughput")
+    write_json(out, result)
     print(json.dumps({"median": result["median"], "ratios": result["ratios"]}, indent=1))
-    print(f"wrote {args.out}")
+    print(f"wrote {out}")
     return 0
 
 

@@ -11,7 +11,8 @@ API (uvicorn), Redis and one ``ikg worker``:
 3. the ratio retrain / reuse compares the two answers to the same request in the same run.
 
 Usage:  .venv/bin/python bench/bench_self_x_loop.py [--timesteps 2000] [--eval-episodes 5]
-Writes bench/results/self_x_loop.json.
+Writes var/bench/self_x_loop.json; `--update-results` writes bench/results/self_x_loop.json,
+`--json PATH` anywhere.
 """
 
 from __future__ import annotations
@@ -36,10 +37,9 @@ from bench_ingest_throughput import install_sigterm, machine_info, package_versi
 from worker_stack import stack  # noqa: E402
 
 from services.cli.graph_commands import default_seed_files  # noqa: E402
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.decomposition.models import PAPER_EXAMPLE  # noqa: E402
 from services.seed.loader import seed_files  # noqa: E402
-
-RESULT_PATH = REPO_ROOT / "bench" / "results" / "self_x_loop.json"
 
 
 def request_body(args: argparse.Namespace) -> dict[str, Any]:
@@ -114,14 +114,17 @@ def parse_args(argv: Sequence[str] | None = None) -> argparse.Namespace:
     parser.add_argument("--timesteps", type=int, default=2_000, help="Training budget (agent transitions).")
     parser.add_argument("--eval-episodes", type=int, default=5, help="Final evaluation episodes.")
     parser.add_argument("--reuse-repeats", type=int, default=20)
+    add_output_options(parser, "self_x_loop")
     return parser.parse_args(argv)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     install_sigterm()
-    result = run(parse_args(argv))
-    write_json(RESULT_PATH, result)
-    print(f"wrote {RESULT_PATH}")
+    args = parse_args(argv)
+    result = run(args)
+    out = output_path(args, "self_x_loop")
+    write_json(out, result)
+    print(f"wrote {out}")
     return 0
 
 

@@ -16,12 +16,12 @@ import argparse
 import json
 import os
 import time
-from pathlib import Path
 from typing import Any
 
 import torch
 from stable_baselines3 import SAC
 
+from services.core.results import add_output_options, output_path
 from services.marl.callbacks import UpdateCounter
 from services.marl.config import TrainConfig
 from services.marl.train import make_model
@@ -87,8 +87,9 @@ def main() -> None:
     parser.add_argument("--transitions", type=int, default=6000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--variants", action="store_true", help="also threads/batch variants")
-    parser.add_argument("--out", type=Path, default=Path("bench/results/training_throughput.json"))
+    add_output_options(parser, "training_throughput", flag="--out")
     args = parser.parse_args()
+    args.out = output_path(args, "training_throughput")
     load_before = os.getloadavg()
     base = sb3_defaults(args.transitions, args.seed)
     rows = [base, ours(args.transitions, args.seed)]

@@ -9,12 +9,13 @@ from pathlib import Path
 
 import typer
 
+from services.core.results import describe, result_path
 from services.core.settings import REPO_ROOT
 from services.decomposition.semantic import METHOD_SETS
 
 app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 DEFAULT_CASES = REPO_ROOT / "tests" / "data" / "decomposition_cases.yaml"
-DEFAULT_EVAL_OUT = REPO_ROOT / "bench" / "results" / "decompose_eval.json"
+EVAL_NAME = "decompose_eval"
 
 
 @app.command("refresh")
@@ -82,7 +83,8 @@ def eval_cmd(
         "--methods",
         help="Method sets to run, each over every case: " + ", ".join(METHOD_SETS),
     ),
-    out: Path | None = typer.Option(DEFAULT_EVAL_OUT, help="Write the report JSON here."),
+    out: Path | None = typer.Option(None, help=f"Write the report JSON here; {describe(EVAL_NAME)}."),
+    update_results: bool = typer.Option(False, help="Replace the committed result the docs read."),
     verbose: bool = typer.Option(False, "--verbose", "-v", help="One line per case (last method set)."),
 ) -> None:
     """Precision and recall of decomposition and the configuration exact-match rate, per
@@ -122,16 +124,16 @@ def eval_cmd(
             await client.close()
 
     reports, version = asyncio.run(run())
-    if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        payload = {
-            "command": "ikg decompose eval",
-            "cases_file": str(cases.resolve().relative_to(REPO_ROOT)),
-            "seeded_like_make_run": seed,
-            "embedding_model_version": version,
-            "reports": [r.model_dump(mode="json") for r in reports],
-        }
-        out.write_text(json.dumps(payload, indent=2) + "\n", encoding="utf-8")
+    out = out or result_path(EVAL_NAME, update_results=update_results, var_dir=settings.var_dir)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    payload = {
+        "command": "ikg decompose eval",
+        "cases_file": str(cases.resolve().relative_to(REPO_ROOT)),
+        "seeded_like_make_run": seed,
+        "embedding_model_version": version,
+        "reports": [r.model_dump(mode="json") for r in reports],
+    }
+    out.write_text(json.dumps(payload, indent=2) + "\n", encoding="utf-8")
     if verbose and reports:
         for r in reports[-1].results:
             flag = "ok " if not r.checks_failed and r.config_exact is not False else "MISS"

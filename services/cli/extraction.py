@@ -11,9 +11,16 @@ from typing import Any
 import typer
 
 from services.cli.commands import summary
-from services.core.settings import REPO_ROOT
+from services.core.results import describe, result_path
 
-EVAL_RESULTS = REPO_ROOT / "bench" / "results" / "extraction_eval.json"
+EVAL_NAME = "extraction_eval"
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as exc:
+        raise typer.BadParameter(f"{path} is not UTF-8 text", param_hint="FILES") from exc
 
 
 def _fmt(score: dict[str, Any]) -> str:
@@ -28,7 +35,11 @@ def register(app: typer.Typer) -> None:
     @extract_app.command("text")
     def text(
         files: list[Path] = typer.Argument(
-            ..., help="Text or Markdown files; each file is one document (id = file stem)."
+            ...,
+            exists=True,
+            dir_okay=False,
+            readable=True,
+            help="Text or Markdown files; each file is one document (id = file stem).",
         ),
         dry_run: bool = typer.Option(True, "--dry-run/--write", help="Only show what would be written (default)."),
     ) -> None:
@@ -39,7 +50,7 @@ def register(app: typer.Typer) -> None:
         from services.graph.client import GraphClient, GraphUnavailable
         from services.ontology.violations import ViolationError
 
-        documents = [TextDocument(id=p.stem, text=p.read_text(encoding="utf-8"), source=str(p)) for p in files]
+        documents = [TextDocument(id=p.stem, text=_read_text(p), source=str(p)) for p in files]
 
         async def run() -> Any:
             client = GraphClient(get_settings())
@@ -61,7 +72,8 @@ def register(app: typer.Typer) -> None:
 
     @extract_app.command("eval")
     def evaluate(
-        out: Path = typer.Option(EVAL_RESULTS, help="Where to write the figures as JSON."),
+        out: Path | None = typer.Option(None, help=f"Where to write the figures as JSON; {describe(EVAL_NAME)}."),
+        update_results: bool = typer.Option(False, help="Replace the committed result the docs read."),
         show_errors: bool = typer.Option(False, help="List every missed and spurious item."),
     ) -> None:
         """Entity, relation and attribute P/R/F1 on both corpus halves, and resolution accuracy."""
@@ -88,6 +100,7 @@ def register(app: typer.Typer) -> None:
         if show_errors:
             for item in res["errors"]:
                 typer.echo(f"    resolution: {item}")
+        out = out or result_path(EVAL_NAME, update_results=update_results, var_dir=settings.var_dir)
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps({"command": "ikg extract eval", **report}, indent=2) + "\n", encoding="utf-8")
         typer.echo(f"wrote {out}")

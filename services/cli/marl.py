@@ -17,6 +17,7 @@ from typing import Any
 import typer
 
 from services.cli.dataclass_options import OptionGroup, with_options
+from services.marl.baselines import BASELINE_MODES
 from services.marl.config import EvalConfig, SafetyConfig, TrainConfig
 from services.sim.config import EnvConfig
 
@@ -205,8 +206,7 @@ _BASELINE_EXTRA = [
         "kind",
         typer.Option(
             "prioritised",
-            help="scripted (joint IK) | cartesian (task P) | cylindrical (P) | prioritised | "
-            "planned (privileged look-ahead) | ompl (centralised, privileged OMPL reference)",
+            help="One of: " + ", ".join(f"{kind} ({mode} mode)" for kind, mode in BASELINE_MODES.items()) + ".",
         ),
         str,
     ),
@@ -226,7 +226,7 @@ def baseline_cmd(**values: Any) -> None:
 
     Each kind commands its own action mode (recorded with the whole env config).
     """
-    from services.marl.baselines import BASELINE_MODES, BASELINES
+    from services.marl.baselines import BASELINES
     from services.marl.evaluate import baseline_report
     from services.marl.safety import install_safety_layer
     from services.sim.env import MultiUR5Env

@@ -15,7 +15,7 @@ testable on its own; :func:`quality_report` reads the rows from Neo4j.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from typing import Any, Literal
 
 from pydantic import BaseModel, Field
@@ -349,9 +349,20 @@ def run_checks(
     )
 
 
-def summary_text(n_nodes: int, n_edges: int, issues: list[Issue], summary: dict[str, int]) -> str:
+def narrowed(report: QualityReport, checks: Sequence[str]) -> QualityReport:
+    """The report of only ``checks``: their issues, their counts and the text about them."""
+    wanted = tuple(check for check in CHECKS if check in checks)
+    issues = [issue for issue in report.issues if issue.check in wanted]
+    summary: dict[str, int] = {check: report.summary[check] for check in wanted}
+    text = summary_text(report.nodes, report.edges, issues, summary, checks=wanted)
+    return report.model_copy(update={"issues": issues, "summary": summary, "text": text})
+
+
+def summary_text(
+    n_nodes: int, n_edges: int, issues: list[Issue], summary: dict[str, int], *, checks: Sequence[str] = CHECKS
+) -> str:
     lines = [f"IKG quality: {n_nodes} nodes, {n_edges} relationships, {len(issues)} issue(s)"]
-    for check in CHECKS:
+    for check in checks:
         kinds: dict[str, int] = defaultdict(int)
         for issue in issues:
             if issue.check == check:

@@ -119,6 +119,11 @@ def test_seed_graph_has_no_errors(api: TestClient) -> None:
 def test_issue_list_can_be_narrowed(api: TestClient) -> None:
     ingest(api, [{"id": f"t:{i}", "label": "Task", "properties": {"name": f"Alone {i}"}} for i in range(3)])
     body = api.get("/v1/quality", params={"check": "orphan", "limit": 2}).json()
-    assert body["summary"]["orphan"] == 3 and len(body["issues"]) == 2
+    assert body["summary"] == {"orphan": 3} and len(body["issues"]) == 2
+    assert [line.split()[0] for line in body["text"].splitlines()[1:]] == ["orphan"]
+    both = api.get("/v1/quality", params=[("check", "orphan"), ("check", "validity")]).json()
+    assert set(both["summary"]) == {"orphan", "validity"}
+    assert {issue["check"] for issue in both["issues"]} <= {"orphan", "validity"}
+    assert "uniqueness" not in both["text"]
     bad = api.get("/v1/quality", params={"check": "beauty"})
     assert bad.status_code == 422 and bad.json()["violations"][0]["path"].startswith("query.check")

@@ -50,3 +50,23 @@ def test_extract_text_dry_run_and_quality_from_the_cli(
     report = _run(["quality", "--json"], neo4j_settings)
     assert report.returncode == 0, report.stderr
     assert json.loads(report.stdout)["nodes"] == len(body["batch"]["nodes"])
+
+
+def test_a_missing_file_is_a_usage_error_not_a_traceback(tmp_path: Path) -> None:
+    result = _run_plain(["extract", "text", str(tmp_path / "notes.md")])
+    assert result.returncode == 2
+    assert "does not exist" in result.stderr and "Traceback" not in result.stderr
+
+
+def test_extract_eval_writes_under_var_unless_told_to_update_the_results(tmp_path: Path) -> None:
+    committed = Path(__file__).resolve().parents[2] / "bench" / "results" / "extraction_eval.json"
+    before = committed.read_bytes()
+    result = _run_plain(["extract", "eval"], IKG_VAR_DIR=str(tmp_path))
+    assert result.returncode == 0, result.stderr
+    assert json.loads((tmp_path / "bench" / "extraction_eval.json").read_text())["halves"]
+    assert committed.read_bytes() == before
+
+
+def _run_plain(args: list[str], **env: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "services.cli.main", *args], env={**os.environ, **env},
+                          capture_output=True, text=True, timeout=300)  # fmt: skip

@@ -7,7 +7,7 @@ from typing import Annotated
 from fastapi import APIRouter, Query
 
 from services.api.deps import ClientDep, ReadScope
-from services.quality.checks import Check, QualityReport
+from services.quality.checks import Check, QualityReport, narrowed
 from services.quality.service import quality_report
 
 router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadScope])
@@ -25,13 +25,14 @@ router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadSco
 )
 async def get_quality(
     client: ClientDep,
-    check: Annotated[list[Check] | None, Query(description="Only list issues of these checks.")] = None,
+    check: Annotated[list[Check] | None, Query(description="Only these checks: issues, summary and text.")] = None,
     limit: Annotated[int, Query(ge=1, le=100_000, description="Most issues listed.")] = 1_000,
 ) -> QualityReport:
     """Machine-readable issues (check, kind, severity, nodes, details) plus a readable `text`
     summary. Duplicate candidates below the merge threshold are the merge proposals left by
-    text ingestion. `summary` always counts every issue; `check` and `limit` only narrow the
-    list."""
+    text ingestion. `check` narrows the issues, `summary` and `text` to those checks;
+    `limit` caps the issues listed (`summary` still counts them all)."""
     report = await quality_report(client)
-    issues = [i for i in report.issues if check is None or i.check in check]
-    return report.model_copy(update={"issues": issues[:limit]})
+    if check:
+        report = narrowed(report, check)
+    return report.model_copy(update={"issues": report.issues[:limit]})
