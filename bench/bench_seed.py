@@ -6,7 +6,7 @@ and the same load. Reported per variant: wall and CPU seconds (the child's user 
 time, robust to a busy machine), medians over the repetitions, and the ratio of the two.
 The embedding run also reports the training line it printed.
 
-    .venv/bin/python bench/bench_seed.py              # writes bench/results/seed_embedding.json
+    .venv/bin/python bench/bench_seed.py              # var/bench/seed_embedding.json; --update-results: bench/results/
     IKG_NEO4J_URI=bolt://... .venv/bin/python bench/bench_seed.py   # against a running Neo4j (wiped)
 """
 
@@ -32,10 +32,10 @@ for _p in (REPO, REPO / "bench"):
 
 from bench_ingest_throughput import bench_neo4j, install_sigterm  # noqa: E402
 
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.embedding.config import EmbeddingConfig  # noqa: E402
 
-RESULTS = REPO / "bench" / "results" / "seed_embedding.json"
 IKG = [sys.executable, "-m", "services.cli.main", "seed", "--reset"]
 TRAINED = re.compile(r"embedding model v\d+: trained on the graph in ([0-9.]+) s")
 
@@ -71,6 +71,7 @@ def summary(rows: list[dict[str, Any]]) -> dict[str, float]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--reps", type=int, default=3)
+    add_output_options(parser, "seed_embedding")
     args = parser.parse_args()
     install_sigterm()
     plain: list[dict[str, Any]] = []
@@ -99,7 +100,7 @@ def main() -> None:
         "cpu_count": os.cpu_count(),
         "python": platform.python_version(),
     }
-    RESULTS.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+    output_path(args, "seed_embedding").write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     print(json.dumps({k: v for k, v in result.items() if k != "runs"}, indent=2))
 
 
