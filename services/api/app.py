@@ -71,6 +71,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settle_heap()
         yield
         await client.close()
+        app.state.embedding_refresh.close()
 
     # Swagger UI and ReDoc from files installed with fastapi-offline, not a CDN: the docs
     # work on an air-gapped network.

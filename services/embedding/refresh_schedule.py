@@ -57,6 +57,11 @@ class RefreshScheduler:
             self._redis = redis.Redis.from_url(self.settings.redis_url, socket_timeout=2, socket_connect_timeout=2)
         return self._redis
 
+    def close(self) -> None:
+        if self._redis is not None:
+            self._redis.close()
+            self._redis = None
+
     def request(self) -> bool:
         """Publish one refresh unless one is pending; True when this call published it. Blocking."""
         from workers.app import DEFAULT_QUEUE, EMBEDDING_REFRESH_TASK
