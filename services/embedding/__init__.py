@@ -1,4 +1,4 @@
-"""Graph embeddings of the IKG: a PyG GCN encoder (Eq. 1) with a TransE head (Eq. 2),
+"""Graph embeddings of the IKG: a GCN encoder (Eq. 1, plain torch) with a TransE head (Eq. 2),
 written back to Neo4j with a cosine vector index, and the semantic searches built on
 them (Eq. 2 translation search, Eq. 3 cosine max-probability match, SEM_D).
 
@@ -71,7 +71,7 @@ from importlib import import_module
 from typing import Any
 
 # Imported on first use (PEP 562): the API and CLI import this package at start-up, and
-# torch + PyG take seconds to import, which only the embedding code paths should pay.
+# torch takes seconds to import, which only the embedding code paths should pay.
 _LAZY = {"EmbeddingConfig": "services.embedding.config"}
 
 
