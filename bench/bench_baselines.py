@@ -59,25 +59,28 @@ def main() -> None:
     if unknown:
         parser.error(f"unknown baselines {unknown}; choose from {', '.join(BASELINES)}")
     ev = EvalConfig()
-    fresh: dict[tuple[str, str, bool], dict[str, Any]] = {}
     for distribution in [d for d in args.distributions.split(",") if d]:
         for kind in kinds:
             for layer in LAYERS[args.layer]:
                 row = run(kind, distribution, ev, args.arms, layer)
-                fresh[row_key(row)] = row
+                save(args.out, ev, row, args.arms)  # row by row: a long run keeps what it measured
                 print(
                     f"{distribution:>9} {kind:>11} layer={layer}: success {row['success_rate']:.2f}"
                     f" collisions {row['collision_rate']:.2f}",
                     flush=True,
                 )
-    kept = json.loads(args.out.read_text())["rows"] if args.out.exists() else []
+
+
+def save(out: Path, ev: EvalConfig, row: dict[str, Any], arms: int) -> None:
+    """Put ``row`` into ``out`` in place of the row it repeats, in the fixed order."""
+    kept = json.loads(out.read_text())["rows"] if out.exists() else []
     # Rows of another arm count or other evaluation episodes are not comparable: dropped.
-    kept = [r for r in kept if (r["n_arms"], r["episodes"], r["seed"]) == (args.arms, ev.episodes, ev.seed)]
-    by_key = {row_key(r): r for r in kept} | fresh
+    kept = [r for r in kept if (r["n_arms"], r["episodes"], r["seed"]) == (arms, ev.episodes, ev.seed)]
+    by_key = {row_key(r): r for r in kept} | {row_key(row): row}
     order = [(d, k, layer) for d in DISTRIBUTIONS for k in BASELINES for layer in (False, True)]
     rows = [by_key[key] for key in order if key in by_key]
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps({"benchmark": "baselines", "eval_config": ev.to_dict(), "rows": rows}, indent=2))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"benchmark": "baselines", "eval_config": ev.to_dict(), "rows": rows}, indent=2))
 
 
 if __name__ == "__main__":

@@ -14,8 +14,10 @@ import time
 from pathlib import Path
 from typing import Any
 
+import torch
+
 from services.marl.artifact import load_policy_artifact
-from services.marl.config import EvalConfig
+from services.marl.config import EvalConfig, SafetyConfig
 from services.marl.disruption import KINDS, DisruptionConfig, run_disrupted
 from services.marl.evaluate import PolicyController, eval_env_config, machine
 from services.marl.safety import deployed_safety, install_safety_layer
@@ -26,41 +28,42 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--policy", type=Path, required=True)
     parser.add_argument("--episodes", type=int, default=EvalConfig.episodes)
+    parser.add_argument(
+        "--safety-layer",
+        action="store_true",
+        help="Run under the default safety layer even if the artifact records none.",
+    )
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args()
+    torch.set_num_threads(1)  # as deployed; two threads only contend on a shared machine
     ev = EvalConfig()
     model, meta = load_policy_artifact(args.policy)
     cfg = eval_env_config(meta["env_config"], n_arms=int(meta["env_config"]["n_arms"]), layout=None, tolerance=None)
     env = MultiUR5Env(cfg)
-    layer = install_safety_layer(env, deployed_safety(meta))
+    recorded = deployed_safety(meta)
+    layer = install_safety_layer(env, SafetyConfig() if args.safety_layer and recorded is None else recorded)
     controller = PolicyController(model, env.possible_agents)
     cpu0 = time.process_time()
-    results: dict[str, Any] = {}
-    for kind in KINDS:
-        results[kind] = run_disrupted(
-            env,
-            controller,
-            DisruptionConfig(kind=kind),
-            episodes=args.episodes,
-            seed=ev.seed,  # type: ignore[arg-type]
-        )
-        print(kind, results[kind]["success_rate"], results[kind]["collision_rate"], flush=True)
-    out = {
+    out: dict[str, Any] = {
         "benchmark": "disruption",
         "policy": str(args.policy),
         "policy_sha256": meta["sha256"],
         "safety_layer": None if layer is None else layer.config.to_dict(),
         "env_config": cfg.to_dict(),
         "eval_seed": ev.seed,
-        "results": results,
-        "cpu_s": time.process_time() - cpu0,
-        "machine": machine(),
+        "results": {},
         "command": f"python bench/bench_disruption.py --policy {args.policy} --episodes {args.episodes}"
-        f" --json {args.json}",
+        + (" --safety-layer" if args.safety_layer else "")
+        + f" --json {args.json}",
     }
-    if args.json is not None:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2))
+    for kind in KINDS:
+        config = DisruptionConfig(kind=kind)
+        out["results"][kind] = run_disrupted(env, controller, config, episodes=args.episodes, seed=ev.seed)
+        print(kind, out["results"][kind]["success_rate"], out["results"][kind]["collision_rate"], flush=True)
+        out["cpu_s"], out["machine"] = time.process_time() - cpu0, machine()
+        if args.json is not None:  # after each kind: a long run keeps what it measured
+            args.json.parent.mkdir(parents=True, exist_ok=True)
+            args.json.write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

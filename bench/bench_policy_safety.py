@@ -13,6 +13,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+import torch
+
 from services.marl.artifact import load_policy_artifact
 from services.marl.config import EvalConfig, SafetyConfig
 from services.marl.evaluate import decision_timing, evaluate, machine
@@ -24,25 +26,30 @@ def main() -> None:
     parser.add_argument("--policy", type=Path, required=True)
     parser.add_argument("--json", type=Path, default=None)
     args = parser.parse_args()
+    torch.set_num_threads(1)  # as deployed; two threads only contend on a shared machine
     ev = EvalConfig()
     _, meta = load_policy_artifact(args.policy)
     layer = SafetyConfig.from_dict(deployed_safety(meta) or SafetyConfig().to_dict())
     cpu0 = time.process_time()
     out: dict[str, Any] = {"benchmark": "policy_safety", "policy": str(args.policy), "sha256": meta["sha256"]}
-    ranges = {"eval": (ev.seed, ev.episodes), "holdout": (ev.holdout_seed, ev.holdout_episodes)}
-    for name, (seed, episodes) in ranges.items():
-        for tag, safety in (("with_layer", layer), ("without_layer", None)):
-            report = evaluate(args.policy, episodes=episodes, seed=seed, safety=safety).to_dict()
-            out[f"{name}_{tag}"] = report
-            print(name, tag, report["success_rate"], report["collision_rate"], flush=True)
-    out["decision_time"] = decision_timing(args.policy, seed=ev.seed)
     out["eval_config"] = ev.to_dict()
-    out["cpu_s"] = time.process_time() - cpu0
-    out["machine"] = machine()
     out["command"] = f"python bench/bench_policy_safety.py --policy {args.policy} --json {args.json}"
-    if args.json is not None:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2))
+    runs = [
+        ("eval_with_layer", ev.seed, ev.episodes, layer),
+        ("eval_without_layer", ev.seed, ev.episodes, None),
+        ("holdout_with_layer", ev.holdout_seed, ev.holdout_episodes, layer),
+        ("holdout_without_layer", ev.holdout_seed, ev.holdout_episodes, None),
+    ]
+    for name, seed, episodes, safety in runs:
+        out[name] = evaluate(args.policy, episodes=episodes, seed=seed, safety=safety).to_dict()
+        print(name, out[name]["success_rate"], out[name]["collision_rate"], flush=True)
+        if name == "eval_without_layer":
+            out["decision_time"] = decision_timing(args.policy, seed=ev.seed)
+        out["cpu_s"] = time.process_time() - cpu0
+        out["machine"] = machine()
+        if args.json is not None:  # after each evaluation: a long run keeps what it measured
+            args.json.parent.mkdir(parents=True, exist_ok=True)
+            args.json.write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

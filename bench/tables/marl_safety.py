@@ -1,0 +1,229 @@
+"""Docs table: the committed headline policy with and without the safety layer, against the
+OMPL reference and the baselines on the same episodes, and each target met or missed.
+
+Reads the committed policy's ``evaluation`` (``policies/ur5x4_contested/policy.json``,
+which names its results JSON), ``policy_safety_*.json`` (``bench/bench_policy_safety.py``),
+``learning_safe_*.json`` (``bench/bench_learning.py`` under the layer),
+``ompl_reference.json`` and the contested rows of ``baselines.json``.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
+    from tables.common import load, table
+    from tables.marl_common import baseline_label, learning_command, pct
+except ImportError:
+    from bench.tables.common import load, table
+    from bench.tables.marl_common import baseline_label, learning_command, pct
+
+HEADLINE = "policies/ur5x4_contested"
+HEADER = [
+    "controller",
+    "safety layer",
+    "success",
+    "collision episodes",
+    "easy: success / collisions",
+    "hard: success / collisions",
+    "held-out 200: success / collisions",
+]
+
+
+def _grade(report: dict[str, Any], grade: str) -> str:
+    g = report.get("by_difficulty", {}).get(grade)
+    return "" if g is None else f"{pct(g['success_rate'])} / {pct(g['collision_rate'])} ({g['episodes']:.0f})"
+
+
+def _row(name: str, layer: bool, report: dict[str, Any], holdout: dict[str, Any] | None) -> list[str]:
+    return [
+        name,
+        "on" if layer else "off",
+        pct(report["success_rate"]),
+        pct(report["collision_rate"]),
+        _grade(report, "easy"),
+        _grade(report, "hard"),
+        "" if holdout is None else f"{pct(holdout['success_rate'])} / {pct(holdout['collision_rate'])}",
+    ]
+
+
+def _prior_cpu_s(results_dir: Path, run: dict[str, Any]) -> float:
+    """CPU seconds of the run a fine-tuned policy started from (its learning JSON has the
+    same run directory as the initial artifact records), 0 for a run from scratch."""
+    init = run["train_config"].get("init_policy")
+    if not init:
+        return 0.0
+    root = results_dir.parents[1]
+    meta = json.loads((root / init / "policy.json").read_text(encoding="utf-8"))
+    for path in results_dir.glob("learning_*.json"):
+        other = json.loads(path.read_text(encoding="utf-8"))
+        if other.get("train_config", {}).get("out_dir") == meta["train_config"]["out_dir"]:
+            return float(other["train_cpu_s"])
+    raise SystemExit(f"no learning JSON for the initial policy {init}")
+
+
+def _learning_rows(results_dir: Path) -> tuple[list[list[str]], list[dict[str, Any]]]:
+    rows, runs = [], []
+    for path in sorted(results_dir.glob("learning_safe_*.json")):
+        run = json.loads(path.read_text(encoding="utf-8"))
+        runs.append({**run, "_name": path.stem, "prior_cpu_s": _prior_cpu_s(results_dir, run)})
+        name = f"shared SAC under the layer, seed {run['seed']} (`{path.stem}`)"
+        rows.append(_row(name, True, run["final_eval"], run.get("final_eval_holdout")))
+        rows.append(_row(name, False, run["final_eval_other_layer"], None))
+    return rows, runs
+
+
+def _policy_rows(results_dir: Path) -> list[list[str]]:
+    rows = []
+    for path in sorted(results_dir.glob("policy_safety_*.json")):
+        data = json.loads(path.read_text(encoding="utf-8"))
+        name = f"shared SAC `{Path(data['policy']).name}` (trained without the layer)"
+        for tag, layer in (("with_layer", True), ("without_layer", False)):
+            if f"eval_{tag}" in data:
+                rows.append(_row(name, layer, data[f"eval_{tag}"], data.get(f"holdout_{tag}")))
+    return rows
+
+
+def _ompl_rows(results_dir: Path) -> tuple[list[list[str]], dict[str, Any] | None]:
+    path = results_dir / "ompl_reference.json"
+    if not path.is_file():
+        return [], None
+    data = json.loads(path.read_text(encoding="utf-8"))
+    rows = []
+    for key, layer in (("without_layer", False), ("with_layer", True)):
+        s = data[key]["summary"]
+
+        def cell(grade: str, summary: dict[str, Any] = s) -> str:
+            g = summary.get(grade)
+            if g is None:
+                return ""
+            return f"{pct(g['within_horizon_share'])} / {pct(g['collision_share'])} ({g['episodes']})"
+
+        rows.append(
+            [
+                f"{baseline_label('ompl')} ({data['reference']['planner']}), within 75 steps",
+                "on" if layer else "off",
+                pct(s["all"]["within_horizon_share"]),
+                pct(s["all"]["collision_share"]),
+                cell("easy"),
+                cell("hard"),
+                "",
+            ]
+        )
+    return rows, data
+
+
+def _baseline_rows(results_dir: Path) -> list[list[str]]:
+    rows = []
+    for b in load(results_dir, "baselines")["rows"]:
+        if b["env_config"]["target_distribution"] != "contested":
+            continue
+        layer = bool(b["extra"].get("safety_layer"))
+        rows.append(_row(f"{baseline_label(b['controller'])} ({b['env_config']['action_mode']} mode)", layer, b, None))
+    return rows
+
+
+def _mark(ok: bool) -> str:
+    return "**met**" if ok else "**missed**"
+
+
+def _targets(headline: dict[str, Any] | None, runs: list[dict[str, Any]], ompl: dict[str, Any] | None) -> str:
+    if headline is None:
+        return "\nNo headline policy is committed yet.\n"
+    ev, hold = headline["eval"], headline["holdout"]
+    lines = ["\n**Targets** (the committed headline policy, as deployed):\n"]
+    held = "not measured" if hold is None else pct(hold["collision_rate"])
+    worst = max(ev["collision_rate"], 1.0 if hold is None else hold["collision_rate"])
+    lines.append(
+        f"* collision episodes at most 1 %: {pct(ev['collision_rate'])} on the evaluation episodes, "
+        f"{held} on the held-out 200: {_mark(worst <= 0.01)}"
+    )
+    within = None if ompl is None else ompl["without_layer"]["summary"]["all"]["within_horizon_share"]
+    ok = ev["success_rate"] >= 0.9 and hold is not None and hold["success_rate"] >= 0.9
+    ref = "" if within is None else f", OMPL within the horizon {pct(within)}"
+    if within is not None:
+        ok = ok and ev["success_rate"] >= within - 0.05
+    lines.append(
+        f"* success at least 90 % and within 5 points of OMPL: {pct(ev['success_rate'])} "
+        f"(held-out {'not measured' if hold is None else pct(hold['success_rate'])}){ref}: {_mark(ok)}"
+    )
+    seeds = sorted({int(r["seed"]) for r in runs})
+    lines.append(f"* 3 training seeds under the layer: {len(seeds)} finished {seeds}: {_mark(len(seeds) >= 3)}")
+    if not runs:
+        lines.append(
+            "* at most 60 CPU-min per seed, with the learning curve at 30 CPU-min: no training under the layer "
+            "finished, so there is no curve: **missed**"
+        )
+    for run in runs:
+        cpu = run["train_cpu_s"] / 60
+        prior = run.get("prior_cpu_s", 0.0) / 60
+        at30 = (run.get("curve_at_cpu_s") or {}).get("1800.0")
+        curve = (
+            "not reached"
+            if at30 is None or run["train_cpu_s"] < 1800
+            else (
+                f"{pct(at30['success_rate'])} success / {pct(at30['collision_rate'])} collisions (periodic evaluation)"
+            )
+        )
+        lines.append(
+            f"* at most 60 CPU-min per seed (`{run['_name']}`): {cpu + prior:.1f} CPU-min"
+            + (f" ({prior:.1f} of them before, in the run it was fine-tuned from)" if prior else "")
+            + f", {run['train']['timesteps'] / 1000:.0f}k transitions on {run['machine']['cpu_model']}; "
+            f"at 30 CPU-min: {curve}: {_mark(cpu + prior <= 60)}"
+        )
+    timing = headline.get("decision_time")
+    if timing is not None:
+        p = timing["policy_ms"]
+        lines.append(
+            f"* a decision for all {timing['arms']} arms in at most 2 ms: {p['cpu_p50']:.2f} ms p50, "
+            f"{p['cpu_p95']:.2f} ms p95 of thread CPU time ({p['wall_p50']:.2f} / {p['wall_p95']:.2f} ms wall on the "
+            f"shared machine), plus the safety layer's check {timing['safety_layer_ms']['cpu_p50']:.2f} / "
+            f"{timing['safety_layer_ms']['cpu_p95']:.2f} ms: {_mark(p['cpu_p95'] <= 2.0)}"
+            + (
+                ""
+                if ompl is None
+                else f"; OMPL plans for {ompl['without_layer']['summary']['all']['planning_s_p50']:.2f} CPU-s p50 "
+                "per episode before the first step"
+            )
+        )
+    return "\n".join(lines) + "\n"
+
+
+def _headline(results_dir: Path) -> dict[str, Any] | None:
+    meta_path = results_dir / HEADLINE / "policy.json"
+    if not meta_path.is_file():
+        return None
+    meta = json.loads(meta_path.read_text(encoding="utf-8"))
+    source = meta.get("evaluation", {}).get("results_json")
+    if source is None:
+        return None
+    data = json.loads((results_dir / source).read_text(encoding="utf-8"))
+    if data.get("benchmark") == "policy_safety":
+        return {
+            "eval": data["eval_with_layer"],
+            "holdout": data["holdout_with_layer"],
+            "decision_time": data.get("decision_time"),
+        }
+    return {"eval": data["final_eval"], "holdout": data["final_eval_holdout"], "decision_time": data["decision_time"]}
+
+
+def render(results_dir: Path) -> str:
+    learned, runs = _learning_rows(results_dir)
+    ompl_rows, ompl = _ompl_rows(results_dir)
+    rows = learned + _policy_rows(results_dir) + ompl_rows + _baseline_rows(results_dir)
+    text = table(HEADER, rows)
+    text += (
+        "\n100 deterministic episodes from seed 10000 (4 arms, contested targets, 75 steps), and 200 held-out "
+        "episodes from seed 40000; the per-difficulty cells give the episode count in brackets. Reproduce:\n\n"
+        "```bash\n"
+    )
+    commands = [learning_command(r, r["_name"]) for r in runs]
+    for path in sorted(results_dir.glob("policy_safety_*.json")):
+        commands.append(".venv/bin/" + json.loads(path.read_text(encoding="utf-8"))["command"])
+    if ompl is not None:
+        commands.append(".venv/bin/" + ompl["command"])
+    commands.append(".venv/bin/python bench/bench_baselines.py --distributions contested --layer both")
+    text += "\n".join(commands) + "\n```\n"
+    return text + _targets(_headline(results_dir), runs, ompl)
