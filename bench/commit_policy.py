@@ -24,7 +24,7 @@ def main() -> None:
     args = parser.parse_args()
     data = json.loads(args.results.read_text())
     if data.get("benchmark") == "policy_safety":
-        report, holdout = data["eval_with_layer"], data["holdout_with_layer"]
+        report, holdout = data["eval_with_layer"], data.get("holdout_with_layer")
     else:
         report, holdout = data["final_eval"], data.get("final_eval_holdout")
     record = evaluation_record(report, holdout=holdout, results_json=args.results.name)

@@ -203,7 +203,7 @@ def _headline(results_dir: Path) -> dict[str, Any] | None:
     if data.get("benchmark") == "policy_safety":
         return {
             "eval": data["eval_with_layer"],
-            "holdout": data["holdout_with_layer"],
+            "holdout": data.get("holdout_with_layer"),
             "decision_time": data.get("decision_time"),
         }
     return {"eval": data["final_eval"], "holdout": data["final_eval_holdout"], "decision_time": data["decision_time"]}
