@@ -269,10 +269,10 @@ def bench_neo4j(tag: str, *, keep: bool = False) -> Iterator[tuple[Settings, str
         t0 = time.perf_counter()
         launcher.start(settings)
         print(f"[neo4j] started on {port} in {time.perf_counter() - t0:.1f}s ({var_dir})", flush=True)
-        heap = next(flag for flag in launcher.JVM_FLAGS if flag.startswith("-Xmx")).removeprefix("-Xmx")
         yield (
             settings,
-            f"dedicated local launcher under var/bench on port {port} (page cache {launcher.PAGE_CACHE}, heap {heap})",
+            f"dedicated local launcher under var/bench on port {port} "
+            f"(page cache {launcher.PAGE_CACHE}, heap {settings.neo4j_heap})",
         )
     finally:
         launcher.stop(settings)

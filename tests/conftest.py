@@ -21,6 +21,9 @@ from tests import session_processes
 WRITE_KEY = "test-write-key"
 READ_KEY = "test-read-key"
 TEST_NEO4J_PORT = int(os.environ.get("IKG_TEST_NEO4J_PORT", "17687"))
+# The test graphs are small: a 1 GiB heap holds them, and several checkouts' suites can
+# share one machine's memory (the service's default, 4g, is for large ingests).
+TEST_NEO4J_HEAP = os.environ.get("IKG_TEST_NEO4J_HEAP", "1g")
 # The test Neo4j runs with authentication like any other; one password for the session,
 # in the environment so every Settings() (and every subprocess) of the tests uses it.
 os.environ.setdefault("IKG_NEO4J_PASSWORD", "ikg-test-only-password")
@@ -61,6 +64,7 @@ def neo4j_settings() -> Iterator[Settings]:
         api_keys=keys,
         var_dir=var_dir,
         neo4j_bolt_port=TEST_NEO4J_PORT,
+        neo4j_heap=TEST_NEO4J_HEAP,
         neo4j_uri=f"bolt://127.0.0.1:{TEST_NEO4J_PORT}",
     )
     started_here = not launcher.status(settings).answering

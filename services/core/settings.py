@@ -52,6 +52,9 @@ class Settings(BaseSettings):
     """Port of the local launcher's Bolt listener."""
     neo4j_allow_remote: bool = False
     """Let the local launcher bind a non-loopback ``IKG_NEO4J_BOLT_HOST``."""
+    neo4j_heap: str = Field(default="4g", pattern=r"^[1-9][0-9]*[mg]$")
+    """Heap of the local launcher's JVM (``-Xms``/``-Xmx``), e.g. ``4g`` or ``1536m``. 4g
+    keeps G1's young collections out of large ingests; a small test graph needs far less."""
     neo4j_start_timeout_s: float = 120.0
     """How long ``ikg neo4j start`` waits for Bolt to answer."""
 

@@ -49,13 +49,6 @@ MIN_JAVA = 17
 PAGE_CACHE = "512m"
 
 JVM_FLAGS: tuple[str, ...] = (
-    # Heap: Bolt buffers, query plans, and transaction state (ON_HEAP by default, with Neo4j's
-    # transaction memory pool capped at a fraction of this heap). Ingesting the 400k items of
-    # bench_ingest_throughput's graph, G1 spent about 4 CPU-s in young collections with a
-    # 1 GiB heap and under 1 s with 4 GiB, and the ingest ran ~15 % faster (A/B in one run).
-    # A fixed size: no resizing pauses.
-    "-Xms4g",
-    "-Xmx4g",
     # G1 is the collector Neo4j is tuned and supported on.
     "-XX:+UseG1GC",
     # Size GC threads, the common ForkJoin pool and Netty's event loops for the 2 cores we have,
@@ -438,6 +431,13 @@ def _command(java: str, settings: Settings) -> list[str]:
     data = data_dir(settings)
     return [
         java,
+        # Heap: Bolt buffers, query plans and transaction state (ON_HEAP by default, with
+        # Neo4j's transaction memory pool capped at a fraction of this heap). Ingesting the
+        # 400k items of bench_ingest_throughput's graph, G1 spent about 4 CPU-s in young
+        # collections with a 1 GiB heap and under 1 s with 4 GiB, and the ingest ran ~15 %
+        # faster (A/B in one run). A fixed size (IKG_NEO4J_HEAP): no resizing pauses.
+        f"-Xms{settings.neo4j_heap}",
+        f"-Xmx{settings.neo4j_heap}",
         *JVM_FLAGS,
         f"-XX:ErrorFile={settings.neo4j_dir.resolve()}/hs_err_pid%p.log",
         f"-Djava.io.tmpdir={data / 'tmp'}",

@@ -13,6 +13,7 @@ from neo4j import GraphDatabase
 
 from services.core.settings import Settings
 from services.neo4j_local import Neo4jLauncherError, launcher
+from tests.conftest import TEST_NEO4J_HEAP
 
 
 def _free_port() -> int:
@@ -31,6 +32,7 @@ def _settings(tmp_path: Path, port: int) -> Settings:
         neo4j_uri=f"bolt://127.0.0.1:{port}",
         neo4j_database="neo4j",
         neo4j_start_timeout_s=240.0,
+        neo4j_heap=TEST_NEO4J_HEAP,
     )
 
 
@@ -120,3 +122,10 @@ def test_start_refuses_a_port_held_by_someone_else(tmp_path: Path) -> None:
         with pytest.raises(Neo4jLauncherError, match="already in use"):
             launcher.start(settings)
     assert not launcher.pid_file(settings).exists()
+
+
+def test_the_heap_is_the_setting(tmp_path: Path) -> None:
+    """``IKG_NEO4J_HEAP`` sizes the JVM both ways (a fixed heap, no resizing pauses)."""
+    command = launcher._command("java", _settings(tmp_path, 7687).model_copy(update={"neo4j_heap": "1536m"}))
+    assert command[1:3] == ["-Xms1536m", "-Xmx1536m"]
+    assert not [flag for flag in command[3:] if flag.startswith(("-Xms", "-Xmx"))]

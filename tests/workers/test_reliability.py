@@ -104,8 +104,11 @@ def test_redis_restart_loses_no_job_and_cancel_keeps_checkpoint(
     _wait_running(jobs_api, long_id, min_timesteps=20)
     waiting = [jobs_api.post("/v1/jobs", json={"kind": "noop"}).json()["id"] for _ in range(2)]
     assert redis_up.client().llen(TRAINING_QUEUE) == 2, "the busy worker leaves them queued in Redis"
+    run_id = redis_up.client().info("server")["run_id"]
     redis_up.restart()  # no persistence: the queued messages are gone
-    assert redis_up.client().llen(TRAINING_QUEUE) == 0
+    # A fresh server holds nothing; the reconciler (every second here) may already have
+    # re-enqueued the two jobs from Neo4j, so the queue's length is not asserted.
+    assert redis_up.client().info("server")["run_id"] != run_id
 
     response = jobs_api.delete(f"/v1/jobs/{long_id}")
     assert response.status_code == 200 and response.json()["cancel_requested"]
