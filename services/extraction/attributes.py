@@ -11,10 +11,13 @@ in SI with its ``unit``, by the comparison words in front of the number.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from bisect import bisect_left, bisect_right
+from collections import defaultdict
+from dataclasses import dataclass, field
 
 from spacy.tokens import Doc, Span
 
+from services.core.patterns import linear
 from services.extraction import units
 from services.extraction.models import Attribute, Mention
 
@@ -25,14 +28,19 @@ _SAFE_UNITS = "|".join(
     for u in sorted(units.UNIT_ALIASES, key=len, reverse=True)
     if u not in ("db", "a", "n", "t", "h", "s", "k", "min", "w")
 )
-QUANTITY = re.compile(
-    rf"(?P<pm>±|\+/-|\+-)?\s?(?P<a>{_NUM})(?:\s?(?:-|–|to|and)\s?(?P<b>{_NUM}))?\s?(?P<unit>{_SAFE_UNITS})(?![A-Za-z0-9])",
-    re.IGNORECASE,
+# RE2 (linear time); it has no look-ahead, so the character ending the unit is consumed
+# and the quantity ends where the ``unit`` group ends.
+QUANTITY = linear(
+    rf"(?P<pm>±|\+/-|\+-)?\s?(?P<a>{_NUM})(?:\s?(?:-|–|to|and)\s?(?P<b>{_NUM}))?\s?(?P<unit>{_SAFE_UNITS})"
+    r"(?:[^A-Za-z0-9]|$)",
+    ignore_case=True,
 )
-DOF = re.compile(
+# Group numbers, looked up once: re2 resolves a group name anew on every access.
+_PM, _A, _B, _UNIT = (QUANTITY.groupindex[g] for g in ("pm", "a", "b", "unit"))
+DOF = linear(
     r"(?P<n>\d+|three|four|five|six|seven)[\s-]"
     r"(?:rotating joints|revolute joints|joints|axes|axis|degrees of freedom|dof)\b",
-    re.IGNORECASE,
+    ignore_case=True,
 )
 NUMBER_WORDS = {"three": 3, "four": 4, "five": 5, "six": 6, "seven": 7}
 
@@ -81,21 +89,30 @@ def _number(text: str) -> float:
     return float(text.replace(",", "."))
 
 
+PLUS_MINUS = frozenset({"±", "+/-", "+-"})
+
+
 def quantities(text: str) -> list[_Quantity]:
     out = []
+    unit_end = -1
     for m in QUANTITY.finditer(text):
-        unit = units.pint_unit(m["unit"])
+        start, plus_minus = m.start(), bool(m.group(_PM))
+        # "850mm±0.1mm": the "±" ended the previous unit, so RE2 consumed it there.
+        if not plus_minus and unit_end >= 0 and text[unit_end:start] in PLUS_MINUS:
+            start, plus_minus = unit_end, True
+        unit_end = m.end(_UNIT)
+        unit = units.pint_unit(m.group(_UNIT))
         if unit is None:
             continue
         out.append(
             _Quantity(
-                m.start(),
-                m.end(),
-                m.group(0).strip(),
-                _number(m["a"]),
-                _number(m["b"]) if m["b"] else None,
+                start,
+                unit_end,
+                text[start:unit_end].strip(),
+                _number(m.group(_A)),
+                _number(b) if (b := m.group(_B)) else None,
                 unit,
-                bool(m["pm"]),
+                plus_minus,
             )
         )
     return out
@@ -132,51 +149,90 @@ def _keyword_properties(before: list[str], after: list[str], q: _Quantity) -> li
     return found
 
 
-def _nearest(
-    mentions: list[tuple[int, Mention]], q: _Quantity, labels: set[str], *, first: bool = False
-) -> tuple[int, Mention] | None:
-    """The closest mention with one of ``labels``: preceding ones first, then following.
+Located = tuple[int, Mention]
+"""A mention with its index in the document's mention list."""
+
+
+@dataclass
+class _Column:
+    """Mentions of one label in document order (they never overlap, so their ends are
+    sorted too): every look-up is a binary search, never a scan of the document."""
+
+    starts: list[int] = field(default_factory=list)
+    ends: list[int] = field(default_factory=list)
+    items: list[Located] = field(default_factory=list)
+
+    def add(self, item: Located) -> None:
+        self.starts.append(item[1].start)
+        self.ends.append(item[1].end)
+        self.items.append(item)
+
+
+class MentionIndex:
+    """Closest mention of a label before or after a position, named ones first if asked."""
+
+    def __init__(self, mentions: list[Mention]) -> None:
+        self.columns: dict[tuple[str, bool], _Column] = defaultdict(_Column)
+        for item in sorted(enumerate(mentions), key=lambda im: (im[1].start, im[1].end)):
+            self.columns[(item[1].label, False)].add(item)
+            if not item[1].generic:
+                self.columns[(item[1].label, True)].add(item)
+
+    def before(self, label: str, lo: int, pos: int, *, first: bool, named_first: bool) -> Located | None:
+        """The first or last mention starting at or after ``lo`` and ending by ``pos``."""
+        for named in (True, False) if named_first else (False,):
+            column = self.columns.get((label, named))
+            if column is not None:
+                i, j = bisect_left(column.starts, lo), bisect_right(column.ends, pos)
+                if i < j:
+                    return column.items[i] if first else column.items[j - 1]
+        return None
+
+    def after(self, label: str, pos: int, hi: int, *, named_first: bool) -> Located | None:
+        """The first mention starting in ``[pos, hi)``."""
+        for named in (True, False) if named_first else (False,):
+            column = self.columns.get((label, named))
+            if column is not None:
+                i = bisect_left(column.starts, pos)
+                if i < len(column.starts) and column.starts[i] < hi:
+                    return column.items[i]
+        return None
+
+
+def _nearest(index: MentionIndex, sentence: Span, q: _Quantity, label: str, *, first: bool = False) -> Located | None:
+    """The closest mention of ``label`` in the sentence: preceding ones first, then following.
 
     ``first``: the first preceding one instead, the sentence subject ("The UR5 is a
     collaborative robot with a payload of 5 kg" describes the UR5)."""
-    before = [(i, m) for i, m in mentions if m.label in labels and m.end <= q.start]
-    if before:
-        return min(before, key=lambda im: im[1].end) if first else max(before, key=lambda im: im[1].end)
-    after = [(i, m) for i, m in mentions if m.label in labels and m.start >= q.end]
-    return min(after, key=lambda im: im[1].start) if after else None
+    found = index.before(label, sentence.start_char, q.start, first=first, named_first=False)
+    return found or index.after(label, q.end, sentence.end_char, named_first=False)
 
 
-def _owner(
-    inside: list[tuple[int, Mention]], indexed: list[tuple[int, Mention]], q: _Quantity, label: str
-) -> tuple[int, tuple[int, Mention]] | None:
+def _owner(index: MentionIndex, sentence: Span, q: _Quantity, label: str) -> tuple[int, Located] | None:
     """Who the quantity describes, and how sure (level 0 best): a mention of the sentence
     before it (a resource: the sentence subject), else the closest one earlier in the
     document ("UR5 specifications. Payload: 5 kg."), else one after it in the sentence.
     Named mentions win over class words ("the UR5 is a collaborative robot")."""
-
-    def pick(options: list[tuple[int, Mention]], first: bool) -> tuple[int, Mention] | None:
-        named = [o for o in options if not o[1].generic] or options
-        if not named:
-            return None
-        return named[0] if first else named[-1]
-
-    same = [(i, m) for i, m in inside if m.label == label and m.end <= q.start]
-    if found := pick(same, first=label == "Resource"):
+    if found := index.before(label, sentence.start_char, q.start, first=label == "Resource", named_first=True):
         return 0, found
-    earlier = [(i, m) for i, m in indexed if m.label == label and m.end <= q.start]
-    if found := pick(earlier, first=False):
+    if found := index.before(label, 0, q.start, first=False, named_first=True):
         return 1, found
-    later = [(i, m) for i, m in inside if m.label == label and m.start >= q.end]
-    if found := pick(later, first=True):
+    if found := index.after(label, q.end, sentence.end_char, named_first=True):
         return 2, found
     return None
 
 
+def _has_phrase(words: list[str], phrase: str) -> bool:
+    target = phrase.split()
+    n = len(target)
+    return any(words[i : i + n] == target for i in range(len(words) - n + 1))
+
+
 def _comparison(before: list[str]) -> str:
-    text = " ".join(before[-3:])
-    if any(re.search(rf"(^|\s){re.escape(w)}($|\s)", text) for w in UPPER):
+    words = " ".join(before[-3:]).split()
+    if any(_has_phrase(words, w) for w in UPPER):
         return "value_max"
-    if any(re.search(rf"(^|\s){re.escape(w)}($|\s)", text) for w in LOWER):
+    if any(_has_phrase(words, w) for w in LOWER):
         return "value_min"
     return "value"
 
@@ -217,36 +273,35 @@ def _environment(owner: tuple[int, Mention], q: _Quantity, before: list[str]) ->
 
 def extract_attributes(doc: Doc, mentions: list[Mention]) -> list[Attribute]:
     out: list[Attribute] = []
-    indexed = list(enumerate(mentions))
+    index = MentionIndex(mentions)
     for sentence in doc.sents:
-        inside = [(i, m) for i, m in indexed if sentence.start_char <= m.start < sentence.end_char]
         for q in quantities(sentence.text):
             q.start += sentence.start_char
             q.end += sentence.start_char
             before, after = _window_words(doc, sentence, q)
-            env = _nearest(inside, q, {"EnvironmentFactor"})
+            env = _nearest(index, sentence, q, "EnvironmentFactor")
             if env is not None and (env_attrs := _environment(env, q, before)):
                 out.extend(env_attrs)
                 continue
             owned = [
                 (found, label, prop)
                 for label, prop in _keyword_properties(before, after, q)
-                if (found := _owner(inside, indexed, q, label)) is not None
+                if (found := _owner(index, sentence, q, label)) is not None
             ]
             if not owned:
                 continue
-            (level, (index, mention)), label, prop = min(owned, key=lambda o: o[0][0])
+            (level, (i, mention)), label, prop = min(owned, key=lambda o: o[0][0])
             target = units.property_unit(prop)
             value = units.convert(q.low, q.unit, target) if target else None
             if value is None:
                 continue
             si = units.to_si(q.low, q.unit)
-            out.append(_attribute(mention.document_id, index, prop, round(value, 9), q, si, 0.8 - 0.1 * level))
+            out.append(_attribute(mention.document_id, i, prop, round(value, 9), q, si, 0.8 - 0.1 * level))
         for m in DOF.finditer(sentence.text):
             start = m.start() + sentence.start_char
             q = _Quantity(start, m.end() + sentence.start_char, m.group(0), 0.0, None, "dimensionless", False)
-            owner = _nearest(inside, q, {"Resource"}, first=True) or _nearest(
-                [(i, m) for i, m in indexed if m.end <= q.start], q, {"Resource"}
+            owner = _nearest(index, sentence, q, "Resource", first=True) or index.before(
+                "Resource", 0, q.start, first=False, named_first=False
             )
             if owner is None:
                 continue

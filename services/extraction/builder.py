@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import hashlib
 import re
+from collections import defaultdict
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
-from services.extraction.models import Conflict, DocumentExtraction, MergeDecision, TextDocument
+from services.extraction.models import Attribute, Conflict, DocumentExtraction, MergeDecision, TextDocument
 from services.extraction.resolution import KnownEntity, ResolutionIndex
 from services.extraction.terms import content_words
 from services.ingest.models import EdgeIn, IngestBatch, NodeIn
@@ -96,11 +97,14 @@ def _entities(
     entities: dict[str, _Entity] = {}
     owner: dict[tuple[str, int], str] = {}
     for ex in extractions:
-        valued = {a.mention for a in ex.attributes if ex.mentions[a.mention].label == "EnvironmentFactor"}
+        valued: dict[int, list[Attribute]] = defaultdict(list)
+        for a in ex.attributes:
+            if ex.mentions[a.mention].label == "EnvironmentFactor":
+                valued[a.mention].append(a)
         for i, m in enumerate(ex.mentions):
             name = m.name
             if i in valued:
-                attrs = [a for a in ex.attributes if a.mention == i]
+                attrs = valued[i]
                 end = max(a.end for a in attrs)
                 phrase = " ".join(texts[ex.document_id][m.start : end].split())
                 name = phrase if len(phrase) <= 80 else f"{m.name} {attrs[0].text}"

@@ -5,7 +5,8 @@ case-insensitive), one pattern per surface form; overlapping matches keep the lo
 A surface with several senses is disambiguated by the words around it. With no model
 installed the pipeline is spaCy's blank English plus a sentencizer; a trained pipeline
 named by ``IKG_EXTRACTION_SPACY_MODEL`` is used when it is installed (never downloaded),
-and then relations also come from its dependency parse.
+and then relations also come from its dependency parse. Either way the tokenizer is
+wrapped so its work stays linear in the text (:mod:`services.extraction.tokenizer`).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from __future__ import annotations
 import hashlib
 import json
 import threading
+from bisect import bisect_right
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
@@ -29,6 +31,7 @@ from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import DocumentExtraction, Mention, TextDocument
 from services.extraction.relations import extract_relations
 from services.extraction.terms import TermCorpus, TermSense, build_corpus
+from services.extraction.tokenizer import BoundedTokenizer
 from services.ontology import Ontology
 
 EXTRACTOR = "spacy-rules/1"
@@ -48,6 +51,7 @@ def load_nlp(model: str = "") -> Language:
             ) from exc
     else:
         nlp = spacy.blank("en")
+    nlp.tokenizer = BoundedTokenizer(nlp.vocab, nlp.tokenizer)
     if not (nlp.has_pipe("parser") or nlp.has_pipe("senter") or nlp.has_pipe("sentencizer")):
         nlp.add_pipe("sentencizer")
     return nlp
@@ -103,14 +107,30 @@ def matcher_for(nlp: Language, ontology: Ontology, graph_rows: list[dict[str, An
     return matcher
 
 
-def choose_sense(senses: list[TermSense], span: Span) -> tuple[TermSense | None, float]:
+class SentenceBounds:
+    """Token bounds of the sentence around any token, by binary search (``Span.sent``
+    walks the sentence token by token, which made a long sentence quadratic)."""
+
+    def __init__(self, doc: Doc) -> None:
+        bounds = [(s.start, s.end) for s in doc.sents]
+        self.starts = [start for start, _ in bounds]
+        self.bounds = bounds or [(0, len(doc))]
+
+    def of(self, token: int) -> tuple[int, int]:
+        return self.bounds[max(0, bisect_right(self.starts, token) - 1)]
+
+
+def choose_sense(
+    senses: list[TermSense], span: Span, sentences: SentenceBounds | None = None
+) -> tuple[TermSense | None, float]:
     """Entity disambiguation: the sense whose cues occur most around the mention.
 
     One sense without cues is taken as is; a sense that needs a cue is dropped without
     one; among several senses, cue overlap decides and ties go to the first listed."""
-    doc, sentence = span.doc, span.sent
-    lo = max(sentence.start, span.start - CONTEXT_WINDOW)
-    hi = min(sentence.end, span.end + CONTEXT_WINDOW)
+    doc = span.doc
+    start, end = (sentences or SentenceBounds(doc)).of(span.start)
+    lo = max(start, span.start - CONTEXT_WINDOW)
+    hi = min(end, span.end + CONTEXT_WINDOW)
     context = {t.lower_ for t in doc[lo:hi]} - {t.lower_ for t in span}
     scored = [(len(s.cues & context), i, s) for i, s in enumerate(senses)]
     scored = [(hits, i, s) for hits, i, s in scored if hits or not s.cue_required]
@@ -153,9 +173,10 @@ def mentions_of(doc: Doc, document_id: str, matcher: TermMatcher) -> list[Mentio
     document already used it with one ("Reaching requires ..." after "reaches its target");
     a generic word right after a named resource belongs to it ("the UR10 robot arm": one mention, UR10)."""
     chosen: list[tuple[Span, TermSense | None, float]] = []
+    sentences = SentenceBounds(doc)
     for span in matcher.spans(doc):
         senses = matcher.corpus.senses[span.label_]
-        sense, confidence = choose_sense(senses, span)
+        sense, confidence = choose_sense(senses, span, sentences)
         if sense is not None and sense.label == "Task" and _names_a_quantity(span):
             continue
         chosen.append((span, sense, confidence))

@@ -11,6 +11,8 @@ before it is returned, so an extracted edge is always valid for ``/v1/ingest``.
 from __future__ import annotations
 
 import re
+from bisect import bisect_left
+from collections import defaultdict
 from dataclasses import dataclass
 
 from spacy.tokens import Doc, Span
@@ -218,16 +220,26 @@ def _matches(rule: Rule, words: list[str], intervening: int) -> str | None:
     return "adjacent"
 
 
-def _nearest(earlier: list[_Slot], label: str) -> _Slot | None:
-    """The closest earlier mention of ``label``; a named one over a class word before it
-    ("The UR5 is a collaborative robot with six joints": the UR5 has the joints)."""
-    same = [s for s in earlier if s.mention.label == label]
-    if not same:
-        return None
-    named = [s for s in same if not s.mention.generic]
-    if same[-1].mention.generic and named:
-        return named[-1]
-    return same[-1]
+class _Latest:
+    """Per label, the position of the latest mention so far and of the latest named one:
+    the nearest earlier mention in O(1) instead of a scan of the sentence."""
+
+    def __init__(self) -> None:
+        self.any: dict[str, int] = {}
+        self.named: dict[str, int] = {}
+
+    def add(self, position: int, slot: _Slot) -> None:
+        self.any[slot.mention.label] = position
+        if not slot.mention.generic:
+            self.named[slot.mention.label] = position
+
+    def nearest(self, label: str, slots: list[_Slot]) -> int | None:
+        """The closest earlier mention of ``label``; a named one over a class word before it
+        ("The UR5 is a collaborative robot with six joints": the UR5 has the joints)."""
+        last = self.any.get(label)
+        if last is not None and slots[last].mention.generic and label in self.named:
+            return self.named[label]
+        return last
 
 
 def _quantity(doc: Doc, slot: _Slot) -> int | None:
@@ -246,58 +258,67 @@ def _surface_relations(doc: Doc, slots: list[_Slot], sentence: Span) -> list[Rel
     """(mention, trigger): one trigger word links a mention once ("X requires Y": not also Z requires Y)."""
     out: list[Relation] = []
     for rule in RULES:
+        latest = _Latest()
         for j, b in enumerate(slots):
-            if b.mention.label not in rule.right:
-                continue
-            earlier = slots[:j]
-            for label in rule.left:
-                a = _nearest(earlier, label)
-                if a is None or frozenset((a.index, b.index)) in linked or a.mention.name == b.mention.name:
-                    continue
-                intervening = sum(1 for s in earlier if s.span.start >= a.span.end)
-                trigger = _matches(rule, _between(doc, a, b), intervening)
-                if trigger is None or (trigger != "adjacent" and (b.index, trigger) in claimed):
-                    continue
-                src, dst = (b, a) if rule.reverse else (a, b)
-                if not allowed[rule.type].allows(src.mention.label, dst.mention.label):
-                    continue
-                linked.add(frozenset((a.index, b.index)))
-                claimed.add((b.index, trigger))
-                out.append(
-                    Relation(
-                        document_id=b.mention.document_id,
-                        source=src.index,
-                        target=dst.index,
-                        type=rule.type,
-                        start=sentence.start_char,
-                        end=sentence.end_char,
-                        trigger=trigger,
-                        confidence=rule.confidence,
-                        extractor=EXTRACTOR_SURFACE,
-                        quantity=_quantity(doc, dst) if dst.mention.label == "Resource" else None,
+            if b.mention.label in rule.right:
+                for label in rule.left:
+                    position = latest.nearest(label, slots)
+                    if position is None:
+                        continue
+                    a = slots[position]
+                    if frozenset((a.index, b.index)) in linked or a.mention.name == b.mention.name:
+                        continue
+                    if b.span.start - a.span.end > rule.max_gap:
+                        continue  # the words in between are never read: the gap alone rules it out
+                    intervening = j - position - 1
+                    trigger = _matches(rule, _between(doc, a, b), intervening)
+                    if trigger is None or (trigger != "adjacent" and (b.index, trigger) in claimed):
+                        continue
+                    src, dst = (b, a) if rule.reverse else (a, b)
+                    if not allowed[rule.type].allows(src.mention.label, dst.mention.label):
+                        continue
+                    linked.add(frozenset((a.index, b.index)))
+                    claimed.add((b.index, trigger))
+                    out.append(
+                        Relation(
+                            document_id=b.mention.document_id,
+                            source=src.index,
+                            target=dst.index,
+                            type=rule.type,
+                            start=sentence.start_char,
+                            end=sentence.end_char,
+                            trigger=trigger,
+                            confidence=rule.confidence,
+                            extractor=EXTRACTOR_SURFACE,
+                            quantity=_quantity(doc, dst) if dst.mention.label == "Resource" else None,
+                        )
                     )
-                )
-                break
+                    break
+            latest.add(j, b)
     return out + _shared_subjects(doc, slots, out, sentence)
 
 
 def _shared_subjects(doc: Doc, slots: list[_Slot], found: list[Relation], sentence: Span) -> list[Relation]:
     """ "The gripper picks the module and places it": the second verb shares the subject."""
     extra: list[Relation] = []
+    subjects: dict[int, list[Relation]] = defaultdict(list)
+    """task mention -> the relations that give it a subject"""
+    for rel in found:
+        if rel.type == "HAS_PROPERTY":
+            subjects[rel.target].append(rel)
+        elif rel.type == "USES_RESOURCE" and rel.trigger == "adjacent":
+            subjects[rel.source].append(rel)
+    existing = {(r.source, r.target, r.type) for r in found}
     tasks = [s for s in slots if s.mention.label == "Task"]
     for t1, t2 in zip(tasks, tasks[1:], strict=False):
         words = _between(doc, t1, t2)
         if "and" not in words or any(w in CLAUSE_BREAK for w in words):
             continue
-        for rel in found:
-            has_subject = (rel.type == "HAS_PROPERTY" and rel.target == t1.index) or (
-                rel.type == "USES_RESOURCE" and rel.source == t1.index and rel.trigger == "adjacent"
-            )
-            if not has_subject:
-                continue
+        for rel in subjects.get(t1.index, ()):
             src, dst = (rel.source, t2.index) if rel.type == "HAS_PROPERTY" else (t2.index, rel.target)
-            if any(r.source == src and r.target == dst and r.type == rel.type for r in found + extra):
+            if (src, dst, rel.type) in existing:
                 continue
+            existing.add((src, dst, rel.type))
             extra.append(rel.model_copy(update={"source": src, "target": dst, "trigger": "and", "confidence": 0.6}))
     return extra
 
@@ -377,11 +398,13 @@ def extract_relations(doc: Doc, mentions: list[Mention]) -> list[Relation]:
         span = doc.char_span(m.start, m.end, alignment_mode="expand")
         if span is not None:
             slots.append(_Slot(i, m, span))
+    slots.sort(key=lambda s: (s.span.start, s.index))
+    starts = [s.span.start for s in slots]
     out: list[Relation] = []
     parsed = doc.has_annotation("DEP")
     previous: list[_Slot] = []
     for sentence in doc.sents:
-        inside = [s for s in slots if sentence.start <= s.span.start < sentence.end]
+        inside = slots[bisect_left(starts, sentence.start) : bisect_left(starts, sentence.end)]
         out += _sequence_across(sentence, previous, inside)
         previous = inside or previous
         if len(inside) < 2:
