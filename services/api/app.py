@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import asyncio
 import gc
 import logging
 from collections.abc import AsyncIterator
@@ -35,9 +36,11 @@ from services.core.settings import Settings, get_settings
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
+from services.offload.pool import ProcessPool
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
 from services.policies.store import ArtifactStore
+from services.quality.service import QualityGate
 
 log = logging.getLogger(__name__)
 
@@ -69,7 +72,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             # Start anyway: /readyz reports it and the schema is applied on first use.
             log.warning("Neo4j is not reachable at start-up; will retry on first request")
         settle_heap()
+        # The CPU workers start in the background; a heavy request waits for them.
+        warming = asyncio.ensure_future(pool.start())
         yield
+        warming.cancel()
+        pool.close()
         await client.close()
         app.state.embedding_refresh.close()
 
@@ -101,6 +108,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         ],
     )
     app.state.settings = settings
+    pool = app.state.cpu = cpu_pool(settings)
+    app.state.quality_gate = QualityGate(settings.quality_concurrency, settings.retry_after_s)
     app.state.celery = _make_celery(settings)
     app.state.embedding_refresh = RefreshScheduler(settings, app.state.celery)
     app.state.artifacts = ArtifactStore(settings.artifact_store_dir)
@@ -146,6 +155,18 @@ def settle_heap() -> None:
     gc.collect()
     gc.freeze()
     gc.set_threshold(*GC_THRESHOLDS)
+
+
+def cpu_pool(settings: Settings) -> ProcessPool:
+    """The worker processes for extraction, spec sheets, quality checks and inference."""
+    return ProcessPool(
+        workers=settings.cpu_workers,
+        queue=settings.cpu_queue,
+        queue_wait_s=settings.cpu_queue_wait_s,
+        max_tasks=settings.cpu_worker_max_tasks,
+        retry_after_s=settings.retry_after_s,
+        preload=("services.offload.warm",),
+    )
 
 
 def _make_celery(settings: Settings) -> Celery:

@@ -20,6 +20,7 @@ from services.graph.client import GraphBusy, GraphTimeout, GraphUnavailable
 from services.ingest.csv_reader import TooManyRows
 from services.ingest.writer import BatchTooLarge
 from services.nodes.service import BadCursor, NodeNotFound
+from services.offload.pool import PoolBusy, WorkFailed, WorkTimeout
 from services.ontology.violations import Violation, ViolationError, bad_cursor
 
 log = logging.getLogger(__name__)
@@ -99,6 +100,18 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
     async def _timeout(_: Request, exc: GraphTimeout) -> JSONResponse:
         return problem(504, "Query timed out", f"{exc}; narrow the query (labels, types, fewer hops)")
 
+    @app.exception_handler(PoolBusy)
+    async def _pool_busy(_: Request, exc: PoolBusy) -> JSONResponse:
+        return problem(429, "Too many heavy requests", str(exc), headers={"Retry-After": str(exc.retry_after_s)})
+
+    @app.exception_handler(WorkTimeout)
+    async def _work_timeout(_: Request, exc: WorkTimeout) -> JSONResponse:
+        return problem(504, "Work timed out", f"{exc}, its time bound; it was stopped and nothing was written")
+
+    @app.exception_handler(WorkFailed)
+    async def _work_failed(_: Request, exc: WorkFailed) -> JSONResponse:
+        return problem(500, "Internal error", "The error was logged; no details are exposed.")
+
     @app.exception_handler(ConstraintError)
     async def _conflict(_: Request, exc: ConstraintError) -> JSONResponse:
         # Only after the writer's own retries: another request kept creating the same ids.
@@ -124,4 +137,5 @@ TITLES = {
     409: "Conflict",
     413: "Payload too large",
     415: "Unsupported media type",
+    429: "Too many requests",
 }

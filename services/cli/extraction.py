@@ -45,7 +45,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """Extract from files and ingest (``--write``) or print the planned batch (``--dry-run``)."""
         from services.core.settings import get_settings
-        from services.extraction.models import TextDocument, TextIngestRequest
+        from services.extraction.models import TextDocument, TextIngestRequest, TextIngestResponse
         from services.extraction.service import ingest_text
         from services.graph.client import GraphClient, GraphUnavailable
         from services.ontology.violations import ViolationError
@@ -68,7 +68,7 @@ def register(app: typer.Typer) -> None:
         except GraphUnavailable as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(1) from exc
-        typer.echo(response.model_dump_json(indent=2, exclude={"extractions"}))
+        typer.echo(TextIngestResponse.model_validate_json(response.body).model_dump_json(indent=2, exclude={"extractions"}))
 
     @extract_app.command("eval")
     def evaluate(

@@ -147,8 +147,29 @@ class Settings(BaseSettings):
     (kept as a separate node that ``GET /v1/quality`` reports as a conflict)."""
     extraction_embedding_property: str = "embedding"
     """Node property holding an embedding vector; used for resolution when both sides have one."""
-    quality_max_items: int = Field(default=500_000, ge=1)
-    """Nodes (and, separately, relationships) read by one quality check."""
+    extraction_document_timeout_s: float = Field(default=2.0, gt=0)
+    """Time bound of each document's extraction (and of a spec sheet, and of the resolution
+    step of a request); past it the request is a 504 and nothing is written."""
+    extraction_corpus_timeout_s: float = Field(default=60.0, gt=0)
+    """Time bound of building the term corpus from the graph's names (once per worker and
+    graph state, then cached; it grows with ``IKG_EXTRACTION_MAX_KNOWN_ENTITIES``)."""
+    quality_max_items: int = Field(default=20_000, ge=1)
+    """Most nodes (and, separately, relationships) one quality check reads; a larger graph
+    is refused with 413 before anything is read."""
+    quality_concurrency: int = Field(default=1, ge=1)
+    """Quality checks running at once (per process); another one gets 429 with Retry-After."""
+    quality_timeout_s: float = Field(default=30.0, gt=0)
+    """Time bound of the checks themselves, once the graph is read; past it the answer is 504."""
+
+    # --- CPU work off the event loop (services/offload): extraction, spec sheets, quality, inference
+    cpu_workers: int = Field(default=2, ge=1)
+    """Worker processes for CPU-heavy request work, each one call at a time."""
+    cpu_queue: int = Field(default=2, ge=0)
+    """Heavy calls that may wait for a busy worker; one more gets 429 with Retry-After."""
+    cpu_queue_wait_s: float = Field(default=1.0, gt=0)
+    """Longest wait for a free worker before the call gets 429."""
+    cpu_worker_max_tasks: int = Field(default=200, ge=1)
+    """Calls after which a worker process is replaced by a fresh one (caches stay bounded)."""
 
     # --- embedding (GCN + TransE, Eq. 1-3; hyper-parameters live in EmbeddingConfig) ---
     embedding_page_size: int = Field(default=2_000, ge=1)
@@ -161,6 +182,8 @@ class Settings(BaseSettings):
     """Longest bare text a semantic query may embed."""
     embedding_torch_threads: int = Field(default=1, ge=1)
     """torch threads for embedding training and inference (the machine is shared)."""
+    embedding_inference_timeout_s: float = Field(default=10.0, gt=0)
+    """Time bound of one inductive embedding (a text or a new node's neighbourhood); past it 504."""
     embedding_holdout_fraction: float = Field(default=0.1, ge=0.0, lt=1.0)
     """Edges held out to measure link prediction when the IKG model is trained with evaluation."""
     embedding_refresh_debounce_s: float = Field(default=2.0, ge=0.0)

@@ -4,6 +4,7 @@ graph data out, through the same transactional ingest as ``POST /v1/ingest``."""
 from __future__ import annotations
 
 import asyncio
+from dataclasses import dataclass
 from typing import Any
 
 from services.core.settings import Settings
@@ -11,8 +12,10 @@ from services.extraction.builder import Plan, plan_batch
 from services.extraction.models import Conflict, TextDocument, TextIngestRequest, TextIngestResponse
 from services.graph.client import GraphClient
 from services.ingest import writer
+from services.ingest.models import IngestBatch, IngestResult
 from services.ingest.validation import validate_batch
-from services.ontology import Ontology
+from services.offload.pool import ProcessPool, stage
+from services.ontology import Ontology, get_ontology
 from services.ontology.validation import Violation
 from services.ontology.violations import ViolationError
 
@@ -56,16 +59,21 @@ def check_documents(documents: list[TextDocument], settings: Settings) -> list[V
 def plan_documents(
     documents: list[TextDocument], known_rows: list[dict[str, Any]], settings: Settings, ontology: Ontology
 ) -> tuple[Plan, list[Any]]:
-    """CPU part (spaCy + resolution); runs in a worker thread from the API."""
-    from services.extraction.pipeline import EXTRACTOR, extract_documents, load_nlp, matcher_for
+    """CPU part (spaCy + resolution), one pool stage per document (each has its own time bound)."""
+    from services.extraction.pipeline import EXTRACTOR, extract_doc, load_nlp, matcher_for
 
+    stage("term corpus", settings.extraction_corpus_timeout_s)
     nlp = load_nlp(settings.extraction_spacy_model)
     graph_rows = [
         {"id": r["id"], "label": r["label"], **{k: r["properties"].get(k) for k in ("name", "aliases", "description")}}
         for r in known_rows
     ]
     matcher = matcher_for(nlp, ontology, graph_rows)
-    extractions = list(extract_documents(documents, nlp, matcher))
+    extractions = []
+    for i, document in enumerate(documents):
+        stage(f"documents[{i}]")
+        extractions.append(extract_doc(nlp(document.text), document.id, matcher))
+    stage("resolution")
     plan = plan_batch(
         documents,
         extractions,
@@ -78,6 +86,55 @@ def plan_documents(
         extractor=EXTRACTOR,
     )
     return plan, extractions
+
+
+@dataclass
+class PlannedText:
+    """What a worker process hands back: the violations, or the batch to write and the
+    answer already rendered as JSON (a large answer is never re-encoded on the event loop)."""
+
+    violations: list[Violation]
+    batch: IngestBatch | None = None
+    body: bytes = b""
+
+
+def plan_text(
+    documents: list[TextDocument], known_rows: list[dict[str, Any]], settings: Settings, dry_run: bool
+) -> PlannedText:
+    """Everything of ``POST /v1/ingest/text`` that needs a CPU, run in a pool worker."""
+    ontology = get_ontology()
+    plan, extractions = plan_documents(documents, known_rows, settings, ontology)
+    refused = [c for c in plan.conflicts if c.action == "refused"]
+    if refused:
+        return PlannedText(conflict_violations(refused, documents))
+    if dry_run:
+        _, problems = validate_batch(plan.batch, ontology)
+        if problems:
+            return PlannedText(problems)
+    response = TextIngestResponse(
+        dry_run=dry_run,
+        documents=len(documents),
+        extractions=extractions,
+        batch=plan.batch,
+        merges=plan.merges,
+        proposals=plan.proposals,
+        conflicts=plan.conflicts,
+    )
+    return PlannedText([], None if dry_run else plan.batch, response.model_dump_json(exclude={"result"}).encode())
+
+
+@dataclass
+class TextAnswer:
+    """The JSON of a :class:`TextIngestResponse` and the write's result (``None`` on a dry run)."""
+
+    body: bytes
+    result: IngestResult | None
+
+
+def with_result(body: bytes, result: IngestResult | None) -> TextAnswer:
+    """The rendered answer (an object without ``result``) with its ``result`` member added."""
+    value = result.model_dump_json().encode() if result is not None else b"null"
+    return TextAnswer(body[:-1] + b',"result":' + value + b"}", result)
 
 
 def conflict_violations(conflicts: list[Conflict], documents: list[TextDocument]) -> list[Violation]:
@@ -101,31 +158,28 @@ async def known_entities(client: GraphClient) -> list[dict[str, Any]]:
     )
 
 
-async def ingest_text(client: GraphClient, request: TextIngestRequest) -> TextIngestResponse:
+async def ingest_text(
+    client: GraphClient, request: TextIngestRequest, pool: ProcessPool | None = None
+) -> TextAnswer:
+    """The answer of ``POST /v1/ingest/text`` (a :class:`TextIngestResponse` as JSON). With a
+    ``pool`` (the API) the CPU work runs in a worker process under the per-document time
+    bound; without one (the CLI) in a thread of this process."""
     settings = client.settings
     violations = check_documents(request.documents, settings)
     if violations:
         raise ViolationError(violations)
     known = await known_entities(client)
-    ontology = client.queries.ontology
-    plan, extractions = await asyncio.to_thread(plan_documents, request.documents, known, settings, ontology)
-    refused = [c for c in plan.conflicts if c.action == "refused"]
-    if refused:
-        raise ViolationError(conflict_violations(refused, request.documents))
-    result = None
-    if request.dry_run:
-        _, problems = validate_batch(plan.batch, ontology)
-        if problems:
-            raise ViolationError(problems)
+    args = (request.documents, known, settings, request.dry_run)
+    if pool is None:
+        planned = await asyncio.to_thread(plan_text, *args)
     else:
-        result = await writer.ingest(client, plan.batch)
-    return TextIngestResponse(
-        dry_run=request.dry_run,
-        documents=len(request.documents),
-        extractions=extractions,
-        batch=plan.batch,
-        merges=plan.merges,
-        proposals=plan.proposals,
-        conflicts=plan.conflicts,
-        result=result,
-    )
+        planned = await pool.run(
+            plan_text, *args, timeout_s=settings.extraction_document_timeout_s, first_stage="the request"
+        )
+    if planned.violations:
+        raise ViolationError(planned.violations)
+    result = None
+    if not request.dry_run:
+        assert planned.batch is not None
+        result = await writer.ingest(client, planned.batch)
+    return with_result(planned.body, result)

@@ -25,20 +25,25 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
+from services.core.patterns import linear
+from services.core.settings import Settings
 from services.extraction import units
 from services.extraction.builder import ID_PREFIX, known_entity, slug
 from services.extraction.resolution import ResolutionIndex
 from services.graph.client import GraphClient
 from services.ingest.models import NODE_ID_PATTERN, IngestBatch, NodeIn
-from services.ontology import Ontology, PropertySpec
+from services.offload.pool import ProcessPool
+from services.ontology import Ontology, PropertySpec, get_ontology
 from services.ontology.validation import Violation
 from services.ontology.violations import ViolationError, owned_label, owned_property
 
 EXTRACTOR = "spec-sheet/1"
 FILE = "spec_sheet.csv"
-_HEADER_UNIT = re.compile(r"^(?P<name>.*?)\s*[\(\[](?P<unit>[^\)\]]+)[\)\]]\s*$")
-_CELL = re.compile(r"^\s*(?P<num>[-+]?\d+(?:[.,]\d+)?)\s*(?P<unit>[^\d\s].*)?$")
-_TEMPLATE = re.compile(r"\{([^{}]+)\}")
+# Headers, cells and id templates are client text: RE2, linear time (a header of 60k "("
+# took seconds per request with a backtracking engine).
+_HEADER_UNIT = linear(r"^(?P<name>.*?)\s*[\(\[](?P<unit>[^\)\]]+)[\)\]]\s*$")
+_CELL = linear(r"^\s*(?P<num>[-+]?\d+(?:[.,]\d+)?)\s*(?P<unit>[^\d\s].*)?$")
+_TEMPLATE = linear(r"\{([^{}]+)\}")
 
 
 class SpecSheetMapping(BaseModel):
@@ -211,7 +216,7 @@ def _row_id(
 ) -> str | None:
     if mapping.id:
         try:
-            return _TEMPLATE.sub(lambda m: slug(row[m.group(1)]), mapping.id)
+            return str(_TEMPLATE.sub(lambda m: slug(row[m.group(1)]), mapping.id))
         except KeyError:
             return None
     name = props.get("name")
@@ -223,23 +228,45 @@ def _row_id(
     return f"{ID_PREFIX.get(mapping.label, mapping.label.lower())}:{slug(name)}"
 
 
-async def spec_sheet_batch(client: GraphClient, sheet_text: str, mapping_text: str | None) -> IngestBatch:
-    """The ``spec_sheet`` + ``mapping`` parts of ``POST /v1/ingest/csv`` as an ingest batch."""
-    ontology = client.queries.ontology
+def plan_spec_sheet(
+    sheet_text: str, mapping_text: str, known_rows: list[dict[str, Any]], settings: Settings
+) -> IngestBatch | list[Violation]:
+    """The CPU part, run in a pool worker: the batch, or every violation."""
+    ontology = get_ontology()
+    try:
+        mapping = parse_mapping(mapping_text, ontology)
+        return parse_spec_sheet(
+            sheet_text,
+            mapping,
+            ontology,
+            known_rows=known_rows,
+            merge_threshold=settings.extraction_merge_threshold,
+            conflict_policy=settings.extraction_conflict_policy,
+        )
+    except ViolationError as exc:
+        return exc.violations
+
+
+async def spec_sheet_batch(
+    client: GraphClient, sheet_text: str, mapping_text: str | None, pool: ProcessPool | None = None
+) -> IngestBatch:
+    """The ``spec_sheet`` + ``mapping`` parts of ``POST /v1/ingest/csv`` as an ingest batch.
+    With a ``pool`` (the API) the parsing runs in a worker under the document time bound."""
     if mapping_text is None:
         raise ViolationError([Violation("mapping", "a spec_sheet upload needs a mapping file", "missing_mapping")])
-    mapping = parse_mapping(mapping_text, ontology)
     settings = client.settings
     known = await client.read_named(
         "extraction/known_entities",
         limit=settings.extraction_max_known_entities,
-        owned_labels=sorted(ontology.owned_labels),
+        owned_labels=sorted(client.queries.ontology.owned_labels),
     )
-    return parse_spec_sheet(
-        sheet_text,
-        mapping,
-        ontology,
-        known_rows=known,
-        merge_threshold=settings.extraction_merge_threshold,
-        conflict_policy=settings.extraction_conflict_policy,
-    )
+    args = (sheet_text, mapping_text, known, settings)
+    if pool is None:
+        planned = plan_spec_sheet(*args)
+    else:
+        planned = await pool.run(
+            plan_spec_sheet, *args, timeout_s=settings.extraction_document_timeout_s, first_stage="spec_sheet"
+        )
+    if isinstance(planned, list):
+        raise ViolationError(planned)
+    return planned

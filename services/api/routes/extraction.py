@@ -4,9 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from fastapi import APIRouter, BackgroundTasks, HTTPException
+from fastapi import APIRouter, BackgroundTasks, HTTPException, Response
 
-from services.api.deps import ClientDep, RefreshDep, WriteScope
+from services.api.deps import ClientDep, PoolDep, RefreshDep, WriteScope
 from services.api.routes.ingest import _ERRORS
 from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import TextIngestRequest, TextIngestResponse
@@ -25,7 +25,12 @@ _TEXT_ERRORS: dict[int | str, dict[str, Any]] = {
         "`IKG_EXTRACTION_CONFLICT_POLICY=refuse`) a value that contradicts the graph; each with its "
         "path; nothing was written",
     },
+    429: {"description": "Every extraction worker is busy; see Retry-After"},
     503: {"description": "Neo4j is unavailable, or the configured spaCy pipeline is not installed"},
+    504: {
+        "description": "A document's extraction ran past `IKG_EXTRACTION_DOCUMENT_TIMEOUT_S` (the problem "
+        "names it); nothing was written"
+    },
 }
 
 
@@ -36,18 +41,18 @@ _TEXT_ERRORS: dict[int | str, dict[str, Any]] = {
     summary="Extract knowledge from text and ingest it",
 )
 async def ingest_text_route(
-    request: TextIngestRequest, client: ClientDep, refresher: RefreshDep, background: BackgroundTasks
-) -> TextIngestResponse:
+    request: TextIngestRequest, client: ClientDep, pool: PoolDep, refresher: RefreshDep, background: BackgroundTasks
+) -> Response:
     """Named entities from the domain term corpus (ontology vocabulary, graph names, curated
     manufacturing terms), relations typed by the ontology, attributes normalised to SI,
     entity resolution against the graph, and provenance (document, span, extractor,
     confidence) on every node and edge. `dry_run: true` returns the batch without writing;
     otherwise it goes through the same validated, transactional ingest as `POST /v1/ingest`."""
     try:
-        response = await ingest_text(client, request)
+        answer = await ingest_text(client, request, pool)
     except TooManyDocuments as exc:
         raise HTTPException(413, str(exc)) from exc
     except ModelNotInstalled as exc:
         raise HTTPException(503, str(exc)) from exc
-    background.add_task(refresher.after_ingest, response.result)
-    return response
+    background.add_task(refresher.after_ingest, answer.result)
+    return Response(answer.body, media_type="application/json")

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, BackgroundTasks, File, UploadFile
 from starlette.concurrency import run_in_threadpool
 
-from services.api.deps import ClientDep, OntologyDep, RefreshDep, SettingsDep, WriteScope
+from services.api.deps import ClientDep, OntologyDep, PoolDep, RefreshDep, SettingsDep, WriteScope
 from services.extraction.spec_sheet import spec_sheet_batch
 from services.ingest import writer
 from services.ingest.csv_reader import parse_csv, to_csv_locations
@@ -61,13 +61,23 @@ async def ingest_json(
     return result
 
 
-@router.post("/csv", response_model=IngestResult, responses=_ERRORS, summary="Ingest nodes and edges from CSV files")  # type: ignore[arg-type]
+_CSV_ERRORS: dict[int | str, dict[str, Any]] = {
+    **_ERRORS,  # type: ignore[dict-item]
+    429: {"description": "Every worker for spec sheets is busy; see Retry-After"},
+    504: {"description": "The spec sheet's parsing ran past `IKG_EXTRACTION_DOCUMENT_TIMEOUT_S`; nothing was written"},
+}
+
+
+@router.post(
+    "/csv", response_model=IngestResult, responses=_CSV_ERRORS, summary="Ingest nodes and edges from CSV files"
+)
 async def ingest_csv(
     client: ClientDep,
     ontology: OntologyDep,
     settings: SettingsDep,
     refresher: RefreshDep,
     background: BackgroundTasks,
+    pool: PoolDep,
     nodes: Annotated[UploadFile | None, File(description="nodes.csv: id,label,<property>...")] = None,
     edges: Annotated[UploadFile | None, File(description="edges.csv: source,target,type,<property>...")] = None,
     spec_sheet: Annotated[UploadFile | None, File(description="A spec-sheet table, one row per entity")] = None,
@@ -86,7 +96,7 @@ async def ingest_csv(
         if spec_sheet is not None:  # units in headers/cells normalised with pint (services/extraction/spec_sheet.py)
             sheet_text = _utf8(await spec_sheet.read(), "spec_sheet")
             mapping_text = _utf8(await mapping.read(), "mapping") if mapping else None
-            sheet = await spec_sheet_batch(client, sheet_text, mapping_text)
+            sheet = await spec_sheet_batch(client, sheet_text, mapping_text, pool)
             batch = IngestBatch(nodes=[*batch.nodes, *sheet.nodes], edges=batch.edges)
         result = await writer.ingest(client, batch, ontology=ontology)
     except ViolationError as exc:

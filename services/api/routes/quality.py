@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, HTTPException, Query, Request, Response
 
-from services.api.deps import ClientDep, ReadScope
-from services.quality.checks import Check, QualityReport, narrowed
-from services.quality.service import quality_report
+from services.api.deps import ClientDep, PoolDep, ReadScope
+from services.quality.checks import Check, QualityReport
+from services.quality.service import QualityGate, QualityTooLarge, quality_json
 
 router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadScope])
 
@@ -19,20 +19,28 @@ router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadSco
     summary="Uniqueness, validity, consistency, dangling and orphan checks",
     responses={
         401: {"description": "No or unknown API key"},
+        413: {"description": "The graph holds more nodes or relationships than `IKG_QUALITY_MAX_ITEMS`"},
         422: {"description": "An unknown check name or a bad limit, with its path"},
+        429: {"description": "`IKG_QUALITY_CONCURRENCY` checks are already running; see Retry-After"},
         503: {"description": "Neo4j is unavailable"},
+        504: {"description": "The checks ran past `IKG_QUALITY_TIMEOUT_S`"},
     },
 )
 async def get_quality(
+    request: Request,
     client: ClientDep,
+    pool: PoolDep,
     check: Annotated[list[Check] | None, Query(description="Only these checks: issues, summary and text.")] = None,
     limit: Annotated[int, Query(ge=1, le=100_000, description="Most issues listed.")] = 1_000,
-) -> QualityReport:
+) -> Response:
     """Machine-readable issues (check, kind, severity, nodes, details) plus a readable `text`
     summary. Duplicate candidates below the merge threshold are the merge proposals left by
     text ingestion. `check` narrows the issues, `summary` and `text` to those checks;
     `limit` caps the issues listed (`summary` still counts them all)."""
-    report = await quality_report(client)
-    if check:
-        report = narrowed(report, check)
-    return report.model_copy(update={"issues": report.issues[:limit]})
+    gate: QualityGate = request.app.state.quality_gate
+    async with gate.enter():
+        try:
+            body = await quality_json(client, pool=pool, checks=check, limit=limit)
+        except QualityTooLarge as exc:
+            raise HTTPException(413, str(exc)) from exc
+    return Response(body, media_type="application/json")
