@@ -36,7 +36,7 @@ from services.core.settings import Settings, get_settings
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
-from services.offload.pool import ProcessPool
+from services.offload.pool import ProcessPool, install, installed
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
 from services.policies.store import ArtifactStore
@@ -73,9 +73,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             log.warning("Neo4j is not reachable at start-up; will retry on first request")
         settle_heap()
         # The CPU workers start in the background; a heavy request waits for them.
+        install(pool)
         warming = asyncio.ensure_future(pool.start())
         yield
         warming.cancel()
+        if installed() is pool:
+            install(None)
         pool.close()
         await client.close()
         app.state.embedding_refresh.close()

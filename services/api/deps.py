@@ -29,7 +29,6 @@ from fastapi.security import APIKeyHeader
 from services.core.settings import Scope, Settings
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient
-from services.offload.pool import ProcessPool
 from services.ontology import Ontology
 
 API_KEY_HEADER = "X-API-Key"
@@ -39,11 +38,6 @@ _api_key_header = APIKeyHeader(name=API_KEY_HEADER, auto_error=False, descriptio
 async def get_client(request: Request) -> GraphClient:
     client: GraphClient = request.app.state.graph
     return client
-
-
-async def get_pool(request: Request) -> ProcessPool:
-    pool: ProcessPool = request.app.state.cpu
-    return pool
 
 
 async def get_settings_dep(request: Request) -> Settings:
@@ -64,7 +58,6 @@ async def get_refresh_scheduler(request: Request) -> RefreshScheduler:
 ClientDep = Annotated[GraphClient, Depends(get_client)]
 RefreshDep = Annotated[RefreshScheduler, Depends(get_refresh_scheduler)]
 """Asks for the debounced embedding refresh after a write (``services.embedding.refresh_schedule``)."""
-PoolDep = Annotated[ProcessPool, Depends(get_pool)]
 SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
 OntologyDep = Annotated[Ontology, Depends(get_ontology_dep)]
 

@@ -26,6 +26,7 @@ from services.embedding.features import numeric_properties
 from services.embedding.store import MODEL_LABEL, NodeRow, NoEmbeddingModel
 from services.embedding.train import GraphData, Progress, TrainedEmbedding, encode_subgraph, train
 from services.graph.client import GraphClient
+from services.offload.pool import run_cpu
 
 Method = Literal["translation", "cosine"]
 INDEX_OVERSAMPLE = 4
@@ -281,9 +282,33 @@ async def _expand(client: GraphClient, seeds: set[str], hops: int) -> set[str]:
     return seen
 
 
+def encode_with(
+    settings: Settings,
+    model: ModelInfo,
+    labels: list[str],
+    texts: list[str],
+    numerics: list[Any],
+    node_ids: list[str | None],
+    edges: list[tuple[int, int]],
+    self_loops: list[tuple[int, float]],
+) -> np.ndarray:
+    """Eq. 1 over one subgraph with ``model``'s weights, in a pool worker (the weights are
+    read there once per digest, so a call carries only the subgraph)."""
+    torch.set_num_threads(settings.embedding_torch_threads)
+    return encode_subgraph(
+        load_trained(settings, model),
+        labels=labels,
+        texts=texts,
+        numerics=numerics,
+        node_ids=node_ids,
+        edges=edges,
+        self_loops=self_loops,
+    )
+
+
 async def embed_around(
     client: GraphClient,
-    trained: TrainedEmbedding,
+    model: ModelInfo,
     *,
     centers: Sequence[str] = (),
     new_nodes: Sequence[NewNode] = (),
@@ -294,7 +319,7 @@ async def embed_around(
     Exact for a ``layers``-layer GCN: every node within ``layers - 1`` hops has all its
     edges; the outermost ring gets its true degree through a weighted self-loop, so the
     symmetric normalisation D^-1/2 A D^-1/2 matches the full graph."""
-    layers = trained.config.layers
+    layers = (await trained_model(client, model)).config.layers
     new_neighbors = {n for node in new_nodes for n in node.neighbor_ids}
     inner = await _expand(client, set(centers) | new_neighbors, layers - 1) if layers > 1 else set(centers)
     inner |= set(centers) | new_neighbors
@@ -330,8 +355,18 @@ async def embed_around(
         deficit = true_degree - seen_degree[i]
         if deficit > 0:
             loops.append((i, 1.0 + deficit))
-    vectors = encode_subgraph(
-        trained, labels=labels, texts=texts, numerics=numerics, node_ids=node_ids, edges=pairs, self_loops=loops
+    vectors = await run_cpu(
+        encode_with,
+        client.settings,
+        model,
+        labels,
+        texts,
+        numerics,
+        node_ids,
+        pairs,
+        loops,
+        timeout_s=client.settings.embedding_inference_timeout_s,
+        first_stage="inductive embedding",
     )
     known = {c: vectors[position[c]] for c in centers if c in position}
     return known, [vectors[len(ids) + k] for k in range(len(new_nodes))]
@@ -341,8 +376,7 @@ async def embed_new(client: GraphClient, node: NewNode, *, model: ModelInfo | No
     """Inductive embedding of a node that is not in the graph (or a bare text as its
     ``name``): features + whatever neighbours it names, no retraining."""
     model = model or await current_model(client)
-    trained = await trained_model(client, model)
-    _, vectors = await embed_around(client, trained, new_nodes=[node])
+    _, vectors = await embed_around(client, model, new_nodes=[node])
     return vectors[0]
 
 
@@ -361,7 +395,7 @@ async def node_vectors(
     vectors = {i: np.asarray(r["embedding"], dtype=np.float32) for i, r in rows.items() if r["embedding"] is not None}
     missing = [i for i in rows if i not in vectors]
     if missing:
-        computed, _ = await embed_around(client, await trained_model(client, model), centers=missing)
+        computed, _ = await embed_around(client, model, centers=missing)
         vectors.update(computed)
     return vectors, set(missing)
 
@@ -524,7 +558,7 @@ async def refresh(
     the current weights (no retraining), and write them back."""
     model = model or await current_model(client)
     torch.set_num_threads(settings.embedding_torch_threads)
-    trained = await trained_model(client, model)
+    await trained_model(client, model)  # a missing or altered model fails here, before any work
     stale = await store.stale_ids(client, version=model.version, page_size=settings.embedding_page_size)
     seeds = set(stale) | set(node_ids)
     if not seeds:
@@ -534,7 +568,7 @@ async def refresh(
     chunk = max(1, settings.embedding_page_size // 4)
     for start in range(0, len(affected), chunk):
         centers = affected[start : start + chunk]
-        vectors, _ = await embed_around(client, trained, centers=centers)
+        vectors, _ = await embed_around(client, model, centers=centers)
         ids = sorted(vectors)
         matrix = np.asarray([vectors[i] for i in ids], dtype=np.float32).reshape(len(ids), -1)
         refreshed += await store.write_embeddings(

@@ -3,7 +3,6 @@ graph data out, through the same transactional ingest as ``POST /v1/ingest``."""
 
 from __future__ import annotations
 
-import asyncio
 from dataclasses import dataclass
 from typing import Any
 
@@ -14,7 +13,7 @@ from services.graph.client import GraphClient
 from services.ingest import writer
 from services.ingest.models import IngestBatch, IngestResult
 from services.ingest.validation import validate_batch
-from services.offload.pool import ProcessPool, stage
+from services.offload.pool import run_cpu, stage
 from services.ontology import Ontology, get_ontology
 from services.ontology.validation import Violation
 from services.ontology.violations import ViolationError
@@ -158,24 +157,23 @@ async def known_entities(client: GraphClient) -> list[dict[str, Any]]:
     )
 
 
-async def ingest_text(
-    client: GraphClient, request: TextIngestRequest, pool: ProcessPool | None = None
-) -> TextAnswer:
-    """The answer of ``POST /v1/ingest/text`` (a :class:`TextIngestResponse` as JSON). With a
-    ``pool`` (the API) the CPU work runs in a worker process under the per-document time
-    bound; without one (the CLI) in a thread of this process."""
+async def ingest_text(client: GraphClient, request: TextIngestRequest) -> TextAnswer:
+    """The answer of ``POST /v1/ingest/text`` (a :class:`TextIngestResponse` as JSON). The CPU
+    work runs in the process's pool (the API) under the per-document time bound."""
     settings = client.settings
     violations = check_documents(request.documents, settings)
     if violations:
         raise ViolationError(violations)
     known = await known_entities(client)
-    args = (request.documents, known, settings, request.dry_run)
-    if pool is None:
-        planned = await asyncio.to_thread(plan_text, *args)
-    else:
-        planned = await pool.run(
-            plan_text, *args, timeout_s=settings.extraction_document_timeout_s, first_stage="the request"
-        )
+    planned = await run_cpu(
+        plan_text,
+        request.documents,
+        known,
+        settings,
+        request.dry_run,
+        timeout_s=settings.extraction_document_timeout_s,
+        first_stage="the request",
+    )
     if planned.violations:
         raise ViolationError(planned.violations)
     result = None

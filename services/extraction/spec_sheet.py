@@ -32,7 +32,7 @@ from services.extraction.builder import ID_PREFIX, known_entity, slug
 from services.extraction.resolution import ResolutionIndex
 from services.graph.client import GraphClient
 from services.ingest.models import NODE_ID_PATTERN, IngestBatch, NodeIn
-from services.offload.pool import ProcessPool
+from services.offload.pool import run_cpu
 from services.ontology import Ontology, PropertySpec, get_ontology
 from services.ontology.validation import Violation
 from services.ontology.violations import ViolationError, owned_label, owned_property
@@ -247,11 +247,9 @@ def plan_spec_sheet(
         return exc.violations
 
 
-async def spec_sheet_batch(
-    client: GraphClient, sheet_text: str, mapping_text: str | None, pool: ProcessPool | None = None
-) -> IngestBatch:
-    """The ``spec_sheet`` + ``mapping`` parts of ``POST /v1/ingest/csv`` as an ingest batch.
-    With a ``pool`` (the API) the parsing runs in a worker under the document time bound."""
+async def spec_sheet_batch(client: GraphClient, sheet_text: str, mapping_text: str | None) -> IngestBatch:
+    """The ``spec_sheet`` + ``mapping`` parts of ``POST /v1/ingest/csv`` as an ingest batch;
+    the parsing runs in the process's pool (the API) under the document time bound."""
     if mapping_text is None:
         raise ViolationError([Violation("mapping", "a spec_sheet upload needs a mapping file", "missing_mapping")])
     settings = client.settings
@@ -260,13 +258,15 @@ async def spec_sheet_batch(
         limit=settings.extraction_max_known_entities,
         owned_labels=sorted(client.queries.ontology.owned_labels),
     )
-    args = (sheet_text, mapping_text, known, settings)
-    if pool is None:
-        planned = plan_spec_sheet(*args)
-    else:
-        planned = await pool.run(
-            plan_spec_sheet, *args, timeout_s=settings.extraction_document_timeout_s, first_stage="spec_sheet"
-        )
+    planned = await run_cpu(
+        plan_spec_sheet,
+        sheet_text,
+        mapping_text,
+        known,
+        settings,
+        timeout_s=settings.extraction_document_timeout_s,
+        first_stage="spec_sheet",
+    )
     if isinstance(planned, list):
         raise ViolationError(planned)
     return planned

@@ -268,3 +268,27 @@ class ProcessPool:
             else:
                 log.error("%s failed in a worker: %s", fn.__name__, value)
                 raise WorkFailed(value)
+
+
+# ----------------------------------------------------------------- the process's pool
+
+_installed: ProcessPool | None = None
+
+
+def install(pool: ProcessPool | None) -> None:
+    """Make ``pool`` the one :func:`run_cpu` uses in this process (the API does at start)."""
+    global _installed
+    _installed = pool
+
+
+def installed() -> ProcessPool | None:
+    return _installed
+
+
+async def run_cpu(fn: Callable[..., T], *args: Any, timeout_s: float, first_stage: str = "work") -> T:
+    """``fn(*args)`` in this process's pool (the API), else in a thread (the CLI and the
+    Celery workers, whose own processes are already off any event loop that serves requests)."""
+    pool = _installed
+    if pool is None:
+        return await asyncio.to_thread(fn, *args)
+    return await pool.run(fn, *args, timeout_s=timeout_s, first_stage=first_stage)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import torch
 
+import services.embedding.service
 import services.extraction.service
 import services.extraction.spec_sheet
 import services.quality.checks  # noqa: F401

@@ -8,7 +8,6 @@ once (another is refused with 429); the checks run in a pool worker within
 
 from __future__ import annotations
 
-import asyncio
 from collections.abc import AsyncIterator, Sequence
 from contextlib import asynccontextmanager
 from typing import Any
@@ -16,7 +15,7 @@ from typing import Any
 from services.core.settings import Settings
 from services.graph.client import GraphClient
 from services.graph.queries import named
-from services.offload.pool import PoolBusy, ProcessPool
+from services.offload.pool import PoolBusy, run_cpu
 from services.ontology import get_ontology
 from services.quality.checks import Check, QualityReport, narrowed, run_checks
 
@@ -84,19 +83,19 @@ async def read_snapshot(client: GraphClient) -> tuple[list[dict[str, Any]], list
     return nodes, edges
 
 
-async def quality_json(
-    client: GraphClient,
-    *,
-    pool: ProcessPool | None = None,
-    checks: Sequence[Check] | None = None,
-    limit: int = 1_000,
-) -> bytes:
-    """The JSON of a :class:`QualityReport`: in a pool worker (the API) or a thread (the CLI)."""
+async def quality_json(client: GraphClient, *, checks: Sequence[Check] | None = None, limit: int = 1_000) -> bytes:
+    """The JSON of a :class:`QualityReport`, computed in the process's pool (the API)."""
     nodes, edges = await read_snapshot(client)
-    args = (nodes, edges, client.settings, checks, limit)
-    if pool is None:
-        return await asyncio.to_thread(checked_report, *args)
-    return await pool.run(checked_report, *args, timeout_s=client.settings.quality_timeout_s, first_stage="checks")
+    return await run_cpu(
+        checked_report,
+        nodes,
+        edges,
+        client.settings,
+        checks,
+        limit,
+        timeout_s=client.settings.quality_timeout_s,
+        first_stage="checks",
+    )
 
 
 async def quality_report(client: GraphClient) -> QualityReport:

@@ -57,6 +57,8 @@ async def get_index(request: Request, client: ClientDep) -> SemanticIndex:
 IndexDep = Annotated[SemanticIndex, Depends(get_index)]
 _ERRORS: dict[int | str, dict[str, Any]] = {
     401: {"description": "No or unknown API key"},
+    429: {"description": "Every worker for inductive embeddings is busy; see Retry-After"},
+    504: {"description": "An inductive embedding ran past `IKG_EMBEDDING_INFERENCE_TIMEOUT_S`"},
     503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
 

@@ -6,7 +6,7 @@ from typing import Any
 
 from fastapi import APIRouter, BackgroundTasks, HTTPException, Response
 
-from services.api.deps import ClientDep, PoolDep, RefreshDep, WriteScope
+from services.api.deps import ClientDep, RefreshDep, WriteScope
 from services.api.routes.ingest import _ERRORS
 from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import TextIngestRequest, TextIngestResponse
@@ -41,7 +41,7 @@ _TEXT_ERRORS: dict[int | str, dict[str, Any]] = {
     summary="Extract knowledge from text and ingest it",
 )
 async def ingest_text_route(
-    request: TextIngestRequest, client: ClientDep, pool: PoolDep, refresher: RefreshDep, background: BackgroundTasks
+    request: TextIngestRequest, client: ClientDep, refresher: RefreshDep, background: BackgroundTasks
 ) -> Response:
     """Named entities from the domain term corpus (ontology vocabulary, graph names, curated
     manufacturing terms), relations typed by the ontology, attributes normalised to SI,
@@ -49,7 +49,7 @@ async def ingest_text_route(
     confidence) on every node and edge. `dry_run: true` returns the batch without writing;
     otherwise it goes through the same validated, transactional ingest as `POST /v1/ingest`."""
     try:
-        answer = await ingest_text(client, request, pool)
+        answer = await ingest_text(client, request)
     except TooManyDocuments as exc:
         raise HTTPException(413, str(exc)) from exc
     except ModelNotInstalled as exc:

@@ -7,7 +7,7 @@ from typing import Annotated, Any
 from fastapi import APIRouter, BackgroundTasks, File, UploadFile
 from starlette.concurrency import run_in_threadpool
 
-from services.api.deps import ClientDep, OntologyDep, PoolDep, RefreshDep, SettingsDep, WriteScope
+from services.api.deps import ClientDep, OntologyDep, RefreshDep, SettingsDep, WriteScope
 from services.extraction.spec_sheet import spec_sheet_batch
 from services.ingest import writer
 from services.ingest.csv_reader import parse_csv, to_csv_locations
@@ -77,7 +77,6 @@ async def ingest_csv(
     settings: SettingsDep,
     refresher: RefreshDep,
     background: BackgroundTasks,
-    pool: PoolDep,
     nodes: Annotated[UploadFile | None, File(description="nodes.csv: id,label,<property>...")] = None,
     edges: Annotated[UploadFile | None, File(description="edges.csv: source,target,type,<property>...")] = None,
     spec_sheet: Annotated[UploadFile | None, File(description="A spec-sheet table, one row per entity")] = None,
@@ -96,7 +95,7 @@ async def ingest_csv(
         if spec_sheet is not None:  # units in headers/cells normalised with pint (services/extraction/spec_sheet.py)
             sheet_text = _utf8(await spec_sheet.read(), "spec_sheet")
             mapping_text = _utf8(await mapping.read(), "mapping") if mapping else None
-            sheet = await spec_sheet_batch(client, sheet_text, mapping_text, pool)
+            sheet = await spec_sheet_batch(client, sheet_text, mapping_text)
             batch = IngestBatch(nodes=[*batch.nodes, *sheet.nodes], edges=batch.edges)
         result = await writer.ingest(client, batch, ontology=ontology)
     except ViolationError as exc:

@@ -6,7 +6,7 @@ from typing import Annotated
 
 from fastapi import APIRouter, HTTPException, Query, Request, Response
 
-from services.api.deps import ClientDep, PoolDep, ReadScope
+from services.api.deps import ClientDep, ReadScope
 from services.quality.checks import Check, QualityReport
 from services.quality.service import QualityGate, QualityTooLarge, quality_json
 
@@ -29,7 +29,6 @@ router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadSco
 async def get_quality(
     request: Request,
     client: ClientDep,
-    pool: PoolDep,
     check: Annotated[list[Check] | None, Query(description="Only these checks: issues, summary and text.")] = None,
     limit: Annotated[int, Query(ge=1, le=100_000, description="Most issues listed.")] = 1_000,
 ) -> Response:
@@ -40,7 +39,7 @@ async def get_quality(
     gate: QualityGate = request.app.state.quality_gate
     async with gate.enter():
         try:
-            body = await quality_json(client, pool=pool, checks=check, limit=limit)
+            body = await quality_json(client, checks=check, limit=limit)
         except QualityTooLarge as exc:
             raise HTTPException(413, str(exc)) from exc
     return Response(body, media_type="application/json")

@@ -59,6 +59,8 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
             "are missing from the embedding store or do not verify); the problem says how to train one"
         },
         422: {"description": "Unknown label or relationship type, or a limit exceeded; every violation listed"},
+        429: {"description": "Every worker for inductive embeddings is busy; see Retry-After"},
+        504: {"description": "An inductive embedding ran past `IKG_EMBEDDING_INFERENCE_TIMEOUT_S`"},
         503: {"description": "Neo4j is unavailable; see Retry-After"},
     },
 )
