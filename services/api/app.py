@@ -72,11 +72,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             # Start anyway: /readyz reports it and the schema is applied on first use.
             log.warning("Neo4j is not reachable at start-up; will retry on first request")
         settle_heap()
-        # The CPU workers start in the background; a heavy request waits for them.
+        # The fork server of the CPU workers starts in the background; workers on first use.
         install(pool)
-        warming = asyncio.ensure_future(pool.start())
+        asyncio.get_running_loop().run_in_executor(None, pool.warm_up)
         yield
-        warming.cancel()
         if installed() is pool:
             install(None)
         pool.close()

@@ -130,7 +130,8 @@ class _Worker:
 
 
 class ProcessPool:
-    """A fixed number of worker processes with admission control and per-stage deadlines."""
+    """Up to ``workers`` worker processes, started on first use, with admission control and
+    per-stage deadlines. Methods other than :meth:`close` run on one event loop."""
 
     def __init__(
         self,
@@ -149,104 +150,128 @@ class ProcessPool:
         self.retry_after_s = retry_after_s
         self.preload = tuple(preload)
         self._context: ForkServerContext = multiprocessing.get_context("forkserver")  # type: ignore[assignment]
-        self._idle: asyncio.Queue[_Worker] | None = None
-        self._starting: asyncio.Future[None] | None = None
-        self._waiting = 0
+        self._idle: list[_Worker] = []
+        self._waiters: list[asyncio.Future[_Worker]] = []
+        self._live = 0
         self._workers: set[_Worker] = set()
         self._lock = threading.Lock()
         self._closed = False
 
     # -- lifecycle ------------------------------------------------------------------
 
+    def warm_up(self) -> None:
+        """Start the fork server now (it imports ``preload`` in its own process, which takes
+        a while), so the first heavy request only forks. Blocking for a moment: call it in a
+        thread. The main module is preloaded too, so no worker imports it again."""
+        self._context.set_forkserver_preload(["__main__", "services.offload.pool", *self.preload])
+        from multiprocessing import forkserver
+
+        forkserver.ensure_running()
+
     def _spawn(self) -> _Worker:
+        """A new worker, once it says it is ready (blocking: runs in a thread)."""
+        self._context.set_forkserver_preload(["__main__", "services.offload.pool", *self.preload])
         ours, theirs = self._context.Pipe(duplex=True)
         process = self._context.Process(target=_serve, args=(theirs, self.preload), daemon=True, name="ikg-cpu")
         process.start()
         theirs.close()
-        # A new worker says when it is ready, so no call pays for its start.
-        if not ours.poll(WORKER_START_TIMEOUT_S) or ours.recv()[0] != "ready":
-            process.kill()
-            raise RuntimeError(f"a CPU worker did not start within {WORKER_START_TIMEOUT_S:g} s")
         worker = _Worker(process, ours)
+        if not ours.poll(WORKER_START_TIMEOUT_S) or ours.recv()[0] != "ready":
+            worker.stop(kill=True)
+            raise RuntimeError(f"a CPU worker did not start within {WORKER_START_TIMEOUT_S:g} s")
         with self._lock:
+            if self._closed:
+                worker.stop()
+                raise RuntimeError("the CPU pool is closed")
             self._workers.add(worker)
         return worker
 
-    async def start(self) -> None:
-        """Start the fork server (it imports ``preload`` once) and the workers, off the loop.
-        Safe to call more than once; later callers wait for the first."""
-        if self._starting is None:
-            self._starting = asyncio.ensure_future(self._start())
-        await asyncio.shield(self._starting)
-
-    async def _start(self) -> None:
-        idle: asyncio.Queue[_Worker] = asyncio.Queue()
-        # "__main__" too: the fork server imports the main module once, not every worker.
-        self._context.set_forkserver_preload(["__main__", "services.offload.pool", *self.preload])
-        loop = asyncio.get_running_loop()
-        for _ in range(self.size):
-            idle.put_nowait(await loop.run_in_executor(None, self._spawn))
-        self._idle = idle
-
     def close(self) -> None:
-        self._closed = True
+        """Stop every worker (from any thread); a worker still starting stops when ready."""
         with self._lock:
+            self._closed = True
             workers, self._workers = list(self._workers), set()
         for worker in workers:
             worker.stop()
 
     # -- calls --------------------------------------------------------------------
 
+    async def _acquire(self) -> _Worker:
+        """An idle worker, a new one while fewer than ``workers`` live, else a wait in line."""
+        if self._idle:
+            return self._idle.pop()
+        if self._live < self.size:
+            self._live += 1
+            try:
+                return await asyncio.get_running_loop().run_in_executor(None, self._spawn)
+            except BaseException:
+                self._live -= 1
+                raise
+        if len(self._waiters) >= self.queue:
+            raise PoolBusy(self.retry_after_s)
+        waiter: asyncio.Future[_Worker] = asyncio.get_running_loop().create_future()
+        self._waiters.append(waiter)
+        try:
+            return await asyncio.wait_for(asyncio.shield(waiter), timeout=self.queue_wait_s)
+        except TimeoutError:
+            if waiter.done() and not waiter.cancelled():
+                self._release(waiter.result())  # handed over just as the wait ran out
+            raise PoolBusy(self.retry_after_s) from None
+        finally:
+            if waiter in self._waiters:
+                self._waiters.remove(waiter)
+
+    def _release(self, worker: _Worker) -> None:
+        """Back to the first waiter, else to the idle list."""
+        while self._waiters:
+            waiter = self._waiters.pop(0)
+            if not waiter.done():
+                waiter.set_result(worker)
+                return
+        self._idle.append(worker)
+
+    def _retire(self, worker: _Worker, *, kill: bool) -> None:
+        """Stop ``worker`` in a thread; if calls are waiting, start its replacement."""
+        self._live -= 1
+        with self._lock:
+            self._workers.discard(worker)
+        threading.Thread(target=worker.stop, kwargs={"kill": kill}, name="ikg-cpu-stop", daemon=True).start()
+        if self._waiters and not self._closed:
+            asyncio.ensure_future(self._replacement())
+
+    async def _replacement(self) -> None:
+        self._live += 1
+        try:
+            worker = await asyncio.get_running_loop().run_in_executor(None, self._spawn)
+        except Exception:
+            self._live -= 1
+            log.exception("could not start a CPU worker")
+            return
+        self._release(worker)
+
     async def run(self, fn: Callable[..., T], *args: Any, timeout_s: float, first_stage: str = "work") -> T:
         """``fn(*args)`` in a worker; every stage it announces gets ``timeout_s``.
 
         ``fn`` and its arguments cross a process boundary: a module-level function and
         picklable values."""
-        await self.start()
-        assert self._idle is not None
-        if self._idle.empty() and self._waiting >= self.queue:
-            raise PoolBusy(self.retry_after_s)
-        self._waiting += 1
-        try:
-            worker = await asyncio.wait_for(self._idle.get(), timeout=self.queue_wait_s)
-        except TimeoutError:
-            raise PoolBusy(self.retry_after_s) from None
-        finally:
-            self._waiting -= 1
+        worker = await self._acquire()
         call = asyncio.ensure_future(asyncio.to_thread(self._call, worker, fn, args, timeout_s, first_stage))
         try:
             result = await asyncio.shield(call)
         except asyncio.CancelledError:
             # The request went away mid-call: stop the work rather than wait for it.
             call.add_done_callback(_consume)
-            self._replace(worker, kill=True)
+            self._retire(worker, kill=True)
             raise
         except (WorkTimeout, WorkFailed, EOFError, OSError):
-            self._replace(worker, kill=True)
+            self._retire(worker, kill=True)
             raise
         worker.calls += 1
-        if worker.calls < self.max_tasks and worker.process.is_alive():
-            self._idle.put_nowait(worker)
+        if worker.calls < self.max_tasks and worker.process.is_alive() and not self._closed:
+            self._release(worker)
         else:
-            self._replace(worker, kill=False)
+            self._retire(worker, kill=False)
         return result
-
-    def _replace(self, worker: _Worker, *, kill: bool) -> None:
-        """Retire ``worker`` and put a new one in the idle queue, in a thread (a fork
-        from the server takes milliseconds, a join of a killed process a little more)."""
-        idle, loop = self._idle, asyncio.get_running_loop()
-
-        def swap() -> None:
-            with self._lock:
-                self._workers.discard(worker)
-            worker.stop(kill=kill)
-            if self._closed:
-                return
-            fresh = self._spawn()
-            if idle is not None:
-                loop.call_soon_threadsafe(idle.put_nowait, fresh)
-
-        threading.Thread(target=swap, name="ikg-cpu-replace", daemon=True).start()
 
     @staticmethod
     def _call(worker: _Worker, fn: Callable[..., T], args: tuple[Any, ...], timeout_s: float, first: str) -> T:
