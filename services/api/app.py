@@ -39,6 +39,7 @@ from services.graph.queries import get_queries
 from services.offload.pool import ProcessPool, install, installed
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
+from services.ontology.validation import warm_validators
 from services.policies.store import ArtifactStore
 from services.quality.service import QualityGate
 
@@ -74,7 +75,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         settle_heap()
         # The fork server of the CPU workers starts in the background; workers on first use.
         install(pool)
-        asyncio.get_running_loop().run_in_executor(None, pool.warm_up)
+        loop = asyncio.get_running_loop()
+        loop.run_in_executor(None, pool.warm_up)
+        loop.run_in_executor(None, warm_validators, queries.ontology)
         yield
         if installed() is pool:
             install(None)

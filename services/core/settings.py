@@ -147,7 +147,7 @@ class Settings(BaseSettings):
     (kept as a separate node that ``GET /v1/quality`` reports as a conflict)."""
     extraction_embedding_property: str = "embedding"
     """Node property holding an embedding vector; used for resolution when both sides have one."""
-    extraction_document_timeout_s: float = Field(default=2.0, gt=0)
+    extraction_document_timeout_s: float = Field(default=1.0, gt=0)
     """Time bound of each document's extraction (and of a spec sheet, and of the resolution
     step of a request); past it the request is a 504 and nothing is written."""
     extraction_corpus_timeout_s: float = Field(default=60.0, gt=0)
@@ -166,8 +166,9 @@ class Settings(BaseSettings):
     """Worker processes for CPU-heavy request work, each one call at a time."""
     cpu_queue: int = Field(default=2, ge=0)
     """Heavy calls that may wait for a busy worker; one more gets 429 with Retry-After."""
-    cpu_queue_wait_s: float = Field(default=1.0, gt=0)
-    """Longest wait for a free worker before the call gets 429."""
+    cpu_queue_wait_s: float = Field(default=0.25, gt=0)
+    """Longest wait for a free worker before the call gets 429. With the document bound it
+    caps a one-document request: wait + bound + transfer stays under 2 s by default."""
     cpu_worker_max_tasks: int = Field(default=200, ge=1)
     """Calls after which a worker process is replaced by a fresh one (caches stay bounded)."""
 

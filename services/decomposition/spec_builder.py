@@ -11,9 +11,9 @@ defaulted fields are listed.
 from __future__ import annotations
 
 import math
-import re
 from typing import Any, Literal
 
+from services.core.patterns import linear
 from services.decomposition.configuration import Pathway
 from services.decomposition.marl_spec import (
     GRAPH_ACTION_MODES,
@@ -27,7 +27,7 @@ from services.decomposition.marl_spec import (
 from services.decomposition.models import CandidateConfig, TaskRequest
 
 DEFAULT = "default"
-_LAYOUT_SIZE = re.compile(r"(\d+(?:\.\d+)?)\s*m\b")
+_LAYOUT_SIZE = linear(r"(\d+(?:\.\d+)?)\s*m\b")  # a layout name may come from a client
 
 
 class _Fields:

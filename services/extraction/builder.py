@@ -113,12 +113,12 @@ def _entities(
             if entity is None:
                 entity = entities[key] = _Entity(key, m.label, name, m.kind, m.node_id)
             entity.surfaces.add(m.text)
-            if len(entity.spans) < MAX_SPANS:
-                entity.spans.append(f"{m.document_id}#{m.start}-{m.end}")
             if m.document_id not in entity.documents:
                 entity.documents.append(m.document_id)
-            text = texts[ex.document_id]
-            entity.context |= content_words(text[max(0, m.start - 80) : m.end + 80])
+            if len(entity.spans) < MAX_SPANS:  # spans, and context words, of the first mentions suffice
+                entity.spans.append(f"{m.document_id}#{m.start}-{m.end}")
+                text = texts[ex.document_id]
+                entity.context |= content_words(text[max(0, m.start - 80) : m.end + 80])
             entity.confidence = max(entity.confidence, m.confidence)
             owner[(ex.document_id, i)] = key
         for a in ex.attributes:

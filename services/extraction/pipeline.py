@@ -127,6 +127,8 @@ def choose_sense(
 
     One sense without cues is taken as is; a sense that needs a cue is dropped without
     one; among several senses, cue overlap decides and ties go to the first listed."""
+    if len(senses) == 1 and not senses[0].cues:
+        return senses[0], 0.9  # nothing to disambiguate: the words around it are not read
     doc = span.doc
     start, end = (sentences or SentenceBounds(doc)).of(span.start)
     lo = max(start, span.start - CONTEXT_WINDOW)

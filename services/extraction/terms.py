@@ -21,6 +21,7 @@ from typing import Any
 
 import yaml
 
+from services.core.patterns import linear
 from services.ontology import Ontology
 
 CURATED_TERMS = Path(__file__).with_name("data") / "terms.yaml"
@@ -29,7 +30,7 @@ STOPWORDS = frozenset(
     "which when while each per than then also can may must will not no".split()
 )
 _WORD = re.compile(r"[a-z0-9]+")
-_QUANTITY_NAME = re.compile(r"\d\s?(°|%|[a-zA-Z]{1,3}\b)")
+_QUANTITY_NAME = linear(r"\d\s?(°|%|[a-zA-Z]{1,3}\b)")  # graph names came from clients
 
 
 def surface_key(text: str) -> str:

@@ -231,12 +231,13 @@ class ProcessPool:
         self._idle.append(worker)
 
     def _retire(self, worker: _Worker, *, kill: bool) -> None:
-        """Stop ``worker`` in a thread; if calls are waiting, start its replacement."""
+        """Stop ``worker`` in a thread and start its replacement at once (after a timeout the
+        next request should not pay for a fork)."""
         self._live -= 1
         with self._lock:
             self._workers.discard(worker)
         threading.Thread(target=worker.stop, kwargs={"kill": kill}, name="ikg-cpu-stop", daemon=True).start()
-        if self._waiters and not self._closed:
+        if not self._closed:
             asyncio.ensure_future(self._replacement())
 
     async def _replacement(self) -> None:

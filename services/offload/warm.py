@@ -1,20 +1,26 @@
 """Imported once by the pool's fork server, so every worker forked from it starts warm:
 the modules of the work (spaCy and the torch that thinc brings), the pint unit registry
-(about a second to build) and the term matcher of the ontology vocabulary."""
+and its conversions (about a second to build), the term matcher of the ontology
+vocabulary, and one tiny run of each kind of work (first calls build lazy caches)."""
 
 from __future__ import annotations
 
 import torch
 
 import services.embedding.service
-import services.extraction.service
-import services.extraction.spec_sheet
 import services.quality.checks  # noqa: F401
-from services.extraction import units
-from services.extraction.pipeline import load_nlp, matcher_for
-from services.ontology import get_ontology
+from services.core.settings import Settings
+from services.extraction.models import TextDocument
+from services.extraction.service import plan_text
+from services.extraction.spec_sheet import plan_spec_sheet
 
 torch.set_num_threads(1)
-units.registry()
-units.same_dimension("kg", "kg")
-matcher_for(load_nlp(""), get_ontology(), [])
+_SETTINGS = Settings(env="test")
+_TEXT = "The UR5 has a payload of 5 kg and a reach of 850 mm at 40 °C."
+plan_text([TextDocument(id="warm", text=_TEXT)], [], _SETTINGS, True)
+plan_spec_sheet(
+    "Model,Name,Payload (lb),Reach [m]\nUR5,UR5,11,0.85\n",
+    "label: Resource\ncolumns: {Model: model, Name: name, 'Payload (lb)': payload_kg, 'Reach [m]': reach_mm}\n",
+    [],
+    _SETTINGS,
+)

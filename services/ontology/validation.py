@@ -110,6 +110,12 @@ def _list_adapters(
     return adapters
 
 
+def warm_validators(ontology: Ontology) -> None:
+    """Build every label's and type's validators now (about a second of CPU) rather than in
+    the first ingest request; the API calls it in a thread at start-up."""
+    _list_adapters(ontology)
+
+
 def label_model(label: str, ontology: Ontology | None = None) -> type[BaseModel]:
     return _models(ontology or get_ontology())[0][label]
 
