@@ -1,0 +1,309 @@
+"""Worst-case requests against a real server, the two ways of taking CPU work off the event
+loop, and the hub neighbourhood statement, each measured in one run.
+
+(a) responsiveness: uvicorn with the default settings; four concurrent requests per
+    worst case (100k digits, 60k ``(``, ``"UR5. " x 20k`` as text, a spec sheet with a 60k
+    ``(`` header and a 100k-digit cell, a quality check of a 100k-node graph), the same
+    scenario as tests/security/test_event_loop.py. Status and seconds of every request;
+    ``/healthz`` p50/p99/max from a separate process polling every 10 ms, idle and during
+    the bursts.
+(b) process pool vs Celery: the same function (``plan_text``, one document, dry run) in
+    the service's :class:`ProcessPool` and as a task on the ``default`` Celery queue
+    (Redis broker and result backend, a prefork worker of the same size). Latency p50 of
+    sequential calls per document, and the event loop's worst lag (a 5 ms ticker) while
+    four calls run at once. Baseline in the same run: the old way, ``asyncio.to_thread``.
+(c) hub neighbourhood: 25k-edge hub at depth 3, the old ``ANY SHORTEST`` statement vs the
+    level-by-level one, median seconds and database hits from the hub and from a leaf.
+
+Usage:  .venv/bin/python bench/bench_worst_case_latency.py [--calls 5]
+Writes bench/results/worst_case_latency.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import asyncio
+import contextlib
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Awaitable, Callable, Iterator
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import httpx
+import neo4j
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+for _p in (REPO_ROOT, REPO_ROOT / "bench"):
+    if str(_p) not in sys.path:
+        sys.path.insert(0, str(_p))
+
+from bench_ingest_throughput import BENCH_VAR, bench_neo4j, install_sigterm, machine_info  # noqa: E402
+from worker_stack import redis_server  # noqa: E402
+
+from services.api.app import cpu_pool  # noqa: E402
+from services.core.settings import Settings  # noqa: E402
+from services.extraction.models import TextDocument  # noqa: E402
+from services.extraction.service import plan_text  # noqa: E402
+from services.graph.queries import get_queries  # noqa: E402
+from tests.api.conftest import serve  # noqa: E402
+from tests.conftest import WRITE_KEY  # noqa: E402
+from tests.security.test_event_loop import CONCURRENCY, SETTLE_S, WORST, Poller, burst, percentile  # noqa: E402
+
+RESULTS = REPO_ROOT / "bench" / "results" / "worst_case_latency.json"
+DOCUMENTS = {
+    "typical (a 300-character manual paragraph)": "The UR5 has a payload of 5 kg and a reach of 850 mm. "
+    "The gripper picks the battery module from the tray and places it in the fixture; the robot "
+    "then tightens four screws with the nutrunner. Keep the temperature below 40 °C.",
+    "100k digits": "1" * 100_000,
+    "60k (": "(" * 60_000,
+    "UR5. x 20k": "UR5. " * 20_000,
+}
+OLD_NEIGHBORS = """MATCH p = ANY SHORTEST (start:IkgNode {id: $id})-[]-{1,3}(m:IkgNode)
+WHERE m <> start
+WITH m, length(p) AS distance
+ORDER BY distance, m.id
+LIMIT $limit
+RETURN m.id AS id, [l IN labels(m) WHERE l <> 'IkgNode'][0] AS label, properties(m) AS properties, distance"""
+
+
+def ms(values: list[float]) -> dict[str, float]:
+    return {
+        "p50_ms": round(percentile(values, 0.5) * 1e3, 1),
+        "p99_ms": round(percentile(values, 0.99) * 1e3, 1),
+        "max_ms": round(max(values) * 1e3, 1),
+        "samples": len(values),
+    }
+
+
+# ------------------------------------------------------------------ (a) responsiveness
+
+
+def delete_all(driver: neo4j.Driver) -> None:
+    with driver.session() as session:  # batched deletes need an implicit transaction
+        session.run(get_queries().get("maintenance/delete_all")).consume()
+
+
+def responsiveness(settings: Settings, driver: neo4j.Driver) -> dict[str, Any]:
+    delete_all(driver)
+    with serve(settings) as server:
+        with httpx.Client(base_url=server.url, headers={"X-API-Key": WRITE_KEY}, timeout=300) as client:
+            warm = client.post("/v1/ingest/text", json={"documents": [{"id": "w", "text": "UR5."}], "dry_run": True})
+            assert warm.status_code == 200, warm.text
+        idle = Poller(server, 5.0).latencies()
+        poller = Poller(server, 1_000.0)
+        outcomes: dict[str, list[tuple[int, float]]] = {}
+        try:
+            time.sleep(0.5)
+            for name, (method, path, body) in WORST.items():
+                outcomes[name] = burst(server, method, path, body)
+                time.sleep(SETTLE_S)
+            driver.execute_query(
+                "UNWIND range(1, 100000) AS i CREATE (:IkgNode:Resource {id: 'resource:q' + i, name: 'arm ' + i})"
+            )
+            outcomes["quality: 100k nodes"] = burst(server, "GET", "/v1/quality", {})
+        finally:
+            loaded = poller.latencies(stop=True)
+    delete_all(driver)
+    return {
+        "requests": {
+            name: {
+                "statuses": sorted(status for status, _ in got),
+                "max_s": round(max(s for _, s in got), 3),
+                "seconds": sorted(round(s, 3) for _, s in got),
+            }
+            for name, got in outcomes.items()
+        },
+        "healthz_idle": ms(idle),
+        "healthz_during": ms(loaded),
+    }
+
+
+# ------------------------------------------------------------------ (b) pool vs Celery
+
+
+async def _loop_lag(work: Callable[[], Awaitable[Any]]) -> float:
+    """The event loop's worst lateness (s) of a 5 ms ticker while ``work`` runs."""
+    worst = 0.0
+    done = asyncio.Event()
+
+    async def tick() -> None:
+        nonlocal worst
+        while not done.is_set():
+            started = time.perf_counter()
+            await asyncio.sleep(0.005)
+            worst = max(worst, time.perf_counter() - started - 0.005)
+
+    ticker = asyncio.ensure_future(tick())
+    try:
+        await work()
+    finally:
+        done.set()
+        await ticker
+    return worst
+
+
+@contextlib.contextmanager
+def celery_worker(redis_url: str, log: Path, concurrency: int) -> Iterator[Any]:
+    env = {**os.environ, "IKG_REDIS_URL": redis_url, "OMP_NUM_THREADS": "1", "PYTHONPATH": str(REPO_ROOT)}
+    cmd = [
+        sys.executable, "-m", "celery", "-A", "offload_celery", "worker", "-Q", "default",
+        f"--concurrency={concurrency}", "--pool=prefork", "--loglevel=INFO", "--hostname=offload@%h",
+    ]  # fmt: skip
+    with log.open("wb") as fh:
+        proc = subprocess.Popen(cmd, cwd=REPO_ROOT / "bench", env=env, stdout=fh, stderr=subprocess.STDOUT)
+    try:
+        deadline = time.monotonic() + 600
+        while " ready." not in log.read_text(errors="replace"):
+            if proc.poll() is not None or time.monotonic() > deadline:
+                raise RuntimeError(f"celery worker did not start: {log.read_text(errors='replace')[-2000:]}")
+            time.sleep(0.3)
+        os.environ["IKG_REDIS_URL"] = redis_url
+        import offload_celery
+
+        offload_celery.app.conf.broker_url = redis_url
+        offload_celery.app.conf.result_backend = redis_url
+        yield offload_celery
+    finally:
+        proc.terminate()
+        proc.wait(timeout=60)
+
+
+def compare_offload(settings: Settings, calls: int) -> dict[str, Any]:
+    workdir = Path(tempfile.mkdtemp(prefix="offload-", dir=BENCH_VAR))
+    out: dict[str, Any] = {}
+    log = workdir / "celery.log"
+    with redis_server(workdir) as redis_url, celery_worker(redis_url, log, settings.cpu_workers) as oc:
+        pool = cpu_pool(settings)
+
+        def via_celery(text: str) -> Awaitable[int]:
+            return asyncio.to_thread(lambda: oc.plan_text_task.delay(text).get(timeout=120))
+
+        def via_pool(text: str) -> Awaitable[Any]:
+            docs = [TextDocument(id="doc", text=text)]
+            return pool.run(plan_text, docs, [], settings, True, timeout_s=120)
+
+        def via_thread(text: str) -> Awaitable[Any]:
+            return asyncio.to_thread(plan_text, [TextDocument(id="doc", text=text)], [], settings, True)
+
+        backends = {"process pool": via_pool, "celery default queue": via_celery, "thread (old)": via_thread}
+
+        async def run() -> None:
+            for backend, submit in backends.items():
+                await submit("UR5 5 kg.")  # warm: workers started, caches filled
+                rows: dict[str, Any] = {}
+                for doc, text in DOCUMENTS.items():
+                    latencies = []
+                    for _ in range(calls):
+                        started = time.perf_counter()
+                        await submit(text)
+                        latencies.append(time.perf_counter() - started)
+
+                    async def concurrent(text: str = text, submit: Callable[[str], Awaitable[Any]] = submit) -> None:
+                        await asyncio.gather(*(submit(text) for _ in range(CONCURRENCY)))
+
+                    lag = await _loop_lag(concurrent)
+                    rows[doc] = {
+                        "p50_ms": round(statistics.median(latencies) * 1e3, 1),
+                        "loop_lag_max_ms_4_concurrent": round(lag * 1e3, 1),
+                    }
+                    print(f"[offload] {backend:<22} {doc:<45} {rows[doc]}", flush=True)
+                out[backend] = rows
+
+        try:
+            asyncio.run(run())
+        finally:
+            pool.close()
+    return out
+
+
+# ------------------------------------------------------------------ (c) hub neighbourhood
+
+
+def hub(driver: neo4j.Driver, runs: int) -> dict[str, Any]:
+    delete_all(driver)
+    driver.execute_query("CREATE CONSTRAINT bench_hub_id IF NOT EXISTS FOR (n:IkgNode) REQUIRE n.id IS UNIQUE")
+    driver.execute_query("CREATE (:IkgNode:Task {id: 'task:hub', name: 'hub'})")
+    driver.execute_query(
+        "MATCH (h:IkgNode {id: 'task:hub'}) UNWIND range(0, 24999) AS i "
+        "CREATE (h)-[:HAS_SUBTASK]->(:IkgNode:Task {id: 'task:' + i, name: 't' + i})"
+    )
+    new = get_queries().render("nodes/neighbors", rel_types=[], depth=3, direction="both")
+    out: dict[str, Any] = {}
+    for name, statement in (("any_shortest", OLD_NEIGHBORS), ("level_by_level", new)):
+        for start in ("task:hub", "task:7"):
+            seconds = []
+            for _ in range(runs):
+                started = time.perf_counter()
+                driver.execute_query(statement, id=start, limit=1000)
+                seconds.append(time.perf_counter() - started)
+            _, summary, _ = driver.execute_query("PROFILE " + statement, id=start, limit=1000)
+            hits, stack = 0, [summary.profile]
+            while stack:
+                plan = stack.pop()
+                hits += int(plan.get("dbHits", 0))
+                stack.extend(plan.get("children", []))
+            out[f"{name} from {start}"] = {"median_s": round(statistics.median(seconds), 3), "db_hits": hits}
+            print(f"[hub] {name} from {start}: {out[f'{name} from {start}']}", flush=True)
+    delete_all(driver)
+    for start in ("task:hub", "task:7"):
+        old, lvl = out[f"any_shortest from {start}"], out[f"level_by_level from {start}"]
+        out[f"speed-up from {start}"] = round(old["median_s"] / max(lvl["median_s"], 1e-6), 2)
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--calls", type=int, default=5, help="sequential calls per document and backend")
+    args = parser.parse_args()
+    install_sigterm()
+    BENCH_VAR.mkdir(parents=True, exist_ok=True)
+    started = datetime.now(UTC).isoformat()
+    machine = machine_info()
+    with bench_neo4j("worst-case") as (neo4j_settings, how):
+        settings = neo4j_settings.model_copy(update={"env": "test", "api_keys": f"{WRITE_KEY}:write"})
+        driver = neo4j.GraphDatabase.driver(settings.neo4j_uri, auth=settings.neo4j_auth())
+        try:
+            from services.graph.client import GraphClient
+
+            async def schema() -> None:
+                client = GraphClient(settings)
+                await client.ensure_schema()
+                await client.close()
+
+            asyncio.run(schema())
+            result = {
+                "command": "python bench/bench_worst_case_latency.py"
+                + (f" --calls {args.calls}" if args.calls != 5 else ""),
+                "started": started,
+                "machine": machine,
+                "neo4j": how,
+                "defaults": {
+                    k: getattr(settings, k)
+                    for k in (
+                        "cpu_workers",
+                        "cpu_queue",
+                        "cpu_queue_wait_s",
+                        "extraction_document_timeout_s",
+                        "quality_max_items",
+                        "quality_concurrency",
+                    )
+                },
+                "responsiveness": responsiveness(settings, driver),
+                "offload": compare_offload(settings, args.calls),
+                "hub": hub(driver, args.calls),
+            }
+        finally:
+            driver.close()
+    RESULTS.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
+    print(f"wrote {RESULTS.relative_to(REPO_ROOT)}")
+
+
+if __name__ == "__main__":
+    main()
