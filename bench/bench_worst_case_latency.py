@@ -44,17 +44,12 @@ for _p in (REPO_ROOT, REPO_ROOT / "bench"):
     if str(_p) not in sys.path:
         sys.path.insert(0, str(_p))
 
+# Only light imports here: the CPU pool's fork server imports this module (as its main) once.
 from bench_ingest_throughput import BENCH_VAR, bench_neo4j, install_sigterm, machine_info  # noqa: E402
 from worker_stack import redis_server  # noqa: E402
 
-from services.api.app import cpu_pool  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
-from services.extraction.models import TextDocument  # noqa: E402
-from services.extraction.service import plan_text  # noqa: E402
 from services.graph.queries import get_queries  # noqa: E402
-from tests.api.conftest import serve  # noqa: E402
-from tests.conftest import WRITE_KEY  # noqa: E402
-from tests.security.test_event_loop import CONCURRENCY, SETTLE_S, WORST, Poller, burst, percentile  # noqa: E402
 
 RESULTS = REPO_ROOT / "bench" / "results" / "worst_case_latency.json"
 DOCUMENTS = {
@@ -71,6 +66,11 @@ WITH m, length(p) AS distance
 ORDER BY distance, m.id
 LIMIT $limit
 RETURN m.id AS id, [l IN labels(m) WHERE l <> 'IkgNode'][0] AS label, properties(m) AS properties, distance"""
+
+
+def percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
 
 
 def ms(values: list[float]) -> dict[str, float]:
@@ -91,6 +91,10 @@ def delete_all(driver: neo4j.Driver) -> None:
 
 
 def responsiveness(settings: Settings, driver: neo4j.Driver) -> dict[str, Any]:
+    from tests.api.conftest import serve
+    from tests.conftest import WRITE_KEY
+    from tests.security.test_event_loop import SETTLE_S, WORST, Poller, burst
+
     delete_all(driver)
     with serve(settings) as server:
         with httpx.Client(base_url=server.url, headers={"X-API-Key": WRITE_KEY}, timeout=300) as client:
@@ -176,11 +180,18 @@ def celery_worker(redis_url: str, log: Path, concurrency: int) -> Iterator[Any]:
 
 
 def compare_offload(settings: Settings, calls: int) -> dict[str, Any]:
+    from services.api.app import cpu_pool
+    from services.extraction.models import TextDocument
+    from services.extraction.service import plan_text
+    from tests.security.test_event_loop import CONCURRENCY
+
     workdir = Path(tempfile.mkdtemp(prefix="offload-", dir=BENCH_VAR))
     out: dict[str, Any] = {}
     log = workdir / "celery.log"
     with redis_server(workdir) as redis_url, celery_worker(redis_url, log, settings.cpu_workers) as oc:
-        pool = cpu_pool(settings)
+        # The service's pool (same workers), but calls wait in line as Celery's do: the
+        # comparison is of the work's path, not of admission.
+        pool = cpu_pool(settings.model_copy(update={"cpu_queue": 4 * CONCURRENCY, "cpu_queue_wait_s": 600.0}))
 
         def via_celery(text: str) -> Awaitable[int]:
             return asyncio.to_thread(lambda: oc.plan_text_task.delay(text).get(timeout=120))
@@ -258,16 +269,38 @@ def hub(driver: neo4j.Driver, runs: int) -> dict[str, Any]:
     return out
 
 
+SECTIONS = ("responsiveness", "offload", "hub")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--calls", type=int, default=5, help="sequential calls per document and backend")
+    parser.add_argument("--only", choices=SECTIONS, nargs="+", default=list(SECTIONS), help="sections to (re)measure")
     args = parser.parse_args()
     install_sigterm()
     BENCH_VAR.mkdir(parents=True, exist_ok=True)
-    started = datetime.now(UTC).isoformat()
-    machine = machine_info()
+    result: dict[str, Any] = json.loads(RESULTS.read_text()) if RESULTS.is_file() and len(args.only) < 3 else {}
+    result.update(
+        command="python bench/bench_worst_case_latency.py" + (f" --calls {args.calls}" if args.calls != 5 else ""),
+        started=datetime.now(UTC).isoformat(),
+        machine=machine_info(),
+    )
+    from tests.conftest import WRITE_KEY
+
     with bench_neo4j("worst-case") as (neo4j_settings, how):
         settings = neo4j_settings.model_copy(update={"env": "test", "api_keys": f"{WRITE_KEY}:write"})
+        result["neo4j"] = how
+        result["defaults"] = {
+            k: getattr(settings, k)
+            for k in (
+                "cpu_workers",
+                "cpu_queue",
+                "cpu_queue_wait_s",
+                "extraction_document_timeout_s",
+                "quality_max_items",
+                "quality_concurrency",
+            )
+        }
         driver = neo4j.GraphDatabase.driver(settings.neo4j_uri, auth=settings.neo4j_auth())
         try:
             from services.graph.client import GraphClient
@@ -278,30 +311,16 @@ def main() -> None:
                 await client.close()
 
             asyncio.run(schema())
-            result = {
-                "command": "python bench/bench_worst_case_latency.py"
-                + (f" --calls {args.calls}" if args.calls != 5 else ""),
-                "started": started,
-                "machine": machine,
-                "neo4j": how,
-                "defaults": {
-                    k: getattr(settings, k)
-                    for k in (
-                        "cpu_workers",
-                        "cpu_queue",
-                        "cpu_queue_wait_s",
-                        "extraction_document_timeout_s",
-                        "quality_max_items",
-                        "quality_concurrency",
-                    )
-                },
-                "responsiveness": responsiveness(settings, driver),
-                "offload": compare_offload(settings, args.calls),
-                "hub": hub(driver, args.calls),
+            work = {
+                "responsiveness": lambda: responsiveness(settings, driver),
+                "offload": lambda: compare_offload(settings, args.calls),
+                "hub": lambda: hub(driver, args.calls),
             }
+            for section in args.only:
+                result[section] = work[section]()
+                RESULTS.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")  # each section as it ends
         finally:
             driver.close()
-    RESULTS.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     print(f"wrote {RESULTS.relative_to(REPO_ROOT)}")
 
 

@@ -39,9 +39,9 @@ T = TypeVar("T")
 
 WORKER_NICE = 10
 """How much lower the workers' CPU priority is than the API's (``os.nice`` increment)."""
-WORKER_START_TIMEOUT_S = 300.0
+WORKER_START_TIMEOUT_S = 900.0
 """How long a new worker may take to say it is ready (the fork server's first start imports
-spaCy and torch, which takes a minute on a busy machine)."""
+spaCy and torch, which took minutes on a machine loaded 7 times over)."""
 
 
 class PoolBusy(RuntimeError):
