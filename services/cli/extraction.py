@@ -68,7 +68,9 @@ def register(app: typer.Typer) -> None:
         except GraphUnavailable as exc:
             typer.echo(f"error: {exc}", err=True)
             raise typer.Exit(1) from exc
-        typer.echo(TextIngestResponse.model_validate_json(response.body).model_dump_json(indent=2, exclude={"extractions"}))
+        typer.echo(
+            TextIngestResponse.model_validate_json(response.body).model_dump_json(indent=2, exclude={"extractions"})
+        )
 
     @extract_app.command("eval")
     def evaluate(
