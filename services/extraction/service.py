@@ -173,6 +173,7 @@ async def ingest_text(client: GraphClient, request: TextIngestRequest) -> TextAn
         request.dry_run,
         timeout_s=settings.extraction_document_timeout_s,
         first_stage="the request",
+        budget_s=settings.extraction_budget_s(len(request.documents)),
     )
     if planned.violations:
         raise ViolationError(planned.violations)

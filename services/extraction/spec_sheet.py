@@ -266,6 +266,7 @@ async def spec_sheet_batch(client: GraphClient, sheet_text: str, mapping_text: s
         settings,
         timeout_s=settings.extraction_document_timeout_s,
         first_stage="spec_sheet",
+        budget_s=settings.extraction_budget_s(),
     )
     if isinstance(planned, list):
         raise ViolationError(planned)

@@ -12,6 +12,10 @@ lower CPU priority than the API, so ``/healthz`` and the light reads keep their 
   document); each stage gets ``timeout_s`` of its own. A stage past its bound is
   :class:`WorkTimeout` (504): the worker is killed and replaced, so the work stops,
   whatever it was doing (a regular expression in C does not check for signals).
+- **A time bound per call.** With ``budget_s`` the call as a whole, from its arrival
+  (the wait for a worker included), ends within it, however its stages add up: what
+  bounds a request is its budget, not the sum of its stages' bounds. A stage with its
+  own bound (a cache a worker builds once) runs outside the budget.
 - **Fresh workers.** A worker is replaced after ``max_tasks`` calls, so no cache (spaCy's
   string store, matcher caches) grows without bound.
 
@@ -23,6 +27,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import math
 import multiprocessing
 import os
 import threading
@@ -53,10 +58,11 @@ class PoolBusy(RuntimeError):
 
 
 class WorkTimeout(RuntimeError):
-    """A stage of a call ran past its time bound; its worker was stopped."""
+    """A stage of a call, or the call as a whole, ran past its time bound; its worker was stopped."""
 
-    def __init__(self, stage: str, timeout_s: float) -> None:
-        super().__init__(f"{stage} took longer than {timeout_s:g} s")
+    def __init__(self, stage: str, timeout_s: float, *, whole: bool = False) -> None:
+        what = f"the request's CPU work (in {stage})" if whole else stage
+        super().__init__(f"{what} took longer than {timeout_s:g} s")
         self.stage = stage
         self.timeout_s = timeout_s
 
@@ -196,8 +202,9 @@ class ProcessPool:
 
     # -- calls --------------------------------------------------------------------
 
-    async def _acquire(self) -> _Worker:
-        """An idle worker, a new one while fewer than ``workers`` live, else a wait in line."""
+    async def _acquire(self, wait_s: float) -> _Worker:
+        """An idle worker, a new one while fewer than ``workers`` live, else a wait in line
+        of at most ``wait_s``."""
         if self._idle:
             return self._idle.pop()
         if self._live < self.size:
@@ -207,12 +214,12 @@ class ProcessPool:
             except BaseException:
                 self._live -= 1
                 raise
-        if len(self._waiters) >= self.queue:
+        if len(self._waiters) >= self.queue or wait_s <= 0:
             raise PoolBusy(self.retry_after_s)
         waiter: asyncio.Future[_Worker] = asyncio.get_running_loop().create_future()
         self._waiters.append(waiter)
         try:
-            return await asyncio.wait_for(asyncio.shield(waiter), timeout=self.queue_wait_s)
+            return await asyncio.wait_for(asyncio.shield(waiter), timeout=wait_s)
         except TimeoutError:
             if waiter.done() and not waiter.cancelled():
                 self._release(waiter.result())  # handed over just as the wait ran out
@@ -250,13 +257,22 @@ class ProcessPool:
             return
         self._release(worker)
 
-    async def run(self, fn: Callable[..., T], *args: Any, timeout_s: float, first_stage: str = "work") -> T:
-        """``fn(*args)`` in a worker; every stage it announces gets ``timeout_s``.
+    async def run(
+        self,
+        fn: Callable[..., T],
+        *args: Any,
+        timeout_s: float,
+        first_stage: str = "work",
+        budget_s: float | None = None,
+    ) -> T:
+        """``fn(*args)`` in a worker; every stage it announces gets ``timeout_s``, and the
+        whole call (waiting for a worker included) ``budget_s``.
 
         ``fn`` and its arguments cross a process boundary: a module-level function and
         picklable values."""
-        worker = await self._acquire()
-        call = asyncio.ensure_future(asyncio.to_thread(self._call, worker, fn, args, timeout_s, first_stage))
+        budget = _Budget(budget_s)
+        worker = await self._acquire(min(self.queue_wait_s, budget.left()))
+        call = asyncio.ensure_future(asyncio.to_thread(self._call, worker, fn, args, timeout_s, first_stage, budget))
         try:
             result = await asyncio.shield(call)
         except asyncio.CancelledError:
@@ -275,25 +291,54 @@ class ProcessPool:
         return result
 
     @staticmethod
-    def _call(worker: _Worker, fn: Callable[..., T], args: tuple[Any, ...], timeout_s: float, first: str) -> T:
-        """Blocking: send the call, then read stage notices and the answer, each within its bound."""
+    def _call(
+        worker: _Worker, fn: Callable[..., T], args: tuple[Any, ...], timeout_s: float, first: str, budget: _Budget
+    ) -> T:
+        """Blocking: send the call, then read stage notices and the answer, each within its
+        stage's bound and the call's budget."""
         worker.channel.send((fn, args))
         current, bound = first, timeout_s
         deadline = time.monotonic() + bound
         while True:
-            if not worker.channel.poll(max(0.0, deadline - time.monotonic())):
-                log.warning("%s exceeded its %.1f s bound in %s; stopping the worker", current, bound, fn.__name__)
-                raise WorkTimeout(current, bound)
+            wait = min(deadline, budget.deadline()) - time.monotonic()
+            if not worker.channel.poll(max(0.0, wait)):
+                whole = budget.deadline() < deadline
+                shown = budget.total_s if whole and budget.total_s is not None else bound
+                log.warning("%s exceeded its %.1f s bound in %s; stopping the worker", current, shown, fn.__name__)
+                raise WorkTimeout(current, shown, whole=whole)
             kind, value = worker.channel.recv()
             if kind == "stage":
                 current, own = value
                 bound = own if own is not None else timeout_s
                 deadline = time.monotonic() + bound
+                budget.pause(own is not None)
             elif kind == "ok":
                 return value  # type: ignore[no-any-return]
             else:
                 log.error("%s failed in a worker: %s", fn.__name__, value)
                 raise WorkFailed(value)
+
+
+class _Budget:
+    """The time left to one call; paused while a stage with its own bound runs."""
+
+    def __init__(self, total_s: float | None) -> None:
+        self.total_s = total_s
+        self._ends = math.inf if total_s is None else time.monotonic() + total_s
+        self._paused_with: float | None = None
+
+    def left(self) -> float:
+        return self._ends - time.monotonic()
+
+    def deadline(self) -> float:
+        return math.inf if self._paused_with is not None else self._ends
+
+    def pause(self, paused: bool) -> None:
+        """Pause (``paused``) or resume the clock at a stage boundary."""
+        if paused and self._paused_with is None:
+            self._paused_with = self.left()
+        elif not paused and self._paused_with is not None:
+            self._ends, self._paused_with = time.monotonic() + self._paused_with, None
 
 
 # ----------------------------------------------------------------- the process's pool
@@ -311,10 +356,12 @@ def installed() -> ProcessPool | None:
     return _installed
 
 
-async def run_cpu(fn: Callable[..., T], *args: Any, timeout_s: float, first_stage: str = "work") -> T:
+async def run_cpu(
+    fn: Callable[..., T], *args: Any, timeout_s: float, first_stage: str = "work", budget_s: float | None = None
+) -> T:
     """``fn(*args)`` in this process's pool (the API), else in a thread (the CLI and the
     Celery workers, whose own processes are already off any event loop that serves requests)."""
     pool = _installed
     if pool is None:
         return await asyncio.to_thread(fn, *args)
-    return await pool.run(fn, *args, timeout_s=timeout_s, first_stage=first_stage)
+    return await pool.run(fn, *args, timeout_s=timeout_s, first_stage=first_stage, budget_s=budget_s)

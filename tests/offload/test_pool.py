@@ -24,6 +24,13 @@ def stages(n: int, seconds: float) -> int:
     return n
 
 
+def cached_then_stages(own_s: float, n: int, seconds: float) -> int:
+    """A stage with its own bound (a worker's cache), then ``n`` budgeted stages."""
+    stage("cache", 10.0)
+    time.sleep(own_s)
+    return stages(n, seconds)
+
+
 def spin(seconds: float) -> None:
     stage("spin")
     end = time.monotonic() + seconds
@@ -67,6 +74,26 @@ def test_a_stage_past_its_bound_stops_the_worker_and_a_fresh_one_answers_next() 
             assert second != first
             await asyncio.sleep(0.5)
             assert not _alive(first)  # killed, not left spinning
+        finally:
+            p.close()
+
+    asyncio.run(main())
+
+
+def test_the_call_s_budget_bounds_the_sum_of_its_stages_but_not_a_stage_with_its_own_bound() -> None:
+    async def main() -> None:
+        p = pool()
+        try:
+            await p.run(pid_and_nice, timeout_s=60)  # the worker exists
+            started = time.monotonic()
+            with pytest.raises(WorkTimeout) as info:
+                # Each 0.3 s stage fits its 1 s bound; four of them do not fit a 0.8 s budget.
+                await p.run(stages, 4, 0.3, timeout_s=1.0, budget_s=0.8)
+            assert time.monotonic() - started < 2.0
+            assert info.value.timeout_s == 0.8 and "the request's CPU work" in str(info.value)
+            await p.run(pid_and_nice, timeout_s=60)  # the replacement is up (waiting counts against a budget)
+            # 1 s in a stage with its own bound, then 0.3 s budgeted: within a 0.8 s budget.
+            assert await p.run(cached_then_stages, 1.0, 1, 0.3, timeout_s=1.0, budget_s=0.8) == 1
         finally:
             p.close()
 
