@@ -19,6 +19,7 @@ from neo4j import AsyncManagedTransaction
 from services.embedding.features import node_text, numeric_properties
 from services.embedding.train import GraphData
 from services.graph.client import GraphClient
+from services.graph.shared_read import SHARED_READS
 
 MODEL_LABEL = "EmbeddingModel"
 INDEX_QUERY = "embedding/index_vector"
@@ -177,8 +178,15 @@ async def latest_model_props(client: GraphClient) -> dict[str, Any]:
 
 
 async def stale_count(client: GraphClient, *, version: int) -> int:
-    rows = await client.read_named("embedding/stale_count", version=version)
-    return int(rows[0]["stale"]) if rows else 0
+    """Nodes whose embedding is not current. The statement scans every node and its edges:
+    concurrent callers share one run of it (:mod:`services.graph.shared_read`), and the read
+    timeout bounds it (504 past it)."""
+
+    async def scan() -> int:
+        rows = await client.read_named("embedding/stale_count", version=version)
+        return int(rows[0]["stale"]) if rows else 0
+
+    return await SHARED_READS.run((client, "embedding/stale_count", version), scan)
 
 
 async def stale_ids(client: GraphClient, *, version: int, page_size: int) -> list[str]:
