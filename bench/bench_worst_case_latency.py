@@ -15,8 +15,9 @@ loop, and the hub neighbourhood statement, each measured in one run.
 (c) hub neighbourhood: 25k-edge hub at depth 3, the old ``ANY SHORTEST`` statement vs the
     level-by-level one, median seconds and database hits from the hub and from a leaf.
 
-Usage:  .venv/bin/python bench/bench_worst_case_latency.py [--calls 5]
-Writes bench/results/worst_case_latency.json.
+Usage:  .venv/bin/python bench/bench_worst_case_latency.py [--calls 5] [--only SECTION ...]
+Writes var/bench/worst_case_latency.json; --update-results writes the committed
+bench/results/worst_case_latency.json, which docs/performance.md is generated from.
 """
 
 from __future__ import annotations
@@ -48,10 +49,11 @@ for _p in (REPO_ROOT, REPO_ROOT / "bench"):
 from bench_ingest_throughput import BENCH_VAR, bench_neo4j, install_sigterm, machine_info  # noqa: E402
 from worker_stack import redis_server  # noqa: E402
 
+from services.core.results import add_output_options, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.graph.queries import get_queries  # noqa: E402
 
-RESULTS = REPO_ROOT / "bench" / "results" / "worst_case_latency.json"
+NAME = "worst_case_latency"
 DOCUMENTS = {
     "typical (a 300-character manual paragraph)": "The UR5 has a payload of 5 kg and a reach of 850 mm. "
     "The gripper picks the battery module from the tray and places it in the fixture; the robot "
@@ -275,11 +277,20 @@ SECTIONS = ("responsiveness", "offload", "hub")
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--calls", type=int, default=5, help="sequential calls per document and backend")
-    parser.add_argument("--only", choices=SECTIONS, nargs="+", default=list(SECTIONS), help="sections to (re)measure")
+    parser.add_argument(
+        "--only",
+        choices=SECTIONS,
+        nargs="+",
+        default=list(SECTIONS),
+        help="sections to (re)measure; the others are kept from the output file",
+    )
+    add_output_options(parser, NAME)
     args = parser.parse_args()
     install_sigterm()
     BENCH_VAR.mkdir(parents=True, exist_ok=True)
-    result: dict[str, Any] = json.loads(RESULTS.read_text()) if RESULTS.is_file() and len(args.only) < 3 else {}
+    out = output_path(args, NAME)
+    partial = len(args.only) < len(SECTIONS)
+    result: dict[str, Any] = json.loads(out.read_text()) if out.is_file() and partial else {}
     result.update(
         command="python bench/bench_worst_case_latency.py" + (f" --calls {args.calls}" if args.calls != 5 else ""),
         started=datetime.now(UTC).isoformat(),
@@ -318,10 +329,10 @@ def main() -> None:
             }
             for section in args.only:
                 result[section] = work[section]()
-                RESULTS.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")  # each section as it ends
+                out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")  # each section as it ends
         finally:
             driver.close()
-    print(f"wrote {RESULTS.relative_to(REPO_ROOT)}")
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":
