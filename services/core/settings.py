@@ -168,7 +168,7 @@ class Settings(BaseSettings):
     """Heavy calls that may wait for a busy worker; one more gets 429 with Retry-After."""
     cpu_queue_wait_s: float = Field(default=0.25, gt=0)
     """Longest wait for a free worker before the call gets 429. With the document bound it
-    makes a request's CPU budget (:meth:`extraction_budget_s`)."""
+    bounds a request's CPU work (:meth:`extraction_budget_s`)."""
     cpu_worker_max_tasks: int = Field(default=200, ge=1)
     """Calls after which a worker process is replaced by a fresh one (caches stay bounded)."""
 
@@ -269,10 +269,10 @@ class Settings(BaseSettings):
         return self.neo4j_dir / "password"
 
     def extraction_budget_s(self, documents: int = 1) -> float:
-        """What bounds the CPU work of one extraction request (a spec sheet counts as one
-        document), the wait for a worker included: past it the request is a 504. 1.25 s for
-        one document by default, so that a one-document request ends within 2 s."""
-        return self.cpu_queue_wait_s + self.extraction_document_timeout_s * documents
+        """What bounds the CPU work of one extraction request once it has a worker (a spec
+        sheet counts as one document), however its stages add up: past it the request is a
+        504. With the wait for a worker, 1.25 s for one document by default."""
+        return self.extraction_document_timeout_s * documents
 
     def neo4j_auth(self) -> tuple[str, str]:
         """(user, password): ``IKG_NEO4J_PASSWORD`` if set, else the local launcher's

@@ -12,9 +12,9 @@ lower CPU priority than the API, so ``/healthz`` and the light reads keep their 
   document); each stage gets ``timeout_s`` of its own. A stage past its bound is
   :class:`WorkTimeout` (504): the worker is killed and replaced, so the work stops,
   whatever it was doing (a regular expression in C does not check for signals).
-- **A time bound per call.** With ``budget_s`` the call as a whole, from its arrival
-  (the wait for a worker included), ends within it, however its stages add up: what
-  bounds a request is its budget, not the sum of its stages' bounds. A stage with its
+- **A time bound per call.** With ``budget_s`` the call as a whole, once it has a worker,
+  ends within it, however its stages add up: what bounds a request is the wait (at most
+  ``queue_wait_s``) plus its budget, not the sum of its stages' bounds. A stage with its
   own bound (a cache a worker builds once) runs outside the budget.
 - **Fresh workers.** A worker is replaced after ``max_tasks`` calls, so no cache (spaCy's
   string store, matcher caches) grows without bound.
@@ -202,9 +202,8 @@ class ProcessPool:
 
     # -- calls --------------------------------------------------------------------
 
-    async def _acquire(self, wait_s: float) -> _Worker:
-        """An idle worker, a new one while fewer than ``workers`` live, else a wait in line
-        of at most ``wait_s``."""
+    async def _acquire(self) -> _Worker:
+        """An idle worker, a new one while fewer than ``workers`` live, else a wait in line."""
         if self._idle:
             return self._idle.pop()
         if self._live < self.size:
@@ -214,12 +213,12 @@ class ProcessPool:
             except BaseException:
                 self._live -= 1
                 raise
-        if len(self._waiters) >= self.queue or wait_s <= 0:
+        if len(self._waiters) >= self.queue:
             raise PoolBusy(self.retry_after_s)
         waiter: asyncio.Future[_Worker] = asyncio.get_running_loop().create_future()
         self._waiters.append(waiter)
         try:
-            return await asyncio.wait_for(asyncio.shield(waiter), timeout=wait_s)
+            return await asyncio.wait_for(asyncio.shield(waiter), timeout=self.queue_wait_s)
         except TimeoutError:
             if waiter.done() and not waiter.cancelled():
                 self._release(waiter.result())  # handed over just as the wait ran out
@@ -266,12 +265,12 @@ class ProcessPool:
         budget_s: float | None = None,
     ) -> T:
         """``fn(*args)`` in a worker; every stage it announces gets ``timeout_s``, and the
-        whole call (waiting for a worker included) ``budget_s``.
+        whole call, from the moment it has a worker, ``budget_s``.
 
         ``fn`` and its arguments cross a process boundary: a module-level function and
         picklable values."""
+        worker = await self._acquire()
         budget = _Budget(budget_s)
-        worker = await self._acquire(min(self.queue_wait_s, budget.left()))
         call = asyncio.ensure_future(asyncio.to_thread(self._call, worker, fn, args, timeout_s, first_stage, budget))
         try:
             result = await asyncio.shield(call)
@@ -327,16 +326,13 @@ class _Budget:
         self._ends = math.inf if total_s is None else time.monotonic() + total_s
         self._paused_with: float | None = None
 
-    def left(self) -> float:
-        return self._ends - time.monotonic()
-
     def deadline(self) -> float:
         return math.inf if self._paused_with is not None else self._ends
 
     def pause(self, paused: bool) -> None:
         """Pause (``paused``) or resume the clock at a stage boundary."""
         if paused and self._paused_with is None:
-            self._paused_with = self.left()
+            self._paused_with = self._ends - time.monotonic()
         elif not paused and self._paused_with is not None:
             self._ends, self._paused_with = time.monotonic() + self._paused_with, None
 

@@ -91,7 +91,7 @@ def test_the_call_s_budget_bounds_the_sum_of_its_stages_but_not_a_stage_with_its
                 await p.run(stages, 4, 0.3, timeout_s=1.0, budget_s=0.8)
             assert time.monotonic() - started < 2.0
             assert info.value.timeout_s == 0.8 and "the request's CPU work" in str(info.value)
-            await p.run(pid_and_nice, timeout_s=60)  # the replacement is up (waiting counts against a budget)
+            await p.run(pid_and_nice, timeout_s=60)  # the replacement is up
             # 1 s in a stage with its own bound, then 0.3 s budgeted: within a 0.8 s budget.
             assert await p.run(cached_then_stages, 1.0, 1, 0.3, timeout_s=1.0, budget_s=0.8) == 1
         finally:
