@@ -50,6 +50,11 @@ ALLOWED = {
     r'version "(\d+)(?:\.(\d+))?': "the output of `java -version`",
     r"<neo4j\.version>([^<]+)</neo4j\.version>": "the repository's pom.xml",
 }
+BUILT_AT_RUN_TIME = {
+    ("spec_sheet.py", "NODE_ID_PATTERN"): "anchored, one bounded class run",
+    ("prerequisites.py", "re.search(pattern"): "version probes of the local tools (make test), not client text",
+}
+"""Where a pattern that is not a literal may reach ``re``: (file name, text of the line)."""
 MATCHERS = {"compile", "search", "match", "fullmatch", "sub", "subn", "findall", "finditer", "split"}
 
 
@@ -81,8 +86,9 @@ def test_every_pattern_in_services_is_re2_or_a_listed_linear_one() -> None:
         for line, pattern in _python_patterns(path):
             where = f"{path.relative_to(REPO_ROOT)}:{line}"
             if pattern is None:
-                if path.name == "spec_sheet.py" and "NODE_ID_PATTERN" in path.read_text().splitlines()[line - 1]:
-                    continue  # anchored, one bounded class run
+                text = path.read_text().splitlines()[line - 1]
+                if any(path.name == name and part in text for name, part in BUILT_AT_RUN_TIME):
+                    continue
                 problems.append(f"{where}: a pattern built at run time; use services.core.patterns.linear")
             elif pattern not in ALLOWED:
                 problems.append(f"{where}: {pattern!r} is Python re; use services.core.patterns.linear")
