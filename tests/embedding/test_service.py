@@ -141,7 +141,7 @@ def test_inductive_embedding_of_an_existing_node_equals_its_stored_one(trained_s
         stored = await store.node_embeddings(client, ["component:ur5:gripper"], version=model.version)
         from services.embedding.service import embed_around
 
-        computed, _ = await embed_around(client, await trained_model(client, model), centers=["component:ur5:gripper"])
+        computed, _ = await embed_around(client, model, centers=["component:ur5:gripper"])
         return np.asarray(stored["component:ur5:gripper"]["embedding"]), computed["component:ur5:gripper"]
 
     stored, computed = call(trained_seed, work)
