@@ -4,7 +4,8 @@
   runs its child :class:`ToleranceCurriculum`, which reads the parent's rolling success.
 * :class:`TeamEvalCallback` (parent, throttled by SB3's ``EveryNTimesteps``) runs the
   deterministic evaluation and then its child :class:`StopOnTeamSuccess`, which reads
-  the parent's last report, like SB3's ``EvalCallback`` -> ``StopTrainingOnRewardThreshold``.
+  the parent's last report, like SB3's ``EvalCallback`` -> ``StopTrainingOnRewardThreshold``,
+  and :class:`KeepBestEvaluation`, which keeps the curve and the best policy on disk.
 * :class:`ProgressCallback` (``report(progress) -> bool``; False cancels cleanly) is
   handed the monitor and the evaluator to read from, never shared mutable state.
 * :class:`UpdateCounter` counts gradient steps from the rollout boundaries (SB3 runs one
@@ -238,6 +239,28 @@ class StopOnTeamSuccess(BaseCallback):
         if report.success_rate >= self.target and report.collision_rate <= self.max_collision:
             self.reached_at = self.num_timesteps
             return False
+        return True
+
+
+class KeepBestEvaluation(BaseCallback):
+    """Child of :class:`TeamEvalCallback`: after each evaluation calls ``on_eval(model,
+    rows, improved)``, with ``improved`` true when the last evaluation beat every earlier one on
+    success minus collisions. The run writes its curve and, when improved, a ``best``
+    artifact from it, so a run stopped at any time leaves its curve and best policy."""
+
+    parent: TeamEvalCallback
+
+    def __init__(self, on_eval: Callable[[Any, list[dict[str, float]], bool], None]) -> None:
+        super().__init__()
+        self.on_eval = on_eval
+        self.best_score = -np.inf
+
+    def _on_step(self) -> bool:
+        row = self.parent.rows[-1]
+        score = row["success_rate"] - row["collision_rate"]
+        improved = score > self.best_score
+        self.best_score = max(self.best_score, score)
+        self.on_eval(self.model, self.parent.rows, improved)
         return True
 
 

@@ -146,6 +146,9 @@ class TrainConfig:
     """Successful baseline episodes put in the replay buffer before learning (0: off)."""
     demo_controller: str = "prioritised"
     """Baseline that produces the demonstrations (one of ``services.marl.baselines``)."""
+    warm_start_steps: int = 0
+    """Gradient steps fitting the actor (behaviour cloning) and the critics (soft policy
+    evaluation) to the demonstrations before learning (``services.marl.warm_start``; 0: off)."""
     safety_layer: bool = False
     """Train under the speed and separation monitoring layer (``services.marl.safety``,
     settings in ``safety``) and record it as the policy's deployment, so every evaluation

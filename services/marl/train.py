@@ -28,6 +28,7 @@ from stable_baselines3.common.utils import set_random_seed
 
 from services.marl.artifact import load_policy_artifact, save_policy_artifact
 from services.marl.callbacks import (
+    KeepBestEvaluation,
     ProgressCallback,
     StopOnTeamSuccess,
     TeamEpisodeMonitor,
@@ -40,6 +41,7 @@ from services.marl.demonstrations import add_demonstrations
 from services.marl.plots import plot_learning_curves
 from services.marl.safety import install_safety_layer
 from services.marl.vec_env import ActiveSlotReplayBuffer, AgentSlotVecEnv
+from services.marl.warm_start import warm_start
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 
@@ -146,7 +148,37 @@ def build(config: TrainConfig) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | N
             seed=config.seed + DEMO_SEED_OFFSET,
             safety=config.safety if config.safety_layer else None,
         )
+        demos["warm_start"] = warm_start(
+            model,
+            rows=model.replay_buffer.size(),
+            steps=config.warm_start_steps,
+            batch_size=config.batch_size,
+            seed=config.seed,
+        )
     return venv, model, demos
+
+
+BEST_DIR = "best"
+"""Subdirectory of ``out_dir`` holding the artifact of the best periodic evaluation so far."""
+
+
+def keep_evaluation(model: SAC, config: TrainConfig, rows: list[dict[str, float]], improved: bool) -> None:
+    """After each periodic evaluation: ``eval_curve.json`` and, when it improved, the
+    ``best`` artifact (its evaluation row in ``metrics``), so a run stopped at any point
+    leaves its curve and its best policy."""
+    out = Path(config.out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "eval_curve.json").write_text(json.dumps(rows))
+    if improved:
+        save_policy_artifact(
+            model,
+            out / BEST_DIR,
+            train_config=config.to_dict(),
+            env_config=config.env.to_dict(),
+            metrics={"periodic_eval": rows[-1]},
+            seed=config.seed,
+            deployment=config.deployment(),
+        )
 
 
 def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | None) -> RunCallbacks:
@@ -169,11 +201,14 @@ def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | Non
             run.stopper = StopOnTeamSuccess(target=config.target_success_rate, max_collision=config.max_collision_rate)
         # Judged on the compact layout even when training draws random ones (the headline).
         eval_cfg = config.env.with_(seed=None, layout_randomisation=False)
+        after_eval: list[BaseCallback] = [KeepBestEvaluation(lambda m, r, b: keep_evaluation(m, config, r, b))]
+        if run.stopper is not None:
+            after_eval.append(run.stopper)
         run.evaluator = TeamEvalCallback(
             lambda: deployed_env(eval_cfg, config),
             episodes=config.eval_episodes,
             seed=config.eval_seed,
-            callback_after_eval=run.stopper,
+            callback_after_eval=CallbackList(after_eval),
         )
         run.all.append(EveryNTimesteps(config.eval_every, run.evaluator))
     if config.checkpoint_every > 0:

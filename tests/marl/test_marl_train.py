@@ -18,7 +18,7 @@ from services.marl.config import CurriculumMetric, EvalConfig, SafetyConfig, Tra
 from services.marl.demonstrations import add_demonstrations
 from services.marl.evaluate import evaluate
 from services.marl.onnx_export import export_onnx, onnx_actions
-from services.marl.train import TrainResult, make_model, train
+from services.marl.train import BEST_DIR, TrainResult, make_model, train
 from services.marl.vec_env import AgentSlotVecEnv
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
@@ -369,3 +369,27 @@ def test_a_committed_policy_carries_its_evaluation_and_deployment(trained: Train
     assert meta["deployment"]["safety_layer"] == SafetyConfig().to_dict()
     _, loaded = load_policy_artifact(out)  # the zip's digest still holds
     assert evaluate(out, episodes=1).extra["safety_layer"] == SafetyConfig().to_dict()
+
+
+def test_each_periodic_eval_writes_the_curve_and_the_best_artifact(tmp_path: Path) -> None:
+    """A run stopped at any point leaves ``eval_curve.json`` and the best policy so far."""
+    cfg = tiny(
+        tmp_path,
+        total_timesteps=600,
+        eval_every=200,
+        eval_episodes=1,
+        target_success_rate=None,
+        checkpoint_every=0,
+        tensorboard=False,
+    )
+    result = train(cfg)
+    rows = json.loads((tmp_path / "eval_curve.json").read_text())
+    assert rows == result.eval_curve and len(rows) == 3
+    best = tmp_path / BEST_DIR / "policy.json"
+    meta = json.loads(best.read_text())
+    scores = [r["success_rate"] - r["collision_rate"] for r in rows]
+    assert meta["metrics"]["periodic_eval"]["success_rate"] - meta["metrics"]["periodic_eval"]["collision_rate"] == max(
+        scores
+    )
+    assert meta["metrics"]["periodic_eval"]["timesteps"] == rows[scores.index(max(scores))]["timesteps"]
+    assert evaluate(best, episodes=1, seed=10_000).episodes == 1
