@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import asyncio
 import hashlib
+import io
 import pickle
 import zipfile
 from pathlib import Path
@@ -31,7 +32,8 @@ class _Boom:
         self.marker = marker
 
     def __reduce__(self) -> tuple[object, tuple[str, str]]:
-        return (Path.write_text, (str(self.marker), "code ran"))  # type: ignore[return-value]
+        # Unpickling calls open(marker, "w"): the marker file appears if anything loads it.
+        return (open, (str(self.marker), "w"))
 
 
 def _evil_zip(path: Path, marker: Path) -> str:
@@ -39,6 +41,14 @@ def _evil_zip(path: Path, marker: Path) -> str:
         zf.writestr("data", pickle.dumps(_Boom(marker)))
         zf.writestr("policy.pth", pickle.dumps(_Boom(marker)))
     return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def test_the_forged_pickle_runs_code_when_loaded(tmp_path: Path) -> None:
+    """The payload is live, so the test below would fail if anything unpickled it."""
+    marker = tmp_path / "pwned"
+    with pickle.Unpickler(io.BytesIO(pickle.dumps(_Boom(marker)))).load():  # the only load, on purpose
+        pass
+    assert marker.exists()
 
 
 def test_forged_artifact_uri_is_never_loaded(
