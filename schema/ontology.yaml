@@ -91,6 +91,8 @@ labels:
       kind: {type: string, description: "base, joint, link, end_effector, ..."}
       joint_index: {type: integer, description: "Index of the joint it carries, 0-based, if any."}
       mass_kg: {type: float}
+      joint_range_deg: {type: float, description: "Motion range of the joint, +/- degrees."}
+      max_speed_deg_s: {type: float, description: "Maximum speed of the joint, +/- degrees per second."}
   Configuration:
     description: "A MARL configuration: reward, observation and action spaces, agents and layout (Algorithm 1 output)."
     properties:
@@ -112,6 +114,7 @@ labels:
     properties:
       kind: {type: string, enum: [model_conflict, workspace_overlap, payload_limit, safety_distance, sequence, other]}
       min_distance_m: {type: float}
+      max_distance_m: {type: float, description: "Largest admissible distance (\"within 0.85 m of the torch\")."}
       severity: {type: string, enum: [info, warning, blocking]}
   Case:
     description: "An empirical successful case: an earlier configuration that worked."

@@ -1,4 +1,4 @@
-"""Docs table: entity/relation/attribute P/R/F1 on both corpus halves, resolution accuracy."""
+"""Docs table: entity/relation/attribute P/R/F1 on every corpus set, attribute accuracy, resolution accuracy."""
 
 from __future__ import annotations
 
@@ -10,11 +10,18 @@ except ImportError:
     from bench.tables.common import load, table
 
 
+SET_NAMES = {
+    "dev": "development (rules written from it)",
+    "heldout": "held-out (never used for the rules)",
+    "open_vocab": "open vocabulary (frozen before its rules)",
+}
+
+
 def render(results_dir: Path) -> str:
     data = load(results_dir, "extraction_eval")
     rows = []
     for half, figures in data["halves"].items():
-        name = "development (rules written from it)" if half == "dev" else "held-out (never used for the rules)"
+        name = SET_NAMES.get(half, half)
         for part in ("entities", "relations", "attributes"):
             s = figures[part]
             rows.append(
@@ -27,7 +34,15 @@ def render(results_dir: Path) -> str:
                     f"{s['tp']} / {s['fp']} / {s['fn']}",
                 ]
             )
-    out = table(["Corpus half", "Items", "Precision", "Recall", "F1", "TP / FP / FN"], rows)
+    out = table(["Corpus set", "Items", "Precision", "Recall", "F1", "TP / FP / FN"], rows)
+    out += (
+        "\nAttribute accuracy (gold attributes with entity, property and value right): "
+        + ", ".join(
+            f"{SET_NAMES.get(half, half).split(' (')[0]} **{figures['attribute_accuracy']:.3f}**"
+            for half, figures in data["halves"].items()
+        )
+        + ".\n"
+    )
     res = data["resolution"]
     out += (
         f"\nEntity resolution on {res['variants']} gold name variants (against the seed graph, merge threshold "

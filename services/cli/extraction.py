@@ -76,7 +76,7 @@ def register(app: typer.Typer) -> None:
         update_results: bool = typer.Option(False, help="Replace the committed result the docs read."),
         show_errors: bool = typer.Option(False, help="List every missed and spurious item."),
     ) -> None:
-        """Entity, relation and attribute P/R/F1 on both corpus halves, and resolution accuracy."""
+        """Entity, relation and attribute P/R/F1 on every corpus set, and resolution accuracy."""
         from services.core.settings import get_settings
         from services.extraction.evaluation import evaluate as run_eval
 
@@ -87,6 +87,7 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"{half} ({figures['documents']} documents, {figures['tokens']} tokens)")
             for part in ("entities", "relations", "attributes"):
                 typer.echo(f"  {part:<10} {_fmt(figures[part])}")
+            typer.echo(f"  attribute accuracy {figures['attribute_accuracy']:.3f}")
             if show_errors:
                 for part, errors in figures["errors"].items():
                     for kind, items in errors.items():

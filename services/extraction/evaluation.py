@@ -1,16 +1,20 @@
 """``ikg extract eval``: precision, recall and F1 of entities, relations and attributes on
-the annotated corpus (both halves, reported separately), and the accuracy of entity
-resolution on a gold set of name variants.
+the annotated corpus (each set reported separately: the development and held-out halves
+and the frozen open-vocabulary set), and the accuracy of entity resolution on a gold set
+of name variants.
 
 Matching is per document and per entity: a predicted entity (the mentions of one label
 and canonical name) matches a gold entity of the same label if one of its surfaces is
 one of the gold surfaces (case-insensitive). A relation matches when its type is equal
 and both endpoints match; an attribute when entity and property match and the value is
-within 0.1 % of the gold value.
+within 0.1 % of the gold value. Attribute accuracy is the share of gold attributes
+extracted with entity, property and value right.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,7 +30,11 @@ from services.extraction.terms import build_corpus, surface_key
 from services.ontology import get_ontology
 
 CORPUS_DIR = REPO_ROOT / "tests" / "data" / "extraction"
-HALVES = ("dev", "heldout")
+HALVES = ("dev", "heldout", "open_vocab")
+"""The annotated sets, in report order. ``open_vocab`` was written before the
+open-vocabulary extraction and is frozen (:func:`set_digest`)."""
+VALUE_TOLERANCE = 1e-3
+"""An extracted value matches a gold value within this relative tolerance (0.1 %)."""
 SEED_DIR = REPO_ROOT / "schema" / "seed"
 
 
@@ -66,6 +74,13 @@ def load_half(name: str, corpus_dir: Path = CORPUS_DIR) -> list[dict[str, Any]]:
     data = yaml.safe_load((corpus_dir / f"{name}.yaml").read_text(encoding="utf-8"))
     docs: list[dict[str, Any]] = data["documents"]
     return docs
+
+
+def set_digest(name: str, corpus_dir: Path = CORPUS_DIR) -> str:
+    """sha256 of a set's documents as annotated (canonical JSON of the parsed YAML): any
+    change to a text or an annotation changes it; comments do not."""
+    docs = load_half(name, corpus_dir)
+    return hashlib.sha256(json.dumps(docs, sort_keys=True, ensure_ascii=False).encode("utf-8")).hexdigest()
 
 
 def _alts(surface: Any) -> set[str]:
@@ -152,7 +167,7 @@ def _score_attributes(
                 if p not in matched
                 and p[1] == prop
                 and pred[p[0]].surfaces & alts
-                and abs(p[2] - float(value)) <= 1e-3 * max(1.0, abs(float(value)))
+                and abs(p[2] - float(value)) <= VALUE_TOLERANCE * abs(float(value)) + 1e-12
             ),
             None,
         )
@@ -187,6 +202,9 @@ def evaluate_half(docs: list[dict[str, Any]], model: str = "") -> dict[str, Any]
         "entities": entities.as_dict(),
         "relations": relations.as_dict(),
         "attributes": attributes.as_dict(),
+        "attribute_accuracy": round(attributes.tp / (attributes.tp + attributes.fn), 4)
+        if attributes.tp + attributes.fn
+        else 0.0,
         "errors": {
             "entities": {"missed": entities.misses, "spurious": entities.spurious},
             "relations": {"missed": relations.misses, "spurious": relations.spurious},
