@@ -4,7 +4,7 @@ Fills a replay buffer the size of the training's with ``--episodes`` successful 
 each demonstrator, as ``TrainConfig.demo_episodes`` does at the start of a training run
 (the same seeds: training seed + ``DEMO_SEED_OFFSET``), optionally under the safety layer.
 
-    .venv/bin/python bench/bench_demonstrations.py --episodes 20 --json bench/results/demonstrations.json
+    .venv/bin/python bench/bench_demonstrations.py --episodes 20 --update-results
 """
 
 from __future__ import annotations
@@ -16,6 +16,7 @@ from typing import Any
 
 import torch
 
+from services.core.results import add_output_options, output_flag, output_path
 from services.marl.config import SafetyConfig, TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.evaluate import machine
@@ -23,13 +24,16 @@ from services.marl.train import DEMO_SEED_OFFSET, make_model
 from services.marl.vec_env import AgentSlotVecEnv
 from services.sim.env import MultiUR5Env
 
+NAME = "demonstrations"
+"""The result's name: ``var/bench/demonstrations.json``, ``--update-results``: ``bench/results/``."""
+
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--episodes", type=int, default=20)
     parser.add_argument("--controllers", default="ompl,prioritised")
     parser.add_argument("--safety-layer", action="store_true")
-    parser.add_argument("--json", type=Path, default=None)
+    add_output_options(parser, NAME)
     args = parser.parse_args()
     torch.set_num_threads(1)
     cfg = TrainConfig(tensorboard=False, out_dir=Path("var/bench_demonstrations"))
@@ -54,11 +58,9 @@ def main() -> None:
         "machine": machine(),
         "command": f"python bench/bench_demonstrations.py --episodes {args.episodes} --controllers {args.controllers}"
         + (" --safety-layer" if args.safety_layer else "")
-        + f" --json {args.json}",
+        + f" {output_flag(args)}",
     }
-    if args.json is not None:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2))
+    output_path(args, NAME).write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

@@ -3,7 +3,7 @@ arm stops mid-episode and stays as an obstacle, and when the targets move mid-ep
 (``services.marl.disruption``). The same evaluation episodes as the headline.
 
     .venv/bin/python bench/bench_disruption.py --policy bench/results/policies/ur5x4_contested \\
-        --json bench/results/disruption.json
+        --update-results
 """
 
 from __future__ import annotations
@@ -14,14 +14,16 @@ import time
 from pathlib import Path
 from typing import Any
 
-import torch
-
+from services.core.results import add_output_options, output_flag, output_path
 from services.marl.artifact import load_policy_artifact
 from services.marl.config import EvalConfig, SafetyConfig
 from services.marl.disruption import KINDS, DisruptionConfig, run_disrupted
-from services.marl.evaluate import PolicyController, eval_env_config, machine
+from services.marl.evaluate import PolicyController, eval_env_config, machine, use_eval_threads
 from services.marl.safety import deployed_safety, install_safety_layer
 from services.sim.env import MultiUR5Env
+
+NAME = "disruption"
+"""The result's name: ``var/bench/disruption.json``, ``--update-results``: ``bench/results/``."""
 
 
 def main() -> None:
@@ -33,9 +35,9 @@ def main() -> None:
         action="store_true",
         help="Run under the default safety layer even if the artifact records none.",
     )
-    parser.add_argument("--json", type=Path, default=None)
+    add_output_options(parser, NAME)
     args = parser.parse_args()
-    torch.set_num_threads(1)  # as deployed; two threads only contend on a shared machine
+    use_eval_threads()  # as deployed
     ev = EvalConfig()
     model, meta = load_policy_artifact(args.policy)
     cfg = eval_env_config(meta["env_config"], n_arms=int(meta["env_config"]["n_arms"]), layout=None, tolerance=None)
@@ -54,16 +56,14 @@ def main() -> None:
         "results": {},
         "command": f"python bench/bench_disruption.py --policy {args.policy} --episodes {args.episodes}"
         + (" --safety-layer" if args.safety_layer else "")
-        + f" --json {args.json}",
+        + f" {output_flag(args)}",
     }
     for kind in KINDS:
         config = DisruptionConfig(kind=kind)
         out["results"][kind] = run_disrupted(env, controller, config, episodes=args.episodes, seed=ev.seed)
         print(kind, out["results"][kind]["success_rate"], out["results"][kind]["collision_rate"], flush=True)
         out["cpu_s"], out["machine"] = time.process_time() - cpu0, machine()
-        if args.json is not None:  # after each kind: a long run keeps what it measured
-            args.json.parent.mkdir(parents=True, exist_ok=True)
-            args.json.write_text(json.dumps(out, indent=2))
+        output_path(args, NAME).write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

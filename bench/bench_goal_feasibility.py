@@ -7,7 +7,7 @@ perturbations), keeps the solutions free of contact with the table, and searches
 combinations for one in which no two arms touch. An episode without one cannot succeed
 whatever the controller: the share of episodes with one is a ceiling on success.
 
-    .venv/bin/python bench/bench_goal_feasibility.py --json bench/results/goal_feasibility.json
+    .venv/bin/python bench/bench_goal_feasibility.py --update-results
 """
 
 from __future__ import annotations
@@ -16,13 +16,13 @@ import argparse
 import itertools
 import json
 import time
-from pathlib import Path
 from typing import Any
 
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from services.core.results import add_output_options, output_flag, output_path
 from services.marl.config import EvalConfig
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
@@ -33,6 +33,9 @@ IK_TOLERANCE = 5e-3
 """An IK solution counts when its flange is this close (m) to the target."""
 PERTURBATION = np.array([0.5, 0.8, 0.8, 1.5, 1.5, 1.5])
 """Largest random offset (rad) per joint of the perturbed IK start poses."""
+
+NAME = "goal_feasibility"
+"""The result's name: ``var/bench/goal_feasibility.json``, ``--update-results``: ``bench/results/``."""
 
 
 def _contacts(env: MultiUR5Env, scratch: mujoco.MjData, qpos: NDArray[np.float64]) -> NDArray[np.int64]:
@@ -85,7 +88,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--arms", type=int, default=EnvConfig.n_arms)
     parser.add_argument("--ik-starts", type=int, default=32)
-    parser.add_argument("--json", type=Path, default=None)
+    add_output_options(parser, NAME)
     args = parser.parse_args()
     ev = EvalConfig()
     env = MultiUR5Env(EnvConfig(n_arms=args.arms))
@@ -106,12 +109,10 @@ def main() -> None:
         "feasible_share": total / ev.episodes,
         "by_difficulty": counts,
         "cpu_s": time.process_time() - t0,
-        "command": f"python bench/bench_goal_feasibility.py --ik-starts {args.ik_starts} --json {args.json}",
+        "command": f"python bench/bench_goal_feasibility.py --ik-starts {args.ik_starts} {output_flag(args)}",
     }
     print(json.dumps({k: out[k] for k in ("feasible_share", "by_difficulty", "cpu_s")}), flush=True)
-    if args.json is not None:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2))
+    output_path(args, NAME).write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ one run gives both figures per difficulty: the share solved within the 75-step h
 are identical) and the share solved with no time limit. Planning time is process CPU
 time per episode (p50 / p95).
 
-    .venv/bin/python bench/bench_ompl_reference.py --json bench/results/ompl_reference.json
+    .venv/bin/python bench/bench_ompl_reference.py --update-results
 """
 
 from __future__ import annotations
@@ -20,11 +20,11 @@ import argparse
 import json
 import time
 from dataclasses import replace
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from services.core.results import add_output_options, output_flag, output_path
 from services.marl.config import EvalConfig, SafetyConfig
 from services.marl.evaluate import machine
 from services.marl.motion.ompl_planner import PLANNERS, OmplConfig, PlanResult
@@ -32,6 +32,9 @@ from services.marl.motion.reference import OmplReferenceController
 from services.marl.safety import install_safety_layer
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
+
+NAME = "ompl_reference"
+"""The result's name: ``var/bench/ompl_reference.json``, ``--update-results``: ``bench/results/``."""
 
 
 def play(env: MultiUR5Env, controller: OmplReferenceController, seeds: list[int], horizon: int) -> list[dict[str, Any]]:
@@ -101,7 +104,7 @@ def main() -> None:
     parser.add_argument("--compare-time-s", type=float, default=3.0)
     parser.add_argument("--long-horizon", type=int, default=250, help="Steps each episode may run (10 s).")
     parser.add_argument("--planners", default=",".join(PLANNERS))
-    parser.add_argument("--json", type=Path, default=None)
+    add_output_options(parser, NAME)
     args = parser.parse_args()
     ev = EvalConfig()
     horizon = EnvConfig().horizon
@@ -145,12 +148,10 @@ def main() -> None:
         "cpu_s": time.process_time() - cpu0,
         "machine": machine(),
         "command": f"python bench/bench_ompl_reference.py --time-s {args.time_s:g} --compare-episodes "
-        f"{args.compare_episodes} --compare-time-s {args.compare_time_s:g} --json {args.json}",
+        f"{args.compare_episodes} --compare-time-s {args.compare_time_s:g} {output_flag(args)}",
     }
     print(json.dumps({"best": best, "reference": out["without_layer"]["summary"]}), flush=True)
-    if args.json is not None:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2))
+    output_path(args, NAME).write_text(json.dumps(out, indent=2))
 
 
 if __name__ == "__main__":

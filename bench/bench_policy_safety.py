@@ -2,7 +2,10 @@
 the held-out range (``EvalConfig``), with its decision time per step.
 
     .venv/bin/python bench/bench_policy_safety.py --policy bench/results/policies/ur5x4_contested_s0 \\
-        --json bench/results/policy_safety_s0.json
+        --update-results
+
+It writes ``policy_safety_s<training seed>.json`` (``var/bench/``, or ``bench/results/`` with
+``--update-results``) after each evaluation.
 """
 
 from __future__ import annotations
@@ -13,27 +16,27 @@ import time
 from pathlib import Path
 from typing import Any
 
-import torch
-
+from services.core.results import add_output_options, output_flag, output_path
 from services.marl.artifact import load_policy_artifact
 from services.marl.config import EvalConfig, SafetyConfig
-from services.marl.evaluate import decision_timing, evaluate, machine
+from services.marl.evaluate import decision_timing, evaluate, machine, use_eval_threads
 from services.marl.safety import deployed_safety
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--policy", type=Path, required=True)
-    parser.add_argument("--json", type=Path, default=None)
+    add_output_options(parser, "policy_safety_s<seed>")
     args = parser.parse_args()
-    torch.set_num_threads(1)  # as deployed; two threads only contend on a shared machine
+    use_eval_threads()  # as deployed
     ev = EvalConfig()
     _, meta = load_policy_artifact(args.policy)
     layer = SafetyConfig.from_dict(deployed_safety(meta) or SafetyConfig().to_dict())
     cpu0 = time.process_time()
     out: dict[str, Any] = {"benchmark": "policy_safety", "policy": str(args.policy), "sha256": meta["sha256"]}
     out["eval_config"] = ev.to_dict()
-    out["command"] = f"python bench/bench_policy_safety.py --policy {args.policy} --json {args.json}"
+    name = f"policy_safety_s{meta['seed']}"
+    out["command"] = f"python bench/bench_policy_safety.py --policy {args.policy} {output_flag(args)}"
     runs = [
         ("eval_with_layer", ev.seed, ev.episodes, layer),
         ("eval_without_layer", ev.seed, ev.episodes, None),
@@ -47,9 +50,7 @@ def main() -> None:
             out["decision_time"] = decision_timing(args.policy, seed=ev.seed)
         out["cpu_s"] = time.process_time() - cpu0
         out["machine"] = machine()
-        if args.json is not None:  # after each evaluation: a long run keeps what it measured
-            args.json.parent.mkdir(parents=True, exist_ok=True)
-            args.json.write_text(json.dumps(out, indent=2))
+        output_path(args, name).write_text(json.dumps(out, indent=2))  # a long run keeps what it measured
 
 
 if __name__ == "__main__":

@@ -189,6 +189,7 @@ def eval_cmd(**values: Any) -> None:
         env_overrides=overrides or None,
         render_png=values["render"],
         safety=safety,
+        torch_threads=ev.torch_threads,
     )
     data = report.to_dict()
     if values["as_json"]:

@@ -53,6 +53,13 @@ def measured_args(argv: list[str]) -> list[str]:
     return [arg for arg in argv if arg != "--update-results"]
 
 
+def output_flag(args: argparse.Namespace) -> str:
+    """The output option of a run, for the command a result records."""
+    if args.update_results:
+        return "--update-results"
+    return "" if args.json_path is None else f"--json {args.json_path}"
+
+
 def output_path(args: argparse.Namespace, name: str) -> Path:
     path: Path = args.json_path or result_path(name, update_results=args.update_results)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -241,7 +241,7 @@ def _evaluate_and_write_back(
 ) -> dict[str, Any]:
     from services.marl.artifact import resolve_artifact, versions
     from services.marl.config import EvalConfig
-    from services.marl.evaluate import PolicyController, run_episodes
+    from services.marl.evaluate import PolicyController, run_episodes, use_eval_threads
     from services.marl.plots import plot_learning_curves
     from services.marl.safety import deployed_safety, install_safety_layer
     from services.policies.loader import load_model
@@ -254,6 +254,7 @@ def _evaluate_and_write_back(
     store.put_file(json_path, "json")
 
     t_eval = time.perf_counter()
+    use_eval_threads()  # as deployed, whatever threads the training used
     env_cfg = spec.env_config()
     model = load_model(store, sha256)
     env = MultiUR5Env(env_cfg.with_(seed=None))

@@ -10,6 +10,7 @@ from services.sim.config import EnvConfig
 
 CurriculumMetric = Literal["success", "reach"]
 Priority = Literal["progress", "index"]
+Prediction = Literal["rollout", "kinematic"]
 
 RECORDED_BEFORE: dict[str, Any] = {"curriculum_metric": "success"}
 """Fields whose default changed after results were recorded, with the value a record
@@ -34,6 +35,11 @@ class SafetyConfig:
     screen_distance: float = 0.3
     """No roll-out while every pair is farther apart than this (m): at 180 deg/s a UR5's
     elbow moves under 0.15 m in the two-step look-ahead, so two arms close at most twice that."""
+    prediction: Prediction = "rollout"
+    """How the look-ahead is predicted: ``rollout``, the held commands stepped through the
+    simulator on a snapshot (actuator lag and contacts included); ``kinematic``, forward
+    kinematics of the commanded joint velocities integrated over the look-ahead, with no
+    physics step (cheaper; assumes the servos track their set points)."""
 
     def to_dict(self) -> dict[str, Any]:
         return {**asdict(self), "scales": list(self.scales)}
@@ -60,6 +66,10 @@ class EvalConfig:
     holdout_seed: int = 40_000
     """First seed of the held-out range: never used in training, by the periodic
     evaluation, the demonstrations (training seed + 1,000,000) or the first range."""
+    torch_threads: int = 1
+    """``torch.set_num_threads`` of an evaluation, as the policy is deployed: one batched
+    forward pass of a 128x128 actor gains nothing from a second thread, and on a shared
+    machine the second thread only contends."""
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

@@ -188,6 +188,14 @@ def eval_env_config(
     return cfg
 
 
+def use_eval_threads(threads: int | None = None) -> None:
+    """Run torch on ``threads`` (``None``: ``EvalConfig.torch_threads``) for an evaluation:
+    ``ikg marl eval``, the worker's evaluation after training, the benchmarks."""
+    import torch
+
+    torch.set_num_threads(EvalConfig().torch_threads if threads is None else threads)
+
+
 def evaluate(
     policy_path: Path,
     *,
@@ -201,14 +209,16 @@ def evaluate(
     env_overrides: dict[str, Any] | None = None,
     render_png: Path | None = None,
     safety: SafetyConfig | None | Literal["artifact"] = "artifact",
+    torch_threads: int | None = None,
 ) -> EvalReport:
     """Evaluate a saved policy artifact on ``n_arms`` arms without retraining.
 
-    ``None`` means: the artifact's arm count, ``EvalConfig``'s episodes and seed.
-    ``safety``: the safety layer to run under; ``"artifact"`` (default) applies the one
-    the artifact records as its deployment, ``None`` runs without one.
+    ``None`` means: the artifact's arm count, ``EvalConfig``'s episodes, seed and torch
+    threads. ``safety``: the safety layer to run under; ``"artifact"`` (default) applies
+    the one the artifact records as its deployment, ``None`` runs without one.
     """
     defaults = EvalConfig()
+    use_eval_threads(torch_threads)
     episodes = defaults.episodes if episodes is None else episodes
     seed = defaults.seed if seed is None else seed
     model, meta = load_policy_artifact(policy_path)
@@ -308,19 +318,20 @@ def machine() -> dict[str, Any]:
     return {"cpu_model": model, "cpus": os.cpu_count(), "load_average": [round(v, 2) for v in load]}
 
 
-def decision_timing(policy_path: Path, *, seed: int, steps: int = 600) -> dict[str, Any]:
+def decision_timing(
+    policy_path: Path, *, seed: int, steps: int = 600, safety: SafetyConfig | None = None
+) -> dict[str, Any]:
     """Time of one decision for every arm (one batched forward pass of the deployed policy)
-    and of the safety layer's check, over ``steps`` control steps of evaluation episodes,
-    in ms (p50 / p95): thread CPU time, which a shared machine's load does not inflate, and
-    wall time. Single thread, as deployed."""
-    import torch
-
-    torch.set_num_threads(1)
+    and of the safety layer's check (``safety``, else the deployed one, else the default),
+    over ``steps`` control steps of evaluation episodes, in ms (p50 / p95): thread CPU
+    time, which a shared machine's load does not inflate, and wall time; ``decision_ms``
+    is the two together per step. On ``EvalConfig.torch_threads``, as deployed."""
+    use_eval_threads()
     model, meta = load_policy_artifact(policy_path)
     env = MultiUR5Env(
         eval_env_config(meta["env_config"], n_arms=int(meta["env_config"]["n_arms"]), layout=None, tolerance=None)
     )
-    layer = install_safety_layer(env, deployed_safety(meta) or SafetyConfig())
+    layer = install_safety_layer(env, safety or deployed_safety(meta) or SafetyConfig())
     assert layer is not None
     controller = PolicyController(model, env.possible_agents)
     policy: dict[str, list[float]] = {"cpu": [], "wall": []}
@@ -342,7 +353,15 @@ def decision_timing(policy_path: Path, *, seed: int, steps: int = 600) -> dict[s
             f"{clock}_{q}": float(np.percentile(v, int(q[1:]))) for clock, v in values.items() for q in ("p50", "p95")
         }
 
-    return {"arms": env.n, "steps": len(policy["cpu"]), "policy_ms": pcts(policy), "safety_layer_ms": pcts(checks)}
+    both = {clock: list(np.add(policy[clock], checks[clock][: len(policy[clock])])) for clock in policy}
+    return {
+        "arms": env.n,
+        "steps": len(policy["cpu"]),
+        "prediction": layer.config.prediction,
+        "policy_ms": pcts(policy),
+        "safety_layer_ms": pcts(checks),
+        "decision_ms": pcts(both),
+    }
 
 
 class TimedFilter:

@@ -1,9 +1,12 @@
 """A safety layer for any controller: speed and separation monitoring (after ISO/TS 15066).
 
-Before each control step it predicts, by rolling the commanded actions out for
-``lookahead_steps`` control steps on a snapshot of the same simulator
-(``MultiUR5Env.snapshot`` / ``advance`` / ``restore``), whether two arms would come closer
-than ``clearance`` (or an arm would touch the table). If so it scales the command of the
+Before each control step it predicts whether, over ``lookahead_steps`` control steps, two
+arms would come closer than ``clearance`` (or an arm would touch the table): either by
+rolling the commanded actions out on a snapshot of the same simulator
+(``MultiUR5Env.snapshot`` / ``advance`` / ``restore``; ``prediction="rollout"``) or from
+the forward kinematics of the commanded joint velocities, ``q + k dt qdot`` at the end of
+each look-ahead step (``prediction="kinematic"``: no physics step, only the clearance
+check at each predicted configuration). If so it scales the command of the
 pair's lower-priority arm down through ``scales`` (0 stops it) until the prediction is
 clear, then the higher-priority arm's if stopping the other is not enough. A pair already
 inside the clearance may move apart but not closer. The controller never learns of it:
@@ -37,7 +40,7 @@ class SafetyStats:
     steps: int = 0
     interventions: int = 0
     stops: int = 0
-    rollouts: int = 0
+    predictions: int = 0
 
     def summary(self) -> dict[str, float]:
         """Counts and the share of control steps the layer changed."""
@@ -46,7 +49,7 @@ class SafetyStats:
             "interventions": self.interventions,
             "intervention_share": self.interventions / self.steps if self.steps else 0.0,
             "stopped_arm_steps": self.stops,
-            "rollouts": self.rollouts,
+            "predictions": self.predictions,
         }
 
 
@@ -85,6 +88,27 @@ class SafetyLayer:
 
     def _predict(self, act: FloatArray) -> dict[tuple[int, int], float]:
         """Closest distance of each close pair over the look-ahead with ``act`` held."""
+        if self.config.prediction == "kinematic":
+            return self._predict_kinematic(act)
+        return self._predict_rollout(act)
+
+    def _predict_kinematic(self, act: FloatArray) -> dict[tuple[int, int], float]:
+        """The same from the commanded joint velocities: ``q(t) = q + t qdot`` at the end of
+        each control step of the look-ahead (forward kinematics and a clearance check only)."""
+        env = self.env
+        qdot = env.joint_velocities(act)
+        dt = env.config.substeps * env.config.physics_dt
+        base = env.data.qpos.copy()
+        worst: dict[tuple[int, int], float] = {}
+        for k in range(1, self.config.lookahead_steps + 1):
+            qpos = base.copy()
+            qpos[env.qadr] += k * dt * qdot
+            for pair, dist in self._pairs(qpos).items():
+                worst[pair] = min(dist, worst.get(pair, np.inf))
+        self.stats.predictions += 1
+        return worst
+
+    def _predict_rollout(self, act: FloatArray) -> dict[tuple[int, int], float]:
         env = self.env
         snap = env.snapshot()
         worst: dict[tuple[int, int], float] = {}
@@ -95,7 +119,7 @@ class SafetyLayer:
                     worst[pair] = min(dist, worst.get(pair, np.inf))
         finally:
             env.restore(snap)
-        self.stats.rollouts += 1
+        self.stats.predictions += 1
         return worst
 
     def _yielding(self, a: int, b: int) -> tuple[int, int]:

@@ -372,6 +372,11 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
         mujoco.mj_comPos(self.model, self.data)
 
     def _apply_action(self, act: FloatArray) -> None:
+        self.data.ctrl[self._act_flat] = self.joint_velocities(act).ravel()
+
+    def joint_velocities(self, act: FloatArray) -> FloatArray:
+        """The joint velocities (rad/s, arms x 6) that ``act`` commands in the current
+        configuration: the velocity actuators' set points (a look-ahead's kinematics)."""
         d = self.data
         if self.config.action_mode == "joint":
             qdot = act * MAX_JOINT_SPEED
@@ -402,7 +407,7 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
             peak = np.max(np.abs(qdot), axis=1, keepdims=True)
             # keep the direction, respect 180 deg/s
             qdot = qdot * np.minimum(1.0, MAX_JOINT_SPEED / np.maximum(peak, 1e-12))
-        d.ctrl[self._act_flat] = qdot.ravel()
+        return np.asarray(qdot)
 
     # ------------------------------------------------------------ measurements
     def _distances(self) -> FloatArray:

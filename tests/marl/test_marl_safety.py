@@ -6,6 +6,7 @@ import math
 
 import mujoco
 import numpy as np
+import pytest
 
 from services.marl.baselines import CylindricalPController
 from services.marl.config import SafetyConfig
@@ -43,9 +44,10 @@ def test_without_the_layer_the_arms_collide() -> None:
     assert infos[-1]["ur5_0"]["team_collision"]
 
 
-def test_the_layer_stops_the_yielding_arm_before_contact_and_keeps_the_clearance() -> None:
+@pytest.mark.parametrize("prediction", ["rollout", "kinematic"])
+def test_the_layer_stops_the_yielding_arm_before_contact_and_keeps_the_clearance(prediction: str) -> None:
     env = _head_on()
-    layer = install_safety_layer(env, SafetyConfig(clearance=0.02))
+    layer = install_safety_layer(env, SafetyConfig(clearance=0.02, prediction=prediction))  # type: ignore[arg-type]
     assert isinstance(layer, SafetyLayer) and env.action_filter is layer
     checker = ClearanceChecker(env, 0.02)
     gaps = []
@@ -100,3 +102,35 @@ def test_the_layer_is_removed_and_read_from_an_artifact() -> None:
     assert deployed_safety({}) is None  # artifacts from before the layer existed
     recorded = SafetyConfig(clearance=0.03).to_dict()
     assert SafetyConfig.from_dict(deployed_safety({"deployment": {"safety_layer": recorded}}) or {}).clearance == 0.03
+
+
+def test_the_kinematic_prediction_follows_the_rollout_as_the_arms_close() -> None:
+    """On the head-on approach, the closest distance predicted from the commanded joint
+    velocities' forward kinematics is within 2 mm of the simulator's roll-out while the
+    arms are apart, and never farther (so never less safe): from rest
+    it ignores the servos' lag, and in contact it ignores the contact forces."""
+    env = _head_on()
+    env.reset(seed=0)
+    for i in range(2):
+        env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
+    mujoco.mj_forward(env.model, env.data)
+    env.targets[:] = np.array([0.0, 0.0, 0.35])
+    env.model.site_pos[env.target_ids] = env.targets
+    ctrl = CylindricalPController(env)
+    rollout = SafetyLayer(env, SafetyConfig(clearance=0.15))  # pairs within 15 cm report their distance
+    kinematic = SafetyLayer(env, SafetyConfig(clearance=0.15, prediction="kinematic"))
+    rolled, kin = [], []
+    while env.agents:
+        act = np.stack([ctrl(env.observe())[a] for a in env.possible_agents])
+        rolled.append(rollout._predict(act).get((0, 1), np.inf))
+        kin.append(kinematic._predict(act).get((0, 1), np.inf))
+        _, _, term, _, _ = env.step({a: act[i] for i, a in enumerate(env.possible_agents)})
+        if any(term.values()):
+            break
+    r, k = np.array(rolled), np.array(kin)
+    separated = np.isfinite(r) & (r > 0.0)
+    separated[0] = False  # from rest: the servos' lag
+    assert separated.sum() >= 3
+    assert np.abs(r - k)[separated].max() < 0.002, (r, k)
+    assert np.all(k[np.isfinite(r)] <= r[np.isfinite(r)] + 0.002), (r, k)
+    assert kinematic.stats.predictions == rollout.stats.predictions

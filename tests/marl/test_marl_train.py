@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 from stable_baselines3.common.buffers import NStepReplayBuffer, ReplayBuffer
 from typer.testing import CliRunner
 
@@ -215,6 +216,8 @@ def test_cli_baseline_records_mode_and_config() -> None:
 
 
 def test_cli_eval_json(trained: TrainResult) -> None:
+    threads = torch.get_num_threads()
+    torch.set_num_threads(2)  # what a training or a caller may have left
     res = CliRunner().invoke(
         app,
         [
@@ -231,6 +234,8 @@ def test_cli_eval_json(trained: TrainResult) -> None:
     assert res.exit_code == 0, res.output
     data = json.loads(res.output)
     assert {"success_rate", "collision_rate", "per_arm_reach_rate", "mean_steps_to_reach"} <= set(data)
+    assert torch.get_num_threads() == EvalConfig().torch_threads == 1  # evaluated as deployed
+    torch.set_num_threads(threads)
 
 
 def test_cli_train_smoke(tmp_path: Path) -> None:

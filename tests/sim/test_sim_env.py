@@ -11,6 +11,7 @@ from services.marl.baselines import CartesianPController, CylindricalPController
 from services.sim.config import EnvConfig
 from services.sim.env import _READY_FLANGE_ANGLE, MultiUR5Env, obs_size
 from services.sim.scene import LayoutSpec
+from services.sim.ur5 import MAX_JOINT_SPEED
 
 ZERO_W = {
     "w_progress": 0.0,
@@ -295,3 +296,15 @@ def test_restoring_a_snapshot_replays_the_episode_bit_for_bit() -> None:
     second = play()
     assert len(first) == len(second) > 0
     assert all(np.array_equal(a, b) and r == s for (a, r), (b, s) in zip(first, second, strict=True))
+
+
+def test_joint_velocities_are_the_actuator_set_points_of_a_step() -> None:
+    """``joint_velocities`` (the safety layer's kinematic look-ahead) is what a step commands."""
+    env = MultiUR5Env(EnvConfig(n_arms=2, action_mode="task"))
+    env.reset(seed=3)
+    act = np.random.default_rng(0).uniform(-1, 1, size=(2, 3))
+    qdot = env.joint_velocities(act)
+    env.step({a: act[i] for i, a in enumerate(env.possible_agents)})
+    assert qdot.shape == (2, 6)
+    assert np.allclose(env.data.ctrl[env.act_ids.ravel()], qdot.ravel())
+    assert np.abs(qdot).max() <= MAX_JOINT_SPEED + 1e-9
