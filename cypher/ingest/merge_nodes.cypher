@@ -6,7 +6,7 @@ MERGE (n:IkgNode {id: row.id})
   ON CREATE SET n._ikg_new = true
 WITH n, row,
      n._ikg_new IS NOT NULL AS created,
-     all(k IN keys(row.props) WHERE n[k] = row.props[k]) AS same
+     all(k IN keys(row.props) WHERE n[k] IS NOT NULL AND n[k] = row.props[k]) AS same
 SET n:{{label}}, n += row.props,
     // Changed features: the stored embedding is out of date until a refresh.
     n.embedding_version = CASE WHEN created OR same THEN n.embedding_version END

@@ -106,7 +106,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.artifacts = ArtifactStore(settings.artifact_store_dir)
 
     def openapi() -> dict[str, Any]:
-        return complete_openapi(app, queries.ontology)
+        return complete_openapi(app, queries.ontology, settings)
 
     app.openapi = openapi  # type: ignore[method-assign]
     app.state.ontology = queries.ontology

@@ -1,16 +1,25 @@
 """An OpenAPI document that says exactly what the service accepts and answers.
 
-The ontology is known at start-up, so the generated schema is completed with it:
+The ontology and the settings are known at start-up, so the generated schema is
+completed with them:
 
-- labels and relationship types are enums wherever a client names one;
+- labels and relationship types are enums wherever a client names one (a pattern for
+  the comma-separated ``types`` of a neighbourhood);
 - a node (edge) in a batch is a discriminated union by ``label`` (``type``): each member
-  carries that label's typed property model (``ResourceProperties``, ...);
+  carries that label's typed property model (``ResourceProperties``, ...), without what
+  the service owns (no ingest may set it: Job, Policy, EmbeddingModel, owned properties
+  and relationship types are not in the request schema);
+- limits that are settings (``IKG_EMBEDDING_MAX_TOP_K``, ...) are the schema's maxima;
 - every status code that can come back is documented with the problem+json schema:
   400 (malformed body), 401/403 (scoped routes), 404 (path parameters), 409 (writes),
-  413 (bodies), 422 (parameters or bodies), 503 and 504 (routes that reach Neo4j).
+  413 (bodies), 422 (parameters or bodies), 503 and 504 (routes that reach Neo4j);
+- a 422 that a request valid against this schema can still get names the rules behind
+  it under ``x-rules-beyond-schema``: the violation types of rules JSON Schema cannot
+  state (an id unique within a batch, a reference into the graph, a file's contents).
+  The contract test holds every other 422 of a schema-valid request to be a bug.
 
 The runtime checks stay where they are (they report every violation at once, with
-paths); this only describes them.
+paths); this only describes them, and the contract test checks that both agree.
 """
 
 from __future__ import annotations
@@ -22,11 +31,19 @@ from fastapi.openapi.utils import get_openapi
 from pydantic import BaseModel, Field
 
 from services.api.deps import route_table
+from services.core.settings import Settings
 from services.ontology import Ontology
 from services.ontology.validation import label_model, relationship_model
 
 REF = "#/components/schemas/{model}"
 NO_NEO4J = {"/healthz", "/v1/whoami"}
+RULES_BEYOND_SCHEMA = "x-rules-beyond-schema"
+"""Key of a 422 response listing the violation types a schema-valid request can get."""
+
+
+def beyond_schema(description: str, *violation_types: str) -> dict[str, Any]:
+    """A route's 422 response whose rules the schema cannot state (see the module docstring)."""
+    return {"description": description, RULES_BEYOND_SCHEMA: sorted(violation_types)}
 
 
 class ViolationOut(BaseModel):
@@ -88,10 +105,55 @@ def _codes_for(path: str, method: str, operation: dict[str, Any], scope: str | N
     return sorted(set(codes))
 
 
+def _list_pattern(names: list[str]) -> str:
+    """Comma-separated names, spaces around each allowed, empty for none: what
+    :func:`services.api.routes.nodes.split_types` accepts, exactly."""
+    one = "(" + "|".join(names) + ")"
+    return f"^( *{one} *(, *{one} *)*)?$"
+
+
+def _without_owned(
+    schemas: dict[str, Any], members: dict[str, type[BaseModel]], owned: dict[str, frozenset[str]]
+) -> None:
+    """Drop what the service owns from the property models a request may carry."""
+    for name, model in members.items():
+        schema = schemas[model.__name__]
+        for prop in owned[name]:
+            schema.get("properties", {}).pop(prop, None)
+        if "required" in schema:
+            schema["required"] = [r for r in schema["required"] if r not in owned[name]]
+
+
+def _settings_limits(schemas: dict[str, Any], settings: Settings) -> None:
+    """Limits the settings hold, as the maxima of the fields they bound."""
+    limits = {
+        ("SemanticQuery", "top_k"): ("maximum", settings.embedding_max_top_k),
+        ("TextDocument", "text"): ("maxLength", settings.extraction_max_document_chars),
+    }
+    for (model, field), (key, value) in limits.items():
+        if model in schemas:
+            schemas[model]["properties"][field][key] = value
+    source = schemas.get("SemanticSource", {}).get("properties", {}).get("text", {})
+    for option in source.get("anyOf", []):
+        if option.get("type") == "string":
+            option["maxLength"] = settings.embedding_max_text_length
+
+
 def _enum_label(schema: dict[str, Any], names: list[str]) -> None:
     schema.pop("anyOf", None)
     schema["type"] = "string"
     schema["enum"] = names
+
+
+def _enum_or_null(schema: dict[str, Any], names: list[str]) -> None:
+    """A string field naming a label or type: the enum, keeping ``null`` if it was allowed."""
+    nullable = any(option.get("type") == "null" for option in schema.get("anyOf", []))
+    schema.pop("anyOf", None)
+    schema.pop("type", None)
+    if nullable:
+        schema["anyOf"] = [{"type": "string", "enum": names}, {"type": "null"}]
+    else:
+        schema.update({"type": "string", "enum": names})
 
 
 def _strip_defaults(schema: dict[str, Any]) -> dict[str, Any]:
@@ -160,7 +222,7 @@ def _add_links(spec: dict[str, Any]) -> None:
     }
 
 
-def complete_openapi(app: FastAPI, ontology: Ontology) -> dict[str, Any]:
+def complete_openapi(app: FastAPI, ontology: Ontology, settings: Settings) -> dict[str, Any]:
     """Generate the schema once and complete it from the ontology (see the module docstring)."""
     if app.openapi_schema:
         return app.openapi_schema
@@ -179,9 +241,19 @@ def complete_openapi(app: FastAPI, ontology: Ontology) -> dict[str, Any]:
     types = sorted(ontology.relationships)
 
     if "NodeIn" in schemas:
-        _union(schemas, "NodeIn", "label", {n: label_model(n, ontology) for n in labels}, "{name}Node")
+        ingestible = {n: label_model(n, ontology) for n in labels if not ontology.label(n).owned}
+        _union(schemas, "NodeIn", "label", ingestible, "{name}Node")
+        _without_owned(schemas, ingestible, {n: ontology.label(n).owned_properties for n in ingestible})
     if "EdgeIn" in schemas:
-        _union(schemas, "EdgeIn", "type", {t: relationship_model(t, ontology) for t in types}, "{name}Edge")
+        ingestible = {t: relationship_model(t, ontology) for t in types if not ontology.relationship(t).owned}
+        _union(schemas, "EdgeIn", "type", ingestible, "{name}Edge")
+        _without_owned(schemas, ingestible, {t: ontology.relationship(t).owned_properties for t in ingestible})
+    for name in ("SemanticQuery", "SemanticSource"):
+        for field, names in (("target_label", labels), ("label", labels), ("relation", types)):
+            prop = schemas.get(name, {}).get("properties", {}).get(field)
+            if prop is not None:
+                _enum_or_null(prop, names)
+    _settings_limits(schemas, settings)
     for name in ("NodeOut", "NodeHit", "Neighbor"):
         if name in schemas and "label" in schemas[name].get("properties", {}):
             _enum_label(schemas[name]["properties"]["label"], labels)
@@ -199,6 +271,9 @@ def complete_openapi(app: FastAPI, ontology: Ontology) -> dict[str, Any]:
             for parameter in operation.get("parameters", []):
                 if path == "/v1/nodes" and parameter["name"] == "label":
                     parameter["schema"] = {"type": "string", "enum": labels}
+                if path == "/v1/nodes/{node_id}/neighbors" and parameter["name"] == "types":
+                    limit = parameter["schema"]["anyOf"][0]["maxLength"]
+                    parameter["schema"] = {"type": "string", "maxLength": limit, "pattern": _list_pattern(types)}
             responses = operation.setdefault("responses", {})
             if not (operation.get("parameters") or "requestBody" in operation):
                 responses.pop("422", None)

@@ -16,6 +16,7 @@ from fastapi.responses import JSONResponse
 from neo4j.exceptions import ConstraintError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from services.api.deps import route_table
 from services.graph.client import GraphBusy, GraphTimeout, GraphUnavailable
 from services.ingest.csv_reader import TooManyRows
 from services.ingest.writer import BatchTooLarge
@@ -105,14 +106,24 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
         return problem(409, "Conflicting concurrent write", "Another request wrote the same ids; retry the request.")
 
     @app.exception_handler(StarletteHTTPException)
-    async def _http(_: Request, exc: StarletteHTTPException) -> JSONResponse:
-        headers = dict(exc.headers) if exc.headers else None
-        return problem(exc.status_code, TITLES.get(exc.status_code, "Error"), str(exc.detail), headers=headers)
+    async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        headers = dict(exc.headers) if exc.headers else {}
+        if exc.status_code == 405:
+            # Starlette names the methods of the one route it tried; a path may have several.
+            headers["Allow"] = ", ".join(allowed_methods(request))
+        return problem(exc.status_code, TITLES.get(exc.status_code, "Error"), str(exc.detail), headers=headers or None)
 
     @app.exception_handler(Exception)
     async def _unexpected(_: Request, exc: Exception) -> JSONResponse:
         log.exception("unhandled error")
         return problem(500, "Internal error", "The error was logged; no details are exposed.")
+
+
+def allowed_methods(request: Request) -> list[str]:
+    """Every method some route of the app answers on this request's path."""
+    path = request.url.path
+    found = {m for entry in route_table(request.app) if entry.regex.match(path) for m in entry.methods}
+    return sorted(found)
 
 
 TITLES = {

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
 
 from services.core.settings import Settings
 from services.decomposition.marl_spec import MarlSpec
@@ -20,7 +20,7 @@ MAX_CONSTRAINTS = 16
 MAX_NAME = 200
 MAX_DESCRIPTION = 2_000
 
-Vec3 = tuple[float, float, float]
+Vec3 = tuple[StrictFloat, StrictFloat, StrictFloat]
 
 PAPER_EXAMPLE: dict[str, Any] = {
     "name": "Multi-robot reaching",
@@ -42,8 +42,10 @@ UNKNOWN_EXAMPLE: dict[str, Any] = {
 class ResourceRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    name: str = Field(min_length=1, max_length=100, description="Name, model or alias of a Resource node, e.g. UR5.")
-    count: int | None = Field(
+    name: StrictStr = Field(
+        min_length=1, max_length=100, description="Name, model or alias of a Resource node, e.g. UR5."
+    )
+    count: StrictInt | None = Field(
         default=None,
         ge=1,
         le=MAX_AGENTS,
@@ -56,7 +58,7 @@ class LayoutRequest(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    spacing_m: float | None = Field(default=None, gt=0.1, le=5.0, description="Side of the base polygon (m).")
+    spacing_m: StrictFloat | None = Field(default=None, gt=0.1, le=5.0, description="Side of the base polygon (m).")
     base_positions: list[Vec3] | None = Field(
         default=None, max_length=MAX_AGENTS, description="Explicit base positions (m), one per agent."
     )
@@ -67,14 +69,14 @@ class Thresholds(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    lambda_maxprob: float | None = Field(
+    lambda_maxprob: StrictFloat | None = Field(
         default=None, ge=-1.0, le=1.0, description="lambda: least cosine of a semantic or max-prob sub-task."
     )
-    semantic_max_distance: float | None = Field(default=None, ge=0.0, le=100.0, description="Eq. 2 cut-off.")
-    rho: float | None = Field(default=None, ge=-2.0, le=2.0, description="rho (Conflict, Eq. 4).")
-    damping: float | None = Field(default=None, gt=0.0, lt=1.0, description="d (PageRank, Eq. 5).")
-    reuse_min_similarity: float | None = Field(default=None, ge=-1.0, le=1.0)
-    reuse_min_success: float | None = Field(default=None, ge=0.0, le=1.0)
+    semantic_max_distance: StrictFloat | None = Field(default=None, ge=0.0, le=100.0, description="Eq. 2 cut-off.")
+    rho: StrictFloat | None = Field(default=None, ge=-2.0, le=2.0, description="rho (Conflict, Eq. 4).")
+    damping: StrictFloat | None = Field(default=None, gt=0.0, lt=1.0, description="d (PageRank, Eq. 5).")
+    reuse_min_similarity: StrictFloat | None = Field(default=None, ge=-1.0, le=1.0)
+    reuse_min_success: StrictFloat | None = Field(default=None, ge=0.0, le=1.0)
 
 
 class ResolvedThresholds(BaseModel):
@@ -111,13 +113,13 @@ class TaskRequest(BaseModel):
         json_schema_extra={"examples": [PAPER_EXAMPLE, PARAPHRASE_EXAMPLE]},
     )
 
-    name: str = Field(min_length=1, max_length=MAX_NAME)
-    description: str = Field(default="", max_length=MAX_DESCRIPTION)
+    name: StrictStr = Field(min_length=1, max_length=MAX_NAME)
+    description: StrictStr = Field(default="", max_length=MAX_DESCRIPTION)
     resources: list[ResourceRequest] = Field(default_factory=list, max_length=MAX_RESOURCES)
-    objects: list[str] = Field(
+    objects: list[StrictStr] = Field(
         default_factory=list, max_length=MAX_OBJECTS, description="Names of the objects the task handles."
     )
-    constraints: list[str] = Field(default_factory=list, max_length=MAX_CONSTRAINTS)
+    constraints: list[StrictStr] = Field(default_factory=list, max_length=MAX_CONSTRAINTS)
     targets: list[Vec3] | None = Field(
         default=None, max_length=MAX_AGENTS, description="Fixed target positions (m), one per agent."
     )

@@ -43,6 +43,9 @@ NEIGHBOURHOOD_MAX_EDGES = 5_000
 class NothingToSimulate(ValueError):
     """configure cannot build a MARL input: no resource the graph knows and can simulate."""
 
+    RULES = ("unknown_resource", "not_simulatable", "no_resource")
+    """Its violation types: they depend on the graph (and on the description's words)."""
+
     def __init__(self, violations: list[Violation], decomposition: DecomposeResult) -> None:
         super().__init__(f"{len(violations)} violation(s)")
         self.violations = violations
@@ -141,7 +144,7 @@ def _missing(result: DecomposeResult) -> list[Violation]:
                 )
             )
     if not result.resources:
-        out.append(Violation(("body", "resources"), "the task names no resource to act as agents", "missing"))
+        out.append(Violation(("body", "resources"), "the task names no resource to act as agents", "no_resource"))
     return out
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictFloat, StrictInt, StrictStr, model_validator
 
 HARD_MAX_TEXT = 100_000
 """Absolute cap checked by the schema; the configured limit (settings) is checked first in the route."""
@@ -14,13 +14,27 @@ class SemanticSource(BaseModel):
     """Where the search starts: an IKG node (``id``) or a bare text (``text``, e.g. the
     name of an object never seen before), exactly one of them."""
 
-    model_config = ConfigDict(extra="forbid")
+    # The rule of `_exactly_one`, stated in the schema: a node id, or a text with its label.
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "oneOf": [
+                {
+                    "required": ["id"],
+                    "properties": {"id": {"type": "string"}, "text": {"type": "null"}, "label": {"type": "null"}},
+                },
+                {"required": ["text"], "properties": {"text": {"type": "string"}, "id": {"type": "null"}}},
+            ]
+        },
+    )
 
-    id: str | None = Field(default=None, min_length=1, max_length=512, description="An IKG node id.")
-    text: str | None = Field(
+    id: StrictStr | None = Field(default=None, min_length=1, max_length=512, description="An IKG node id.")
+    text: StrictStr | None = Field(
         default=None, min_length=1, max_length=HARD_MAX_TEXT, description="Free text, embedded inductively."
     )
-    label: str | None = Field(default=None, description="Ontology label of the text (a feature of its embedding).")
+    label: StrictStr | None = Field(
+        default=None, description="Ontology label of the text (a feature of its embedding)."
+    )
 
     @model_validator(mode="after")
     def _exactly_one(self) -> SemanticSource:
@@ -48,17 +62,19 @@ class SemanticQuery(BaseModel):
     )
 
     source: SemanticSource
-    relation: str | None = Field(
+    relation: StrictStr | None = Field(
         default=None,
         description="With a relationship type: Task_search_semantic, argmin ||h + e_r - t|| (Eq. 2). "
         "Without: Find_maxprob_task, best cosine (Eq. 3).",
     )
-    target_label: str = Field(description="Ontology label of the candidates.")
-    top_k: int = Field(default=10, ge=1, le=10_000, description="How many ranked targets (bounded by the server).")
-    threshold: float | None = Field(
+    target_label: StrictStr = Field(description="Ontology label of the candidates.")
+    top_k: StrictInt = Field(
+        default=10, ge=1, le=10_000, description="How many ranked targets (bounded by the server)."
+    )
+    threshold: StrictFloat | None = Field(
         default=None, ge=0.0, le=1.0, description="lambda: `matched` tells whether the best score reaches it."
     )
-    exact: bool = Field(default=False, description="Brute force over the label instead of the vector index.")
+    exact: StrictBool = Field(default=False, description="Brute force over the label instead of the vector index.")
 
 
 class SemanticHit(BaseModel):

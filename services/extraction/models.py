@@ -2,17 +2,23 @@
 
 from __future__ import annotations
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictStr
 
 from services.ingest.models import NODE_ID_PATTERN, IngestBatch, IngestResult
+
+NOT_BLANK = r"[^\t\n\v\f\r \u00a0\u1680\u2000-\u200a\u2028\u2029\u202f\u205f\u3000\ufeff]"
+"""A document holds at least one character that is not white space. Spelled out as
+JSON Schema's (ECMA-262's) white space, which Python's ``\\s`` is not quite, so the
+schema's pattern and the service's check (``re.search``) agree on every character."""
 
 
 class TextDocument(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
-    id: str = Field(pattern=NODE_ID_PATTERN, description="Unique within the request; recorded as provenance.")
-    text: str = Field(description="Plain text or Markdown.")
-    source: str | None = Field(default=None, description="Where the document came from (file, URL, author).")
+    id: StrictStr = Field(pattern=NODE_ID_PATTERN, description="Unique within the request; recorded as provenance.")
+    # Not blank (checked with the length limit by check_documents, which words the message).
+    text: StrictStr = Field(description="Plain text or Markdown.", json_schema_extra={"pattern": NOT_BLANK})
+    source: StrictStr | None = Field(default=None, description="Where the document came from (file, URL, author).")
 
 
 class TextIngestRequest(BaseModel):
@@ -33,8 +39,8 @@ class TextIngestRequest(BaseModel):
         },
     )
 
-    documents: list[TextDocument]
-    dry_run: bool = Field(default=False, description="Return what would be written without writing it.")
+    documents: list[TextDocument] = Field(min_length=1)
+    dry_run: StrictBool = Field(default=False, description="Return what would be written without writing it.")
 
 
 class Mention(BaseModel):

@@ -4,11 +4,12 @@ graph data out, through the same transactional ingest as ``POST /v1/ingest``."""
 from __future__ import annotations
 
 import asyncio
+import re
 from typing import Any
 
 from services.core.settings import Settings
 from services.extraction.builder import Plan, plan_batch
-from services.extraction.models import Conflict, TextDocument, TextIngestRequest, TextIngestResponse
+from services.extraction.models import NOT_BLANK, Conflict, TextDocument, TextIngestRequest, TextIngestResponse
 from services.graph.client import GraphClient
 from services.ingest import writer
 from services.ingest.validation import validate_batch
@@ -48,7 +49,7 @@ def check_documents(documents: list[TextDocument], settings: Settings) -> list[V
                     "too_long",
                 )
             )
-        elif not doc.text.strip():
+        elif not re.search(NOT_BLANK, doc.text):
             violations.append(Violation(f"documents[{i}].text", "empty or whitespace-only document", "empty"))
     return violations
 

@@ -65,6 +65,21 @@ _POINT_READ_FIRST_BACKOFF_S = 0.05
 PING = named("system/ping")
 STORE_ID = named("system/store_id")
 _TIMEOUT_CODES = ("Neo.ClientError.Transaction.TransactionTimedOut",)
+_ENTITY_NOT_FOUND = "Neo.ClientError.Statement.EntityNotFound"
+_VANISHED_ATTEMPTS = 3
+
+
+async def _retry_vanished(work: Callable[[], Awaitable[T]]) -> T:
+    """``work``, again if it saw a node that then vanished: one a concurrent transaction
+    created and rolled back (an ingest that failed its edge checks). Neo4j reports that as
+    a client error that asks for a retry, which the driver does not do itself."""
+    for attempt in range(1, _VANISHED_ATTEMPTS + 1):
+        try:
+            return await work()
+        except ClientError as exc:
+            if exc.code != _ENTITY_NOT_FOUND or attempt == _VANISHED_ATTEMPTS:
+                raise
+    raise AssertionError("unreachable")
 
 
 class GraphUnavailable(RuntimeError):
@@ -139,7 +154,7 @@ class GraphClient:
 
     async def _translated(self, work: Callable[[], Awaitable[T]], timeout_s: float) -> T:
         try:
-            return await work()
+            return await _retry_vanished(work)
         except _UNAVAILABLE as exc:
             # After an outage the store may be a different one: check the schema again.
             self._schema_ready = False

@@ -17,7 +17,7 @@ from dataclasses import fields
 from typing import Any
 
 from celery import Celery
-from pydantic import Field
+from pydantic import Field, StrictBool, StrictFloat
 
 from services.core.settings import Settings
 from services.decomposition.marl_spec import MarlSpec, build_env_config
@@ -36,9 +36,9 @@ from services.sim.config import EnvConfig
 class ConfigureRequest(TaskRequest):
     """A task, and what to do when no stored policy answers it."""
 
-    train: bool = Field(default=False, description="Queue a training job when no stored policy is reusable.")
-    force_train: bool = Field(default=False, description="Queue a training job even if a policy is reusable.")
-    min_success_rate: float | None = Field(
+    train: StrictBool = Field(default=False, description="Queue a training job when no stored policy is reusable.")
+    force_train: StrictBool = Field(default=False, description="Queue a training job even if a policy is reusable.")
+    min_success_rate: StrictFloat | None = Field(
         default=None,
         ge=0.0,
         le=1.0,

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr
 
 from services.ingest.models import NODE_ID_PATTERN
 from services.jobs.spec import Budget, TrainingSpec
@@ -33,18 +33,18 @@ class JobCreate(BaseModel):
         },
     )
 
-    id: str | None = Field(
+    id: StrictStr | None = Field(
         default=None, pattern=JOB_ID_PATTERN, description="Optional id; posting the same id again is a no-op."
     )
     kind: JobKind = "training"
     spec: TrainingSpec = Field(default_factory=TrainingSpec)
     budget: Budget = Field(default_factory=Budget)
-    seed: int = Field(default=0, ge=0, le=2**31 - 1)
-    task_id: str | None = Field(default=None, pattern=NODE_ID_PATTERN, description="Task the policy will solve.")
-    configuration_id: str | None = Field(
+    seed: StrictInt = Field(default=0, ge=0, le=2**31 - 1)
+    task_id: StrictStr | None = Field(default=None, pattern=NODE_ID_PATTERN, description="Task the policy will solve.")
+    configuration_id: StrictStr | None = Field(
         default=None, pattern=NODE_ID_PATTERN, description="Configuration (from /v1/configure) the job trains."
     )
-    resource_ids: list[str] = Field(
+    resource_ids: list[StrictStr] = Field(
         default_factory=list,
         max_length=MAX_RESOURCES,
         description="Resources (agents) the policy is linked to.",

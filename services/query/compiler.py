@@ -134,6 +134,18 @@ class _Builder:
 
 
 _BAD = object()
+VALUE_CHECKS = (
+    "string_type",
+    "int_type",
+    "float_type",
+    "bool_type",
+    "list_type",
+    "literal_error",
+    "greater_than_equal",
+    "less_than_equal",
+)
+"""Pydantic's error types a condition value can get when it is checked against the
+property's type (strict; integers within 64 bits; enums as literals)."""
 
 
 def _is_common(ontology: Ontology, prop: str) -> bool:

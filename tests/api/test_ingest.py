@@ -183,3 +183,24 @@ def test_auth_scopes(api: TestClient) -> None:
     assert forbidden.status_code == 403
     assert forbidden.headers["content-type"].startswith("application/problem+json")
     assert api.get("/v1/nodes", headers={"X-API-Key": READ_KEY}).status_code == 200
+
+
+def test_a_property_new_to_an_existing_edge_or_node_is_an_update(api: TestClient, clean_graph: neo4j.Driver) -> None:
+    """An absent property compares as null in Cypher; it must count as a change, not as
+    neither changed nor unchanged (which made the writer retry and then answer 500)."""
+    api.post("/v1/ingest", json=BATCH)
+    added = {
+        "nodes": [{"id": "task:rotate", "label": "Task", "properties": {"name": "rotate", "kind": "rotate"}}],
+        "edges": [
+            {
+                "source": "component:wrist_1",
+                "target": "task:rotate",
+                "type": "HAS_PROPERTY",
+                "properties": {"confidence": 0.7},
+            }
+        ],
+    }
+    response = api.post("/v1/ingest", json=added)
+    assert response.status_code == 200, response.text
+    assert response.json() == {"nodes": counts(updated=1), "edges": counts(updated=1)}
+    assert api.post("/v1/ingest", json=added).json() == {"nodes": counts(unchanged=1), "edges": counts(unchanged=1)}

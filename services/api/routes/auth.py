@@ -9,9 +9,10 @@ from fastapi import APIRouter, Depends
 from pydantic import BaseModel, Field
 
 from services.api.deps import require_read
+from services.api.json_body import JsonSchemaRoute
 from services.core.settings import Scope
 
-router = APIRouter(prefix="/v1", tags=["auth"])
+router = APIRouter(prefix="/v1", tags=["auth"], route_class=JsonSchemaRoute)
 
 
 class WhoAmI(BaseModel):

@@ -8,6 +8,8 @@ from fastapi import APIRouter, Body, Depends, Request
 from fastapi.responses import JSONResponse
 
 from services.api.deps import ClientDep, ReadScope, SettingsDep, require_read
+from services.api.json_body import JsonSchemaRoute
+from services.api.openapi import beyond_schema
 from services.api.problems import problem
 from services.core.settings import Scope
 from services.decomposition.models import (
@@ -22,7 +24,7 @@ from services.decomposition.semantic_index import semantic_index
 from services.decomposition.service import NothingToSimulate, decompose
 from services.jobs.configure import ConfigureAnswer, ConfigureRequest, configure_with_reuse
 
-router = APIRouter(prefix="/v1", tags=["decomposition"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1", tags=["decomposition"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 
 EXAMPLES: dict[str, Any] = {
     "paper": {"summary": "The paper's worked example (section 4)", "value": PAPER_EXAMPLE},
@@ -83,7 +85,10 @@ async def decompose_route(task: TaskBody, client: ClientDep, settings: SettingsD
         **_ERRORS,
         403: {"description": "`train` or `force_train` needs a write key"},
         422: {
-            "description": "Malformed task, or no resource the IKG knows and can simulate (the violations say which)",
+            **beyond_schema(
+                "Malformed task, or no resource the IKG knows and can simulate (the violations say which)",
+                *NothingToSimulate.RULES,
+            ),
             "content": {"application/problem+json": {}},
         },
     },

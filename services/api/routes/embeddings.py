@@ -5,9 +5,10 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from services.api.deps import ClientDep, ReadScope
+from services.api.json_body import JsonSchemaRoute
 from services.embedding.models import EmbeddingModelOut, EmbeddingStatusOut
 
-router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 
 
 @router.get(

@@ -7,23 +7,29 @@ from typing import Any
 from fastapi import APIRouter, BackgroundTasks, HTTPException
 
 from services.api.deps import ClientDep, RefreshDep, WriteScope
+from services.api.json_body import JsonSchemaRoute
+from services.api.openapi import beyond_schema
 from services.api.routes.ingest import _ERRORS
 from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import TextIngestRequest, TextIngestResponse
 from services.extraction.service import TooManyDocuments, ingest_text
+from services.ontology.violations import VType
 
-router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope])
+router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope], route_class=JsonSchemaRoute)
 
 _TEXT_ERRORS: dict[int | str, dict[str, Any]] = {
-    **_ERRORS,  # type: ignore[dict-item]
+    **_ERRORS,
     413: {
         "description": "More documents than `IKG_EXTRACTION_MAX_DOCUMENTS`, or more nodes+edges than the ingest limit"
     },
     422: {
-        **_ERRORS[422],  # type: ignore[dict-item]
-        "description": "Empty, duplicate or over-long documents, an ontology violation, or (with "
-        "`IKG_EXTRACTION_CONFLICT_POLICY=refuse`) a value that contradicts the graph; each with its "
-        "path; nothing was written",
+        **_ERRORS[422],
+        **beyond_schema(
+            "Empty, duplicate or over-long documents, or (with `IKG_EXTRACTION_CONFLICT_POLICY=refuse`) a "
+            "value that contradicts the graph; each with its path; nothing was written",
+            VType.DUPLICATE,
+            "conflict",
+        ),
     },
     503: {"description": "Neo4j is unavailable, or the configured spaCy pipeline is not installed"},
 }

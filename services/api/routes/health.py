@@ -6,10 +6,11 @@ from fastapi import APIRouter
 from fastapi.responses import JSONResponse
 
 from services.api.deps import ClientDep, SettingsDep
+from services.api.json_body import JsonSchemaRoute
 from services.api.problems import problem
 from services.graph.client import GraphUnavailable
 
-router = APIRouter(tags=["health"])
+router = APIRouter(tags=["health"], route_class=JsonSchemaRoute)
 
 
 @router.get(

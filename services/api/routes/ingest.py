@@ -2,26 +2,40 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+import io
+from typing import IO, Annotated, Any
 
 from fastapi import APIRouter, BackgroundTasks, File, UploadFile
 from starlette.concurrency import run_in_threadpool
 
 from services.api.deps import ClientDep, OntologyDep, RefreshDep, SettingsDep, WriteScope
+from services.api.json_body import JsonSchemaRoute
+from services.api.openapi import beyond_schema
 from services.extraction.spec_sheet import spec_sheet_batch
 from services.ingest import writer
 from services.ingest.csv_reader import parse_csv, to_csv_locations
 from services.ingest.models import IngestBatch, IngestResult
 from services.ontology.violations import BATCH_REJECTED, Violation, ViolationError, VType
 
-router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope])
+router = APIRouter(prefix="/v1/ingest", tags=["ingest"], dependencies=[WriteScope], route_class=JsonSchemaRoute)
 
-_ERRORS = {
+# A batch valid against the schema can still break these: an id twice in the batch, an
+# edge to a node neither in the batch nor in the graph, an endpoint whose label (in the
+# batch or the graph) the type does not allow, a label change, an edge to a node the
+# service owns.
+BATCH_RULES = (
+    VType.DUPLICATE,
+    VType.DANGLING_REFERENCE,
+    VType.ENDPOINT_NOT_ALLOWED,
+    VType.LABEL_CONFLICT,
+    VType.SERVICE_OWNED,
+)
+_ERRORS: dict[int | str, dict[str, Any]] = {
     401: {"description": "No or unknown API key"},
     403: {"description": "The key has read scope only"},
     413: {"description": "More nodes+edges than `IKG_INGEST_MAX_ITEMS`"},
     422: {
-        "description": "Every violation, with its JSON path; nothing was written",
+        **beyond_schema("Every violation, with its JSON path; nothing was written", *BATCH_RULES),
         "content": {
             "application/problem+json": {
                 "example": {
@@ -47,9 +61,17 @@ _ERRORS = {
     },
     503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
+_CSV_ERRORS: dict[int | str, dict[str, Any]] = {
+    **_ERRORS,
+    # The parts are files: no JSON Schema describes their content (UTF-8, the columns, the cells).
+    422: {
+        **_ERRORS[422],
+        **beyond_schema("Every violation, located by file, row and column; nothing was written", "*"),
+    },
+}
 
 
-@router.post("", response_model=IngestResult, responses=_ERRORS, summary="Ingest a batch of nodes and edges")  # type: ignore[arg-type]
+@router.post("", response_model=IngestResult, responses=_ERRORS, summary="Ingest a batch of nodes and edges")
 async def ingest_json(
     batch: IngestBatch, client: ClientDep, ontology: OntologyDep, refresher: RefreshDep, background: BackgroundTasks
 ) -> IngestResult:
@@ -61,31 +83,34 @@ async def ingest_json(
     return result
 
 
-@router.post("/csv", response_model=IngestResult, responses=_ERRORS, summary="Ingest nodes and edges from CSV files")  # type: ignore[arg-type]
+# A multipart part is a file (with a filename) or a plain field; the OpenAPI schema of a
+# binary part allows both, so both are read the same way.
+Part = UploadFile | str | None
+
+
+@router.post(
+    "/csv", response_model=IngestResult, responses=_CSV_ERRORS, summary="Ingest nodes and edges from CSV files"
+)
 async def ingest_csv(
     client: ClientDep,
     ontology: OntologyDep,
     settings: SettingsDep,
     refresher: RefreshDep,
     background: BackgroundTasks,
-    nodes: Annotated[UploadFile | None, File(description="nodes.csv: id,label,<property>...")] = None,
-    edges: Annotated[UploadFile | None, File(description="edges.csv: source,target,type,<property>...")] = None,
-    spec_sheet: Annotated[UploadFile | None, File(description="A spec-sheet table, one row per entity")] = None,
-    mapping: Annotated[UploadFile | None, File(description="YAML mapping of spec_sheet columns to properties")] = None,
+    nodes: Annotated[Part, File(description="nodes.csv: id,label,<property>...")] = None,
+    edges: Annotated[Part, File(description="edges.csv: source,target,type,<property>...")] = None,
+    spec_sheet: Annotated[Part, File(description="A spec-sheet table, one row per entity")] = None,
+    mapping: Annotated[Part, File(description="YAML mapping of spec_sheet columns to properties")] = None,
 ) -> IngestResult:
     """Same semantics as `POST /v1/ingest`. Files are UTF-8; lists are `;`-separated;
     violations name row and column. Rows are read as a stream up to `IKG_INGEST_MAX_ITEMS`."""
     batch = await run_in_threadpool(
-        parse_csv,
-        nodes.file if nodes else None,
-        edges.file if edges else None,
-        ontology,
-        max_rows=settings.ingest_max_items,
+        parse_csv, _stream(nodes), _stream(edges), ontology, max_rows=settings.ingest_max_items
     )
     try:
         if spec_sheet is not None:  # units in headers/cells normalised with pint (services/extraction/spec_sheet.py)
-            sheet_text = _utf8(await spec_sheet.read(), "spec_sheet")
-            mapping_text = _utf8(await mapping.read(), "mapping") if mapping else None
+            sheet_text = _utf8(await _read(spec_sheet), "spec_sheet")
+            mapping_text = _utf8(await _read(mapping), "mapping") if mapping is not None else None
             sheet = await spec_sheet_batch(client, sheet_text, mapping_text)
             batch = IngestBatch(nodes=[*batch.nodes, *sheet.nodes], edges=batch.edges)
         result = await writer.ingest(client, batch, ontology=ontology)
@@ -93,6 +118,16 @@ async def ingest_csv(
         raise to_csv_locations(exc) from exc
     background.add_task(refresher.after_ingest, result)
     return result
+
+
+def _stream(part: Part) -> IO[bytes] | None:
+    if part is None:
+        return None
+    return part.file if isinstance(part, UploadFile) else io.BytesIO(part.encode("utf-8"))
+
+
+async def _read(part: UploadFile | str) -> bytes:
+    return await part.read() if isinstance(part, UploadFile) else part.encode("utf-8")
 
 
 def _utf8(raw: bytes, file: str) -> str:

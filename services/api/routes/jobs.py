@@ -2,22 +2,24 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from celery import Celery
 from fastapi import APIRouter, Depends, Path, Query, Request, Response
 from fastapi.responses import JSONResponse
 
 from services.api.deps import ClientDep, ReadScope, SettingsDep, WriteScope
+from services.api.json_body import JsonSchemaRoute
+from services.api.openapi import beyond_schema
 from services.api.problems import problem
 from services.core.settings import Settings
 from services.ingest.models import NODE_ID_PATTERN
 from services.jobs import service
 from services.jobs.models import JobCreate, JobOut, JobPage, JobState
 
-router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
+router = APIRouter(prefix="/v1/jobs", tags=["jobs"], route_class=JsonSchemaRoute)
 JobId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["job:3f2a9c"])]
-_ERRORS: dict[int | str, dict[str, str]] = {
+_ERRORS: dict[int | str, dict[str, Any]] = {
     401: {"description": "No or unknown API key"},
     404: {"description": "No such job"},
     422: {"description": "Invalid request; `violations` lists every problem"},
@@ -75,7 +77,16 @@ async def create_job(
     return job
 
 
-@router.get("", response_model=JobPage, responses=_ERRORS, dependencies=[ReadScope], summary="List jobs, newest first")
+@router.get(
+    "",
+    response_model=JobPage,
+    responses={
+        **_ERRORS,
+        422: beyond_schema("Invalid parameter, or a cursor this service did not issue", "bad_cursor"),
+    },
+    dependencies=[ReadScope],
+    summary="List jobs, newest first",
+)
 async def list_jobs(
     client: ClientDep,
     state: Annotated[JobState | None, Query(description="Only jobs in this state.")] = None,

@@ -2,29 +2,38 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 from fastapi import APIRouter, Path, Query
 
 from services.api.deps import ClientDep, OntologyDep, ReadScope
+from services.api.json_body import JsonSchemaRoute
+from services.api.openapi import beyond_schema
 from services.graph.queries import MAX_DEPTH
 from services.ingest.models import NODE_ID_PATTERN
 from services.nodes import service
 from services.nodes.models import Neighborhood, NodeOut, NodePage
 from services.ontology import Ontology
-from services.ontology.violations import ViolationError, unknown_label, unknown_type
+from services.ontology.violations import ViolationError, VType, unknown_label, unknown_type
 
-router = APIRouter(prefix="/v1/nodes", tags=["nodes"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1/nodes", tags=["nodes"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 NodeId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["resource:ur5"])]
-_ERRORS: dict[int | str, dict[str, str]] = {
+_ERRORS: dict[int | str, dict[str, Any]] = {
     401: {"description": "No or unknown API key"},
     404: {"description": "No such node"},
     422: {"description": "Invalid parameter"},
     503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
+# A cursor is a token this service issued for this query; no schema can say which.
+_PAGE_ERRORS = {
+    **_ERRORS,
+    422: beyond_schema("Invalid parameter, or a cursor this service did not issue", VType.BAD_CURSOR),
+}
 
 
-@router.get("", response_model=NodePage, responses=_ERRORS, summary="Search nodes (fuzzy, by name and description)")
+@router.get(
+    "", response_model=NodePage, responses=_PAGE_ERRORS, summary="Search nodes (fuzzy, by name and description)"
+)
 async def list_nodes(
     client: ClientDep,
     ontology: OntologyDep,
@@ -62,7 +71,7 @@ async def get_neighbors(
     limit: Annotated[int, Query(ge=1, le=1000, description="Most neighbours returned.")] = 200,
     edge_limit: Annotated[int, Query(ge=1, le=5000, description="Most edges among them returned.")] = 1000,
 ) -> Neighborhood:
-    wanted = [t.strip() for t in types.split(",") if t.strip()] if types else []
+    wanted = split_types(types or "")
     unknown = [t for t in wanted if t not in ontology.relationships]
     if unknown:
         raise ViolationError(unknown_type(("query", "types"), t, ontology.relationships) for t in unknown)
@@ -74,3 +83,9 @@ async def get_neighbors(
 def _check_label(ontology: Ontology, label: str | None) -> None:
     if label is not None and label not in ontology.labels:
         raise ViolationError([unknown_label(("query", "label"), label, ontology.labels)])
+
+
+def split_types(text: str) -> list[str]:
+    """``"A, B"`` -> ``["A", "B"]``; ``""`` -> all types. Spaces around a name are allowed, an
+    empty name is not: the pattern the OpenAPI document gives for ``types`` says the same."""
+    return [part.strip(" ") for part in text.split(",")] if text else []

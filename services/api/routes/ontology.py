@@ -7,8 +7,9 @@ from typing import Any
 from fastapi import APIRouter
 
 from services.api.deps import OntologyDep, ReadScope
+from services.api.json_body import JsonSchemaRoute
 
-router = APIRouter(prefix="/v1/ontology", tags=["ontology"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1/ontology", tags=["ontology"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 
 
 @router.get("", summary="Labels, relationship types, endpoint labels and typed properties")

@@ -8,13 +8,14 @@ from fastapi import APIRouter, Depends, Path, Request, Response
 from fastapi.responses import JSONResponse
 
 from services.api.deps import ClientDep, ReadScope
+from services.api.json_body import JsonSchemaRoute
 from services.api.problems import problem
 from services.ingest.models import NODE_ID_PATTERN
 from services.policies import service
 from services.policies.models import PolicyOut
 from services.policies.store import ArtifactCorrupt, ArtifactMissing, ArtifactStore
 
-router = APIRouter(prefix="/v1/policies", tags=["policies"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1/policies", tags=["policies"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 PolicyId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["policy:ur5x4"])]
 _ERRORS: dict[int | str, dict[str, str]] = {
     401: {"description": "No or unknown API key"},

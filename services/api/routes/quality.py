@@ -7,10 +7,11 @@ from typing import Annotated
 from fastapi import APIRouter, Query
 
 from services.api.deps import ClientDep, ReadScope
+from services.api.json_body import JsonSchemaRoute
 from services.quality.checks import Check, QualityReport, narrowed
 from services.quality.service import quality_report
 
-router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 
 
 @router.get(

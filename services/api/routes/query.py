@@ -5,10 +5,24 @@ from __future__ import annotations
 from fastapi import APIRouter
 
 from services.api.deps import ClientDep, OntologyDep, ReadScope
+from services.api.json_body import JsonSchemaRoute
+from services.api.openapi import beyond_schema
+from services.ontology.violations import VType
+from services.query.compiler import VALUE_CHECKS
 from services.query.models import RuleQuery, RuleQueryResult
 from services.query.service import run_rule_query
 
-router = APIRouter(prefix="/v1/query", tags=["query"], dependencies=[ReadScope])
+# What a condition may name, with which operator and value, depends on the label (or the
+# relationship types) it is on, and a path must be one some ontology edge can connect:
+# a schema-valid query can still break these. The value is compared with the property's
+# type, so its checks come back as pydantic's (int_type, literal_error, ...).
+QUERY_RULES = (
+    VType.UNKNOWN_PROPERTY,
+    VType.BAD_OPERATOR,
+    VType.IMPOSSIBLE_PATH,
+    *VALUE_CHECKS,
+)
+router = APIRouter(prefix="/v1/query", tags=["query"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 
 
 @router.post(
@@ -17,7 +31,10 @@ router = APIRouter(prefix="/v1/query", tags=["query"], dependencies=[ReadScope])
     summary="Rule-based search: structural + feature conditions",
     responses={
         401: {"description": "No or unknown API key"},
-        422: {"description": "Unknown label/type/property, wrong operator or value type; every violation listed"},
+        422: beyond_schema(
+            "Unknown label/type/property, wrong operator or value type; every violation listed",
+            *QUERY_RULES,
+        ),
         503: {"description": "Neo4j is unavailable; see Retry-After"},
     },
 )

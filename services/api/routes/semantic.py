@@ -7,10 +7,13 @@ from fastapi import APIRouter
 from fastapi.responses import JSONResponse
 
 from services.api.deps import ClientDep, ReadScope, SettingsDep
+from services.api.json_body import JsonSchemaRoute
+from services.api.openapi import beyond_schema
 from services.api.problems import problem
 from services.embedding.models import SemanticHit, SemanticQuery, SemanticResult
 
-router = APIRouter(prefix="/v1/query", tags=["embeddings"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1/query", tags=["embeddings"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
+NO_RELATION_VECTOR = "no_relation_vector"
 TRAIN_HINT = "No embedding model exists yet. Train one with `ikg embed train` (or the embedding refresh job)."
 
 
@@ -58,7 +61,12 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
             "description": "No embedding model has been trained yet, or the current one is unusable (its weights "
             "are missing from the embedding store or do not verify); the problem says how to train one"
         },
-        422: {"description": "Unknown label or relationship type, or a limit exceeded; every violation listed"},
+        # Whether the model has a vector for a relation depends on the graph it was trained on.
+        422: beyond_schema(
+            "Unknown label or relationship type, a limit exceeded, or a relation the current model has no "
+            "vector for; every violation listed",
+            NO_RELATION_VECTOR,
+        ),
         503: {"description": "Neo4j is unavailable; see Retry-After"},
     },
 )
@@ -111,7 +119,7 @@ async def semantic_query(
             422,
             "Invalid request",
             str(exc),
-            violations=[_violation("body.relation", str(exc), "no_relation_vector")],
+            violations=[_violation("body.relation", str(exc), NO_RELATION_VECTOR)],
         )
     hits = [SemanticHit(id=h.id, name=h.name, score=h.score, distance=h.distance) for h in result.hits]
     return SemanticResult(
