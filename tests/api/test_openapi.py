@@ -19,7 +19,8 @@ def test_labels_and_types_are_enums_and_nodes_a_discriminated_union() -> None:
     schemas = spec()["components"]["schemas"]
     node_in = schemas["NodeIn"]
     assert node_in["discriminator"]["propertyName"] == "label"
-    assert set(node_in["discriminator"]["mapping"]) == set(ONTOLOGY.labels)
+    # What the service owns is not in the request schema: no ingest may set it.
+    assert set(node_in["discriminator"]["mapping"]) == set(ONTOLOGY.labels) - ONTOLOGY.owned_labels
     resource = schemas["ResourceNode"]
     assert resource["properties"]["label"]["enum"] == ["Resource"]
     props = schemas[resource["properties"]["properties"]["$ref"].rsplit("/", 1)[1]]
@@ -27,7 +28,7 @@ def test_labels_and_types_are_enums_and_nodes_a_discriminated_union() -> None:
     assert props["properties"]["dof"]["type"] == "integer" and props["properties"]["dof"]["maximum"] == 2**63 - 1
     assert props["properties"]["payload_kg"]["type"] == "number"
     edge_in = schemas["EdgeIn"]
-    assert set(edge_in["discriminator"]["mapping"]) == set(ONTOLOGY.relationships)
+    assert set(edge_in["discriminator"]["mapping"]) == set(ONTOLOGY.relationships) - ONTOLOGY.owned_relationships
     assert schemas["Hop"]["properties"]["types"]["items"]["enum"] == sorted(ONTOLOGY.relationships)
     assert schemas["NodeOut"]["properties"]["label"]["enum"] == sorted(ONTOLOGY.labels)
 
@@ -47,3 +48,39 @@ def test_every_status_code_that_can_come_back_is_documented() -> None:
     assert problem == {"$ref": "#/components/schemas/Problem"}
     label = next(p for p in paths["/v1/nodes"]["get"]["parameters"] if p["name"] == "label")
     assert label["schema"]["enum"] == sorted(ONTOLOGY.labels)
+
+
+def test_what_the_service_owns_is_not_in_the_request_schema() -> None:
+    schemas = spec()["components"]["schemas"]
+    configuration = schemas["ConfigurationProperties"]["properties"]
+    assert {"name", "n_agents"} <= set(configuration)
+    assert not ONTOLOGY.label("Configuration").owned_properties & set(configuration)
+    assert "fused" not in schemas["SimilarToEdgeProperties"]["properties"]
+
+
+def test_every_route_reads_json_as_json_schema_does() -> None:
+    from fastapi.routing import APIRoute, iter_route_contexts
+
+    from services.api.json_body import JsonSchemaRoute
+
+    app = create_app(Settings(env="test"))
+    routes = [c.original_route for c in iter_route_contexts(app.routes)]
+    api = [r for r in routes if isinstance(r, APIRoute) and r.include_in_schema]
+    assert len(api) > 20
+    assert [r.path for r in api if not isinstance(r, JsonSchemaRoute)] == []
+
+
+def test_422s_a_schema_valid_request_can_get_name_their_rules() -> None:
+    from services.api.openapi import RULES_BEYOND_SCHEMA
+
+    paths = spec()["paths"]
+    rules = {
+        (path, method): set(op["responses"]["422"].get(RULES_BEYOND_SCHEMA, []))
+        for path, ops in paths.items()
+        for method, op in ops.items()
+        if "422" in op["responses"]
+    }
+    assert rules[("/v1/ingest", "post")] >= {"duplicate", "dangling_reference", "endpoint_not_allowed"}
+    assert rules[("/v1/ingest/csv", "post")] == {"*"}
+    assert rules[("/v1/nodes", "get")] == {"bad_cursor"}
+    assert rules[("/v1/nodes/{node_id}/neighbors", "get")] == set()

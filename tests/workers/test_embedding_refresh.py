@@ -59,9 +59,7 @@ def _wait(condition: Any, timeout: float, what: str, worker: WorkerProcess) -> N
 
 
 @pytest.fixture
-def seeded_api(
-    worker_settings: Settings, redis_up: RedisServer, clean_graph: neo4j.Driver
-) -> Iterator[TestClient]:
+def seeded_api(worker_settings: Settings, redis_up: RedisServer, clean_graph: neo4j.Driver) -> Iterator[TestClient]:
     settings = worker_settings.model_copy(
         update={"embedding_refresh_debounce_s": DEBOUNCE_S, "embedding_model_recheck_s": 0.0}
     )

@@ -123,11 +123,12 @@ async def ingest_csv(
 def _stream(part: Part) -> IO[bytes] | None:
     if part is None:
         return None
-    return part.file if isinstance(part, UploadFile) else io.BytesIO(part.encode("utf-8"))
+    return io.BytesIO(part.encode("utf-8")) if isinstance(part, str) else part.file
 
 
 async def _read(part: UploadFile | str) -> bytes:
-    return await part.read() if isinstance(part, UploadFile) else part.encode("utf-8")
+    # A file part arrives as Starlette's UploadFile, which FastAPI's subclasses: test for text.
+    return part.encode("utf-8") if isinstance(part, str) else await part.read()
 
 
 def _utf8(raw: bytes, file: str) -> str:
