@@ -96,13 +96,13 @@ def test_non_finite_csv_number_is_a_422(api: TestClient, clean_graph: neo4j.Driv
 
 
 def test_non_finite_json_number_is_a_422(api: TestClient, clean_graph: neo4j.Driver) -> None:
-    # Python's JSON parser accepts the NaN/Infinity literals, so they reach validation.
+    # NaN and Infinity are not JSON (Python's own parser would take them): a malformed body.
     body = b'{"nodes": [{"id": "r", "label": "Resource", "properties": {"name": "r", "payload_kg": NaN}}]}'
     response = api.post("/v1/ingest", content=body, headers={"content-type": "application/json"})
-    assert_problem_422(response, "nodes[0].properties.payload_kg")
+    assert [v["type"] for v in assert_problem_422(response)] == ["json_invalid"]
     query = b'{"start": {"label": "Resource", "where": [{"property": "payload_kg", "op": "<", "value": Infinity}]}}'
     response = api.post("/v1/query", content=query, headers={"content-type": "application/json"})
-    assert_problem_422(response, "start.where[0].value")
+    assert [v["type"] for v in assert_problem_422(response)] == ["json_invalid"]
     assert count_graph(clean_graph) == (0, 0)
 
 

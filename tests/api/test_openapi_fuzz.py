@@ -19,6 +19,7 @@ from pathlib import Path
 
 import httpx
 import neo4j
+import pytest
 
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import REPO_ROOT, Settings
@@ -38,8 +39,11 @@ WARM_UP = {
 }
 """One request to each route that imports a library on first use (torch, igraph, spaCy),
 so the import, a start-up cost, is not timed against schemathesis' 10 s per response."""
+RUN_TIMEOUT_S = 1800
+"""The whole run's bound; on a loaded 2-core machine it takes well over the suite's 900 s default."""
 
 
+@pytest.mark.timeout(RUN_TIMEOUT_S + 300)
 def test_schemathesis_finds_no_failure(
     live_server: LiveServer, neo4j_settings: Settings, clean_graph: neo4j.Driver, tmp_path: Path
 ) -> None:
@@ -77,5 +81,5 @@ def test_schemathesis_finds_no_failure(
         str(tmp_path),
     ]
     env = {**os.environ, "SCHEMATHESIS_HOOKS": HOOKS, "PYTHONPATH": str(REPO_ROOT)}
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=1800, check=False, cwd=tmp_path, env=env)
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=RUN_TIMEOUT_S, check=False, cwd=tmp_path, env=env)
     assert done.returncode == 0, done.stdout[-12000:] + done.stderr[-2000:]
