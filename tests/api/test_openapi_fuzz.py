@@ -81,5 +81,7 @@ def test_schemathesis_finds_no_failure(
         str(tmp_path),
     ]
     env = {**os.environ, "SCHEMATHESIS_HOOKS": HOOKS, "PYTHONPATH": str(REPO_ROOT)}
-    done = subprocess.run(cmd, capture_output=True, text=True, timeout=RUN_TIMEOUT_S, check=False, cwd=tmp_path, env=env)
+    done = subprocess.run(
+        cmd, capture_output=True, text=True, timeout=RUN_TIMEOUT_S, check=False, cwd=tmp_path, env=env
+    )
     assert done.returncode == 0, done.stdout[-12000:] + done.stderr[-2000:]
