@@ -33,7 +33,12 @@ def main() -> None:
     _, meta = load_policy_artifact(args.policy)
     layer = SafetyConfig.from_dict(deployed_safety(meta) or SafetyConfig().to_dict())
     cpu0 = time.process_time()
-    out: dict[str, Any] = {"benchmark": "policy_safety", "policy": str(args.policy), "sha256": meta["sha256"]}
+    out: dict[str, Any] = {
+        "benchmark": "policy_safety",
+        "policy": str(args.policy),
+        "sha256": meta["sha256"],
+        "trained_under_layer": bool(meta["train_config"].get("safety_layer")),
+    }
     out["eval_config"] = ev.to_dict()
     name = f"policy_safety_s{meta['seed']}"
     out["command"] = f"python bench/bench_policy_safety.py --policy {args.policy} {output_flag(args)}"

@@ -79,7 +79,8 @@ def _policy_rows(results_dir: Path) -> list[list[str]]:
     rows = []
     for path in sorted(results_dir.glob("policy_safety_*.json")):
         data = json.loads(path.read_text(encoding="utf-8"))
-        name = f"shared SAC `{Path(data['policy']).name}` (trained without the layer)"
+        trained = "under" if data.get("trained_under_layer") else "without"
+        name = f"shared SAC `{Path(data['policy']).name}` (trained {trained} the layer, `{path.stem}`)"
         for tag, layer in (("with_layer", True), ("without_layer", False)):
             if f"eval_{tag}" in data:
                 rows.append(_row(name, layer, data[f"eval_{tag}"], data.get(f"holdout_{tag}")))
