@@ -135,9 +135,12 @@ async def closed_loop(request: Request, *, concurrency: int, count: int, time_ca
 
 
 @contextlib.contextmanager
-def api_server(settings: Settings, port: int, log_path: Path) -> Iterator[str]:
+def api_server(
+    settings: Settings, port: int, log_path: Path, *, extra_env: dict[str, str] | None = None
+) -> Iterator[str]:
     env = {
         **os.environ,
+        **(extra_env or {}),
         "IKG_ENV": "dev",
         "IKG_API_KEYS": f"{API_KEY}:read",
         "IKG_NEO4J_URI": settings.neo4j_uri,

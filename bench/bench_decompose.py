@@ -1,14 +1,22 @@
-"""Latency of ``POST /v1/decompose`` and ``/v1/configure``, and the graph analytics behind them.
+"""Latency of ``POST /v1/decompose`` and ``/v1/configure`` with and without the semantic
+steps, of the reuse answer to the paper's example, and of the graph analytics behind them.
 
 In a dedicated Neo4j started here (port 18640, data under var/bench), two graphs in turn:
 
-  * ``seed``: the files of schema/seed/ (about 100 nodes);
-  * ``100k``: the same seed plus the generated IKG of ``bench_ingest_throughput``
+  * ``seed``: what ``ikg seed`` (so ``make run``) builds: the files of schema/seed/ and the
+    committed policies (about 100 nodes);
+  * ``100k``: the same plus the generated IKG of ``bench_ingest_throughput``
     (2000 robot cells x 50 nodes and 150 edges = 100k nodes, 300k edges).
 
-For each, the analytics are refreshed (PageRank + Louvain cached on the nodes), a real
-uvicorn API is started on port 18641 and the paper's example and a paraphrase are posted in
-turn, one request at a time (closed loop, warm-up first). p50/p99 per endpoint.
+For each, the analytics are refreshed (PageRank + Louvain cached on the nodes) and the
+embedding model is trained on the whole graph (as ``ikg seed`` does; default
+hyper-parameters unless ``--epochs``). Then a real uvicorn API is started on port 18641
+once per method set (``IKG_DECOMPOSITION_METHODS``: ``rules``, the semantic steps off, and
+``rules+semantic+maxprob``, all on), and the paper's example and a paraphrase are posted
+in turn, one request at a time (closed loop, warm-up first), round-robin with a one-read
+baseline. p50/p99 per endpoint. Last, a Policy is registered for the configuration the
+paper's example gets on the 100k graph (its ``config_hash``, success 0.9, collisions 0.01)
+and the paper's example alone is posted again: the reuse answer.
 
 On the 100k graph the analytics run with igraph (the choice) and networkx (the alternative)
 in the same run, on the same edge list: whole-graph PageRank (Eq. 5) and Louvain (Eq. 6),
@@ -52,18 +60,26 @@ from bench_ingest_throughput import (  # noqa: E402
     write_json,
 )
 
-from services.cli.graph_commands import default_seed_files  # noqa: E402
 from services.core.results import add_output_options, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.decomposition import analytics  # noqa: E402
+from services.decomposition.marl_spec import MarlSpec, build_env_config  # noqa: E402
 from services.decomposition.models import PAPER_EXAMPLE, PARAPHRASE_EXAMPLE  # noqa: E402
+from services.decomposition.semantic import METHOD_SETS  # noqa: E402
+from services.decomposition.semantic_index import ensure_embeddings  # noqa: E402
+from services.embedding.config import EmbeddingConfig  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
-from services.seed.loader import seed_files  # noqa: E402
+from services.jobs.sync_graph import SyncGraph  # noqa: E402
+from services.policies.packaging import PolicyMetrics, policy_properties  # noqa: E402
+from services.seed.default import seed_default  # noqa: E402
 
 NEO4J_PORT = 18640
 API_PORT = 18641
 BENCH_VAR = REPO_ROOT / "var" / "bench"
 BODIES = [PAPER_EXAMPLE, PARAPHRASE_EXAMPLE]
+MEASURED_METHOD_SETS = (METHOD_SETS[0], METHOD_SETS[-1])
+"""Semantic steps off (rules only) and all on."""
+REUSE_POLICY = "policy:bench_reuse"
 
 
 @contextlib.contextmanager
@@ -86,14 +102,20 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, max(0, round(q * (len(ordered) - 1))))]
 
 
-def latency(base: str, requests: int, warmup: int) -> dict[str, Any]:
+def latency(base: str, requests: int, warmup: int, *, reuse_only: bool = False) -> dict[str, Any]:
     """Round-robin over the two endpoints and a one-read baseline (``GET /v1/nodes/{id}``), so
-    the machine's load at any moment weighs on all three alike."""
-    calls = {
+    the machine's load at any moment weighs on all three alike. ``reuse_only``: the paper's
+    example on /v1/configure (answered by reuse) and the baseline."""
+    calls: dict[str, Any] = {
         "/v1/decompose": lambda http, i: http.post("/v1/decompose", json=BODIES[i % 2]),
         "/v1/configure": lambda http, i: http.post("/v1/configure", json=BODIES[i % 2]),
         "GET /v1/nodes/{id} (baseline)": lambda http, i: http.get("/v1/nodes/resource:ur5"),
     }
+    if reuse_only:
+        calls = {
+            "/v1/configure (paper example, reuse answer)": lambda http, i: http.post("/v1/configure", json=BODIES[0]),
+            "GET /v1/nodes/{id} (baseline)": calls["GET /v1/nodes/{id} (baseline)"],
+        }
     times: dict[str, list[float]] = {name: [] for name in calls}
     with httpx.Client(base_url=base, headers={"X-API-Key": API_KEY}, timeout=600) as http:
         t0 = time.perf_counter()  # the first request builds the term lexicon of the graph
@@ -162,6 +184,54 @@ async def load_100k(settings: Settings, cells: int) -> dict[str, Any]:
         await client.close()
 
 
+async def train_embeddings(settings: Settings, epochs: int) -> dict[str, Any]:
+    """The embedding model over the whole graph, as ``ikg seed`` trains it (``epochs`` other
+    than the default: the same model with fewer passes)."""
+    from services.embedding import train_model
+
+    client = GraphClient(settings)
+    t0 = time.perf_counter()
+    try:
+        if epochs == EmbeddingConfig().epochs:
+            version = await ensure_embeddings(client, settings)
+        else:
+            version = (await train_model(client, settings, config=EmbeddingConfig(epochs=epochs))).version
+    finally:
+        await client.close()
+    return {"version": int(version), "epochs": epochs, "seconds": round(time.perf_counter() - t0, 1)}
+
+
+def make_paper_example_reusable(settings: Settings, base: str) -> dict[str, Any]:
+    """Register a Policy for the configuration the paper's example gets, as a finished job
+    writes one back: its config_hash, TRAINED_WITH the chosen Configuration, SOLVED_BY."""
+    answer = httpx.post(f"{base}/v1/configure", json=PAPER_EXAMPLE, headers={"X-API-Key": API_KEY}, timeout=600)
+    answer.raise_for_status()
+    body = answer.json()
+    spec = MarlSpec.model_validate(body["marl_spec"])
+    metrics = PolicyMetrics(
+        success_rate=0.9, collision_rate=0.01, eval_episodes=100, train_success_rate=0.9, trained_steps=0,
+        wall_time_s=0.0, seed=0,
+    )  # fmt: skip
+    graph = SyncGraph(settings)
+    try:
+        graph.write(
+            "policies/register_policy",
+            policy_id=REUSE_POLICY,
+            policy=policy_properties(
+                name="Bench policy for the paper's example", env=build_env_config(spec),
+                config_hash=body["config_hash"], sha256="0" * 64, metrics=metrics, versions={}, curve=[],
+                curve_sha256=None, job_id=None, source="bench/bench_decompose.py (reuse latency)",
+            ),
+            configuration_id=body["base"]["id"],
+            configuration={},
+            task_id="task:multi_robot_reaching",
+            resource_ids=["resource:ur5"],
+        )  # fmt: skip
+    finally:
+        graph.close()
+    return {"policy": REUSE_POLICY, "config_hash": body["config_hash"], "configuration": body["base"]["id"]}
+
+
 async def refresh(settings: Settings) -> dict[str, Any]:
     client = GraphClient(settings)
     try:
@@ -178,7 +248,7 @@ async def refresh(settings: Settings) -> dict[str, Any]:
 def run(args: argparse.Namespace) -> dict[str, Any]:
     results: dict[str, Any] = {"graphs": {}}
     with neo4j_server() as settings:
-        asyncio.run(seed_files(default_seed_files(), settings=settings))
+        seed_default(settings)
         for name in ("seed", "100k"):
             print(f"[{name}]", flush=True)
             entry: dict[str, Any] = {}
@@ -192,9 +262,18 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
             print(f"  refresh {info['refresh']}", flush=True)
             if name == "100k":
                 entry["analytics"] = compare_analytics(info["graph"], info["config_ids"], info["local"])
+            entry["embedding"] = asyncio.run(train_embeddings(settings, args.epochs))
+            print(f"  embedding model {entry['embedding']}", flush=True)
             entry["loadavg_before"] = [round(x, 2) for x in os.getloadavg()]
-            with api_server(settings, API_PORT, BENCH_VAR / "decompose-uvicorn.log") as base:
-                entry["latency"] = latency(base, args.requests, args.warmup)
+            entry["latency"] = {}
+            for methods in MEASURED_METHOD_SETS:
+                print(f"  methods {methods}", flush=True)
+                env = {"IKG_DECOMPOSITION_METHODS": methods}
+                with api_server(settings, API_PORT, BENCH_VAR / "decompose-uvicorn.log", extra_env=env) as base:
+                    entry["latency"][methods] = latency(base, args.requests, args.warmup)
+                    if methods == MEASURED_METHOD_SETS[-1] and name == "100k":
+                        entry["reuse"] = make_paper_example_reusable(settings, base)
+                        entry["reuse"]["latency"] = latency(base, args.requests, args.warmup, reuse_only=True)
             entry["loadavg_after"] = [round(x, 2) for x in os.getloadavg()]
             results["graphs"][name] = entry
             write_json(BENCH_VAR / "decompose.partial.json", results)
@@ -207,13 +286,18 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--warmup", type=int, default=20)
     parser.add_argument("--cells", type=int, default=2000, help="Generated cells (50 nodes each).")
     add_output_options(parser, "decompose")
+    parser.add_argument(
+        "--epochs", type=int, default=EmbeddingConfig().epochs, help="Embedding training passes (default: the model's)."
+    )
     args = parser.parse_args(argv)
     install_sigterm()
     started = datetime.now(UTC).isoformat()
     results = run(args)
     payload = {
         "benchmark": "decompose",
-        "command": "python bench/bench_decompose.py" + (f" --cells {args.cells}" if args.cells != 2000 else ""),
+        "command": "python bench/bench_decompose.py"
+        + (f" --cells {args.cells}" if args.cells != 2000 else "")
+        + (f" --epochs {args.epochs}" if args.epochs != EmbeddingConfig().epochs else ""),
         "started_at": started,
         "machine": machine_info(),
         "versions": package_versions("neo4j", "fastapi", "igraph", "networkx", "scipy"),
@@ -221,6 +305,8 @@ def main(argv: list[str] | None = None) -> int:
             "requests": args.requests,
             "warmup": args.warmup,
             "cells": args.cells,
+            "epochs": args.epochs,
+            "method_sets": list(MEASURED_METHOD_SETS),
             "bodies": ["paper example", "paraphrase"],
             "concurrency": 1,
         },  # fmt: skip

@@ -83,6 +83,7 @@ def eval_cmd(
         "--methods",
         help="Method sets to run, each over every case: " + ", ".join(METHOD_SETS),
     ),
+    split: str = typer.Option("all", help="Run the cases of one split only: tune, heldout or all."),
     out: Path | None = typer.Option(None, help=f"Write the report JSON here; {describe(EVAL_NAME)}."),
     update_results: bool = typer.Option(False, help="Replace the committed result the docs read."),
     verbose: bool = typer.Option(False, "--verbose", "-v", help="One line per case (last method set)."),
@@ -91,16 +92,19 @@ def eval_cmd(
     method set (rules only; + semantic; + max-prob) and per split (tune, held-out)."""
     from services.core.settings import get_settings
     from services.decomposition import analytics
-    from services.decomposition.evaluation import Report, evaluate, load_cases
-    from services.decomposition.semantic_index import cli_semantic_index, ensure_embeddings
+    from services.decomposition.embedding_index import GraphEmbeddingIndex
+    from services.decomposition.evaluation import SPLITS, Report, evaluate, load_cases
+    from services.decomposition.semantic_index import ensure_embeddings
     from services.graph.client import GraphClient
     from services.seed.default import seed_default
 
     unknown = sorted(set(methods) - set(METHOD_SETS))
     if unknown:
         raise typer.BadParameter(f"unknown method set(s) {unknown}; choose from {list(METHOD_SETS)}")
+    if split not in ("all", *SPLITS):
+        raise typer.BadParameter(f"split must be all, {' or '.join(SPLITS)}")
     settings = get_settings().model_copy(update={"decomposition_cache_ttl_s": 0.0})
-    loaded = load_cases(cases)
+    loaded = [c for c in load_cases(cases) if split in ("all", c.split)]
     if seed:
         seed_default(settings)
 
@@ -111,7 +115,7 @@ def eval_cmd(
             if seed:
                 version = await ensure_embeddings(client, settings)
                 await analytics.refresh(client, damping=settings.decomposition_damping)
-            index = await cli_semantic_index(client)
+            index = GraphEmbeddingIndex(client)  # every step: each method set restricts it itself
             reports = []
             for method_set in (m for m in METHOD_SETS if m in methods):
                 with typer.progressbar(length=len(loaded), label=f"{method_set:<24}", file=sys.stderr) as bar:
@@ -130,6 +134,7 @@ def eval_cmd(
         "command": "ikg decompose eval",
         "cases_file": str(cases.resolve().relative_to(REPO_ROOT)),
         "seeded_like_make_run": seed,
+        "split": split,
         "embedding_model_version": version,
         "reports": [r.model_dump(mode="json") for r in reports],
     }

@@ -23,6 +23,7 @@ MIN_API_KEY_CHARS = 32
 guessing over the network (``openssl rand -hex 24`` gives 48)."""
 
 Scope = Literal["read", "write"]
+DecompositionMethods = Literal["rules", "rules+semantic", "rules+semantic+maxprob"]
 
 
 class Settings(BaseSettings):
@@ -171,6 +172,9 @@ class Settings(BaseSettings):
     a retrained, replaced or deleted model node is picked up within this time."""
 
     # --- decomposition (Algorithm 1: /v1/decompose, /v1/configure) ---------------------
+    decomposition_methods: DecompositionMethods = "rules+semantic+maxprob"
+    """Which search steps of Algorithm 1 run: ``rules`` (no embeddings at all, also none for
+    SEM_D), ``rules+semantic`` (Eq. 2 and SEM_D, no Find_maxprob_task) or all of them."""
     decomposition_lambda: float = Field(default=0.2, ge=-1.0, le=1.0)
     """lambda: the least cosine of every embedding sub-task, Find_maxprob_task's best match
     (Eq. 3) and Task_search_semantic's cos(h + e, t) (Eq. 2). The seed's embeddings put true

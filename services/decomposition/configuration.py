@@ -120,28 +120,35 @@ def configurations_for(
 
     1. the sub-tasks the request names (not only its resources' components carry them),
        through their own cases and the cases of the context tasks it is an instance of;
+       a context case competes with a sub-task's own cases only when the context task is
+       of the sub-task's kind (a reaching case for "reach"; not a disassembly case for
+       "pick battery module", whose own case is the more specific record);
     2. else every sub-task, through the cases of those context tasks;
     3. else every sub-task, through any case it reaches.
 
     A component-only sub-task says what the robot *can* do, not what the task asks: the
     gripper's "hold" case (hold and weld) is no evidence for a reaching task."""
 
-    def search(ids: list[str], keep: Callable[[dict[str, Any]], bool]) -> list[CandidateConfig]:
+    def of_instance(row: dict[str, Any]) -> bool:
+        return row.get("via") is not None and str(row["via"]) in instances
+
+    def named_evidence(tid: str) -> list[dict[str, Any]]:
+        own = [r for r in rows.get(tid, []) if r.get("via") is None]
+        context = [r for r in rows.get(tid, []) if of_instance(r)]
+        return own + [r for r in context if not own or r.get("via_kind") == r.get("kind")]
+
+    def search(ids: list[str], usable: Callable[[str], list[dict[str, Any]]]) -> list[CandidateConfig]:
         out = []
         for tid in ids:
-            usable = [r for r in rows.get(tid, []) if keep(r)]
-            found = find_configuration(tid, usable, resource_id=resource_id, n_agents=n_agents)
+            found = find_configuration(tid, usable(tid), resource_id=resource_id, n_agents=n_agents)
             if found is not None:
                 out.append(found)
         return out
 
-    def of_instance(row: dict[str, Any]) -> bool:
-        return row.get("via") is not None and str(row["via"]) in instances
-
     return (
-        search(named, lambda r: r.get("via") is None or of_instance(r))
-        or search(subtasks, of_instance)
-        or search(subtasks, lambda r: True)
+        search(named, named_evidence)
+        or search(subtasks, lambda tid: [r for r in rows.get(tid, []) if of_instance(r)])
+        or search(subtasks, lambda tid: rows.get(tid, []))
     )
 
 

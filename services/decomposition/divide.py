@@ -33,8 +33,9 @@ from services.graph.client import GraphClient
 MAX_COMPONENTS_PER_RESOURCE = 64
 MENTION_LABELS = {"ObjectEntity", "Task", "TaskSpace", "EnvironmentFactor", "Constraint", "TaskFunction"}
 TASK_MENTION_MIN = 0.45
-"""A Task named by at least half its words (scattered) is a component; rule search keeps
-it only inside the task context."""
+"""A Task or Object entity the description names by at least half its specificity
+(scattered words score 0.9 of their coverage) is a component; rule search keeps a Task
+only inside the task context."""
 CONTEXT_SHARE = 0.75
 """Context tasks score at least this share of the best one (or are named in full)."""
 SIMULATABLE_KINDS = {"robot"}
@@ -175,7 +176,7 @@ def _object_components(task: TaskRequest, lexicon: Lexicon, mentions: list[Menti
             Component(key=f"request.objects[{i}]", kind="object", text=text, node=node, source=f"request.objects[{i}]")
         )
     for m in mentions:
-        if m.entry.label == "ObjectEntity" and m.score >= 1.0:
+        if m.entry.label == "ObjectEntity" and m.score >= TASK_MENTION_MIN:
             out.append(
                 Component(
                     key=m.entry.id,
@@ -222,7 +223,8 @@ def choose_context(
       named in full;
     - when that leaves several and none is an instance (only resources and shared
       sub-tasks point at them), the one whose own text the description's words describe
-      best (``described``: id -> TF-IDF cosine), if any shares a word."""
+      best (``described``: id -> TF-IDF cosine), if any shares a word. A few shared words
+      choose where the sub-tasks belong; they do not make the request an instance of it."""
     pool = [c for c in ranked if c.task.instance] or ranked
     if not pool:
         return []
@@ -235,7 +237,7 @@ def choose_context(
         if len(winners) == 1:
             task = winners[0].task
             evidence = sorted([*task.evidence, f"DESCRIBED {best:.3f}"])
-            return [replace(winners[0], task=task.model_copy(update={"evidence": evidence, "instance": True}))]
+            return [replace(winners[0], task=task.model_copy(update={"evidence": evidence}))]
     return chosen
 
 
@@ -264,7 +266,9 @@ async def task_context(
         named = any(e["rel"] == "NAMED" and float(e["weight"]) >= 1.0 for e in row["evidence"])
         ranked.append(ContextCandidate(task, named, frozenset(str(s) for s in row["subtasks"])))
     ranked.sort(key=lambda c: (-c.task.score, c.task.node.id))
-    chosen = choose_context(ranked, lambda ids: lexicon.describes(text, ids))
+    # The words a mention already explains are evidence through it, not again as description.
+    explained = {w for m in mentions for w in m.words}
+    chosen = choose_context(ranked, lambda ids: lexicon.describes(text, ids, ignore=explained))
     if not chosen:
         return [], None
     return [c.task for c in chosen], frozenset(s for c in chosen for s in c.subtasks)

@@ -9,8 +9,9 @@ sub-tasks when there is a context, as for rule search.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal, Protocol
+from typing import Protocol, get_args
 
+from services.core.settings import DecompositionMethods
 from services.decomposition.models import Component, GraphRef, PathStep, SubTask, Unresolved
 
 
@@ -59,9 +60,10 @@ class NoEmbeddings:
         return None
 
 
-MethodSet = Literal["rules", "rules+semantic", "rules+semantic+maxprob"]
-METHOD_SETS: tuple[MethodSet, ...] = ("rules", "rules+semantic", "rules+semantic+maxprob")
-"""Which of Algorithm 1's search steps run: what the evaluation compares."""
+MethodSet = DecompositionMethods
+METHOD_SETS: tuple[MethodSet, ...] = get_args(DecompositionMethods)
+"""Which of Algorithm 1's search steps run (``IKG_DECOMPOSITION_METHODS``); the evaluation
+compares them."""
 
 
 class WithoutMaxprob:

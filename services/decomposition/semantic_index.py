@@ -8,7 +8,7 @@ from typing import Any
 
 from services.core.settings import Settings
 from services.decomposition.embedding_index import GraphEmbeddingIndex
-from services.decomposition.semantic import SemanticIndex
+from services.decomposition.semantic import SemanticIndex, index_for
 from services.graph.client import GraphClient
 
 Progress = Callable[[int, float], None]
@@ -16,17 +16,18 @@ Progress = Callable[[int, float], None]
 
 
 def semantic_index(app: Any, client: GraphClient) -> SemanticIndex:
-    """The app's index over the graph embeddings (it finds nothing while no model exists)."""
+    """The app's index over the graph embeddings (it finds nothing while no model exists),
+    with the search steps ``IKG_DECOMPOSITION_METHODS`` allows."""
     index = getattr(app.state, "semantic_index", None)
     if index is None:
-        index = GraphEmbeddingIndex(client)
+        index = index_for(client.settings.decomposition_methods, GraphEmbeddingIndex(client))
         app.state.semantic_index = index
     return index  # type: ignore[no-any-return]
 
 
 async def cli_semantic_index(client: GraphClient) -> SemanticIndex:
-    """The index for command-line runs (no app)."""
-    return GraphEmbeddingIndex(client)
+    """The index for command-line runs (no app), with the steps ``IKG_DECOMPOSITION_METHODS`` allows."""
+    return index_for(client.settings.decomposition_methods, GraphEmbeddingIndex(client))
 
 
 async def ensure_embeddings(client: GraphClient, settings: Settings, *, progress: Progress | None = None) -> int:

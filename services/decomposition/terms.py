@@ -131,10 +131,12 @@ class Lexicon:
         unique = set(phrase)
         return sum(self.weight(w) for w in unique & present) / sum(self.weight(w) for w in unique)
 
-    def describes(self, text: str, ids: list[str]) -> dict[str, float]:
-        """How well the words of ``text`` describe each top-level Task: the cosine of their
-        idf-weighted word sets (the fuzzy rule over a Task's own text)."""
-        words = set(tokens(text)) - WORDS_FOR_NUMBERS.keys()  # a count says nothing about the kind of task
+    def describes(
+        self, text: str, ids: list[str], *, ignore: set[str] | frozenset[str] = frozenset()
+    ) -> dict[str, float]:
+        """How well the words of ``text`` (but ``ignore``) describe each top-level Task: the
+        cosine of their idf-weighted word sets (the fuzzy rule over a Task's own text)."""
+        words = set(tokens(text)) - WORDS_FOR_NUMBERS.keys() - ignore  # a count says nothing about the task
         norm = math.sqrt(sum(self.weight(w) ** 2 for w in words))
         out = {}
         for node_id in ids:

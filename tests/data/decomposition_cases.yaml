@@ -2227,3 +2227,615 @@ cases:
     unresolved_resources:
     - Robotiq 2F-85
   split: heldout
+- name: Steer flanges onto goals
+  covers:
+  - config:two_ur5_line_1m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Steer flanges onto goals
+    description: Two arms each steer their flange onto an assigned goal without brushing against the other
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+    context:
+    - task:multi_robot_reaching
+  split: tune
+- name: Home in on random goals
+  covers:
+  - config:single_ur5_reaching
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Home in on random goals
+    description: A single UR5 repeatedly homes in on random goal poses in front of it
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    configuration: config:single_ur5_reaching
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 200
+    context:
+    - task:multi_robot_reaching
+  split: tune
+- name: Seven arms at one table
+  covers:
+  - config:four_ur5_square_2m
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Seven arms at one table
+    description: Seven UR5 arms share a table and every one must arrive at its own goal pose without contact
+    resources:
+    - name: UR5
+      count: 7
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:four_ur5_square_2m
+    fallback: false
+    config:
+      n_agents: 7
+      horizon: 250
+    context:
+    - task:multi_robot_reaching
+  split: tune
+- name: Take parts out of a crate
+  covers:
+  - config:ur5_pick_tray
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Take parts out of a crate
+    description: One arm takes parts out of a shallow crate at x 0.4 m
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration:
+    - config:ur5_pick_tray
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context:
+    - task:multi_robot_reaching
+  split: tune
+- name: Unload crates onto a pallet
+  covers:
+  - config:ur5_pick_tray
+  - config:ur5_place_tray
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Unload crates onto a pallet
+    description: Two UR5 arms unload parts from crates and stack them on a pallet
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration:
+    - config:ur5_pick_tray
+    - config:ur5_place_tray
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 300
+    context:
+    - task:multi_robot_reaching
+  split: tune
+- name: Drop workpieces into the feeder
+  covers:
+  - config:ur5_place_tray
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Drop workpieces into the feeder
+    description: One arm drops workpieces into the feeder bin at x 0.4 m
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration:
+    - config:ur5_place_tray
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context:
+    - task:multi_robot_reaching
+  split: tune
+- name: Clamp a flange, run a bead
+  covers:
+  - config:two_ur5_hold_weld
+  - task:hold
+  - task:move
+  - task:weld_with_held_part
+  - unseen_wording
+  request:
+    name: Clamp a flange, run a bead
+    description: 'Two arms: one clamps a pipe flange in position while the other runs a bead along its joint'
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:hold
+    - task:move
+    configuration: config:two_ur5_hold_weld
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 500
+    context:
+    - task:weld_with_held_part
+  split: tune
+- name: Three fixture a rail, one fuses it
+  covers:
+  - config:two_ur5_hold_weld
+  - task:hold
+  - task:move
+  - task:weld_with_held_part
+  - unseen_wording
+  request:
+    name: Three fixture a rail, one fuses it
+    description: 'Four arms: three fixture a chassis rail, the fourth fuses it with an arc torch'
+    resources:
+    - name: UR5
+      count: 4
+  expect:
+    status: 200
+    subtasks:
+    - task:hold
+    - task:move
+    configuration: config:two_ur5_hold_weld
+    fallback: false
+    config:
+      n_agents: 4
+      horizon: 500
+    context:
+    - task:weld_with_held_part
+  split: tune
+- name: Clear coat on a hood
+  covers:
+  - fallback
+  - task:move
+  - task:rotate
+  - task:spray_painting
+  - unseen_wording
+  request:
+    name: Clear coat on a hood
+    description: Two arms put a clear coat on a hood, the gun kept square to the surface
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:move
+    - task:rotate
+    configuration: null
+    fallback: true
+    config:
+      n_agents: 2
+    context:
+    - task:spray_painting
+  split: tune
+- name: Enamel on a tailgate panel
+  covers:
+  - fallback
+  - task:move
+  - task:rotate
+  - task:spray_painting
+  - unseen_wording
+  request:
+    name: Enamel on a tailgate panel
+    description: One arm applies enamel to a tailgate panel in even strokes
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:move
+    - task:rotate
+    configuration: null
+    fallback: true
+    config:
+      n_agents: 1
+    context:
+    - task:spray_painting
+  split: tune
+- name: Dismantle a traction unit
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Dismantle a traction unit
+    description: Three UR5 arms dismantle a used car traction unit, each handling one part
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 400
+    context:
+    - task:ev_battery_disassembly
+  split: tune
+- name: Undo the top plate bolts
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Undo the top plate bolts
+    description: Two UR5 arms undo the bolts that fasten the top plate of a traction unit
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 400
+    context:
+    - task:ev_battery_disassembly
+  split: tune
+- name: Suction tool takes the top plate off
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:remove_cover
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Suction tool takes the top plate off
+    description: One UR5 with a suction tool takes the top plate off an opened traction unit
+    resources:
+    - name: UR5
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:remove_cover
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 400
+    context:
+    - task:ev_battery_disassembly
+  split: tune
+- name: Clip the voltage sense leads
+  covers:
+  - config:three_ur5_battery_time
+  - task:cut_cables
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Clip the voltage sense leads
+    description: Two UR5 arms clip the voltage sense leads between the cell blocks of a traction unit
+    resources:
+    - name: UR5
+      count: 2
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:cut_cables
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 400
+    context:
+    - task:ev_battery_disassembly
+  split: tune
+- name: Carry cell blocks to a shelf
+  covers:
+  - config:two_ur5_module_cost
+  - task:ev_battery_disassembly
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Carry cell blocks to a shelf
+    description: Three UR5 arms carry cell blocks from an opened traction unit to a sorting shelf
+    resources:
+    - name: UR5
+      count: 3
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    configuration: config:two_ur5_module_cost
+    fallback: false
+    config:
+      n_agents: 3
+      horizon: 300
+    context:
+    - task:ev_battery_disassembly
+  split: tune
+- name: Camera spots each fastener
+  covers:
+  - config:three_ur5_battery_time
+  - task:ev_battery_disassembly
+  - task:locate_parts
+  - task:pick_module
+  - task:place_module
+  - task:unscrew
+  - unseen_wording
+  request:
+    name: Camera spots each fastener
+    description: 'Two UR5 arms and an overhead camera: the camera spots each fastener and cell block on a traction unit'
+    resources:
+    - name: UR5
+      count: 2
+    - name: machine vision system
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:unscrew
+    - task:pick_module
+    - task:place_module
+    - task:locate_parts
+    configuration: config:three_ur5_battery_time
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 400
+    context:
+    - task:ev_battery_disassembly
+  split: tune
+- name: Known arms and an unknown arm head for goals
+  covers:
+  - config:two_ur5_line_1m
+  - mixed_resources
+  - task:avoid_collision
+  - task:hold
+  - task:lift
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Known arms and an unknown arm head for goals
+    description: Two UR5 arms and a Kawasaki arm each head for a goal pose, keeping clear of one another
+    resources:
+    - name: UR5
+      count: 2
+    - name: Kawasaki RS007N
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:avoid_collision
+    configuration: config:two_ur5_line_1m
+    fallback: false
+    config:
+      n_agents: 2
+      horizon: 200
+    context:
+    - task:multi_robot_reaching
+    unresolved_resources:
+    - Kawasaki RS007N
+  split: tune
+- name: Known arm with an unknown gripper
+  covers:
+  - config:ur5_pick_tray
+  - mixed_resources
+  - task:hold
+  - task:lift
+  - task:move
+  - task:multi_robot_reaching
+  - task:pan
+  - task:pick
+  - task:place
+  - task:reach
+  - task:rotate
+  - task:support
+  - unseen_wording
+  request:
+    name: Known arm with an unknown gripper
+    description: One UR5 with a Schunk gripper takes workpieces from a crate
+    resources:
+    - name: UR5
+      count: 1
+    - name: Schunk EGP 40
+      count: 1
+  expect:
+    status: 200
+    subtasks:
+    - task:pan
+    - task:lift
+    - task:reach
+    - task:support
+    - task:rotate
+    - task:pick
+    - task:place
+    - task:hold
+    - task:move
+    configuration:
+    - config:ur5_pick_tray
+    fallback: false
+    config:
+      n_agents: 1
+      horizon: 300
+    context:
+    - task:multi_robot_reaching
+    unresolved_resources:
+    - Schunk EGP 40
+  split: tune

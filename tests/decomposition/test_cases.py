@@ -11,9 +11,11 @@ from services.decomposition.terms import tokens
 from services.seed.default import default_seed_files
 
 HELDOUT_SHA256 = "587fca78714e921c0558f25da7a0a12e144054f06250c8853f64b733cca3e553"
-"""The held-out half as frozen before the search was tuned on the other half. Changing a
-held-out case (or which cases are held out) changes this digest: do it only to correct a
-case, never to fit the search, and say so in the commit."""
+"""The held-out cases as frozen before the search was tuned: half of the 72 cases written
+first (tune cases written later join the other side). Changing a held-out case (or which
+cases are held out) changes this digest: do it only to correct a case, never to fit the
+search, and say so in the commit."""
+HELDOUT_CASES = 36
 
 
 def _seed_names() -> dict[str, str]:
@@ -33,7 +35,7 @@ def _expected_ids(case: object) -> set[str]:
 def test_the_held_out_half_is_frozen() -> None:
     cases = load_cases(DEFAULT_CASES)
     assert len(cases) >= 60
-    assert sum(c.split == "heldout" for c in cases) == len(cases) // 2
+    assert sum(c.split == "heldout" for c in cases) == HELDOUT_CASES
     assert heldout_digest(DEFAULT_CASES) == HELDOUT_SHA256
 
 

@@ -10,12 +10,14 @@ from services.decomposition.divide import ContextCandidate, choose_context
 from services.decomposition.models import GraphRef, KnownTask
 
 
-def row(config: str, *, n: int, success: float, via: str | None = None) -> dict[str, Any]:
+def row(config: str, *, n: int, success: float, via: str | None = None, kind: str = "reach") -> dict[str, Any]:
     return {
         "id": config,
         "name": config,
+        "kind": kind,
         "scope": "own" if via is None else "context",
         "via": via,
+        "via_kind": None if via is None else "reach",
         "properties": {"n_agents": n},
         "success_rate": success,
         "nodes": [{"id": config, "label": "Configuration", "name": config}],
@@ -28,7 +30,10 @@ ROWS = {
     # the gripper's hold sub-task has its own case: one arm holds, one welds
     "task:hold": [row("config:hold_weld", n=2, success=0.9), row("config:reach_2", n=2, success=0.97, via="task:mrr")],
     "task:reach": [row("config:reach_2", n=2, success=0.97), row("config:reach_4", n=4, success=0.94, via="task:mrr")],
-    "task:pick": [row("config:pick_tray", n=1, success=0.92), row("config:reach_2", n=2, success=0.97, via="task:mrr")],
+    "task:pick": [
+        row("config:pick_tray", n=1, success=0.92, kind="pick"),
+        row("config:reach_2", n=2, success=0.97, via="task:mrr", kind="pick"),
+    ],
     "task:pan": [row("config:reach_4", n=4, success=0.94, via="task:mrr")],
 }
 
@@ -59,7 +64,7 @@ def test_context_cases_apply_only_to_a_task_the_request_is_an_instance_of() -> N
         ROWS, subtasks=["task:pick", "task:pan"], named=["task:pick"], instances=frozenset({"task:mrr"}),
         resource_id="resource:ur5", n_agents=2,
     )  # fmt: skip
-    assert ids(as_instance) == ["config:reach_2"]
+    assert ids(as_instance) == ["config:pick_tray"]  # a reaching case is no record of picking
 
 
 def test_without_named_sub_tasks_the_instance_cases_then_any_case() -> None:
@@ -98,6 +103,6 @@ def test_a_tie_on_resources_alone_goes_to_the_task_the_words_describe() -> None:
     ranked = [candidate(t, 1.0, instance=False) for t in ("task:mrr", "task:paint", "task:weld")]
     chosen = choose_context(ranked, lambda ids: {"task:weld": 0.06, "task:mrr": 0.01})
     assert [c.task.node.id for c in chosen] == ["task:weld"]
-    assert chosen[0].task.instance and "DESCRIBED 0.060" in chosen[0].task.evidence
+    assert not chosen[0].task.instance and "DESCRIBED 0.060" in chosen[0].task.evidence
     undecided = choose_context(ranked, lambda ids: {})
     assert len(undecided) == 3
