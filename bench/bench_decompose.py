@@ -306,6 +306,7 @@ def main(argv: list[str] | None = None) -> int:
             "warmup": args.warmup,
             "cells": args.cells,
             "epochs": args.epochs,
+            "epochs_default": args.epochs == EmbeddingConfig().epochs,
             "method_sets": list(MEASURED_METHOD_SETS),
             "bodies": ["paper example", "paraphrase"],
             "concurrency": 1,
