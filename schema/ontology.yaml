@@ -142,6 +142,8 @@ labels:
       versions_json: {type: string, description: "Library versions the policy was trained with, as JSON."}
       curve_json: {type: string, description: "Learning curve points (timesteps, success, collision) as JSON."}
       curve_sha256: {type: string, description: "sha256 of the learning-curve PNG in the artifact store."}
+      episode_sha256: {type: string, description: "sha256 of the rendered evaluation episode (GIF) in the artifact store."}
+      onnx_sha256: {type: string, description: "sha256 of the deterministic actor exported as ONNX, in the artifact store."}
       job_id: {type: string, description: "The training job that produced the policy."}
       created_at: {type: string, description: "ISO 8601 time of the write-back."}
       fused_into: {type: string, description: "Eq. 13 fusion: id of the better policy this one was fused into."}

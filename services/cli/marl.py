@@ -125,7 +125,7 @@ _EVAL_EXTRA = [
     _param("shuffle_seed", typer.Option(None, help="Evaluate on a shuffled layout."), int | None),
     _param(
         "render",
-        typer.Option(None, help="PNG of the last episode's final poses."),
+        typer.Option(None, help="PNG of the last episode's final poses; a path ending in .gif: the whole episode."),
         Path | None,
     ),
     _param(
@@ -179,6 +179,8 @@ def eval_cmd(**values: Any) -> None:
         n = arms if arms is not None else int(meta["env_config"]["n_arms"])
         layout = LayoutSpec.compact(n).shuffled(shuffle)
         arms = n
+    # --render x.gif records the whole last episode; any other path gets its final poses.
+    gif = values["render"] is not None and Path(values["render"]).suffix.lower() == ".gif"
     report = evaluate(
         values["policy"],
         n_arms=arms,
@@ -187,9 +189,10 @@ def eval_cmd(**values: Any) -> None:
         layout=layout,
         layout_name="compact" if layout is None else f"shuffled:{shuffle}",
         env_overrides=overrides or None,
-        render_png=values["render"],
         safety=safety,
         torch_threads=ev.torch_threads,
+        render_png=None if gif else values["render"],
+        render_gif=values["render"] if gif else None,
     )
     data = report.to_dict()
     if values["as_json"]:

@@ -241,10 +241,11 @@ def _evaluate_and_write_back(
 ) -> dict[str, Any]:
     from services.marl.artifact import resolve_artifact, versions
     from services.marl.config import EvalConfig
-    from services.marl.evaluate import PolicyController, run_episodes, use_eval_threads
+    from services.marl.evaluate import LastEpisodeGif, PolicyController, run_episodes, use_eval_threads
     from services.marl.plots import plot_learning_curves
     from services.marl.safety import deployed_safety, install_safety_layer
     from services.policies.loader import load_model
+    from services.policies.media import EPISODE_FILE, store_media
     from services.sim.env import MultiUR5Env
 
     job_id = str(job["id"])
@@ -259,8 +260,14 @@ def _evaluate_and_write_back(
     model = load_model(store, sha256)
     env = MultiUR5Env(env_cfg.with_(seed=None))
     install_safety_layer(env, deployed_safety(json.loads(json_path.read_text())))  # as it is deployed
+    episode = LastEpisodeGif(spec.final_eval_episodes, Path(result.artifact_path).parent / EPISODE_FILE)
     report = run_episodes(
-        env, PolicyController(model, env.possible_agents), episodes=spec.final_eval_episodes, seed=EvalConfig().seed
+        env,
+        PolicyController(model, env.possible_agents),
+        episodes=spec.final_eval_episodes,
+        seed=EvalConfig().seed,
+        on_step=episode.on_step,
+        on_episode_end=episode.on_episode_end,
     )
     eval_s = time.perf_counter() - t_eval
 
@@ -271,6 +278,7 @@ def _evaluate_and_write_back(
         title=job_id,
     )
     curve_sha = store.put_file(curve_png, "png")
+    media = store_media(store, model=model, episode_gif=episode.written, work_dir=Path(result.artifact_path).parent)
     config_hash = str(job.get("config_hash") or spec.config_hash())
     metrics = PolicyMetrics(
         success_rate=report.success_rate,
@@ -300,7 +308,8 @@ def _evaluate_and_write_back(
             curve_sha256=curve_sha,
             job_id=job_id,
             source=source,
-        ),
+        )
+        | media,
         configuration_id=configuration_id,
         configuration=configuration_properties(
             env_cfg, config_hash, source=source, spec_json=job.get("marl_spec_json")

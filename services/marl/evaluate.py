@@ -9,6 +9,7 @@ has a fixed size whatever the number of arms.
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
@@ -26,6 +27,7 @@ from services.sim.env import MultiUR5Env
 from services.sim.scene import LayoutSpec
 from services.sim.targets import DIFFICULTIES
 
+log = logging.getLogger(__name__)
 Obs = dict[str, NDArray[Any]]
 Actions = dict[str, NDArray[np.float64]]
 
@@ -83,8 +85,10 @@ def run_episodes(
     layout_name: str = "compact",
     controller_name: str = "policy",
     on_episode_end: Callable[[int, MultiUR5Env], None] | None = None,
+    on_step: Callable[[int, MultiUR5Env], None] | None = None,
 ) -> EvalReport:
-    """Run ``episodes`` episodes with seeds ``seed + k``; aggregate the metrics."""
+    """Run ``episodes`` episodes with seeds ``seed + k``; aggregate the metrics.
+    ``on_step(k, env)`` runs after every control step (e.g. to render the episode)."""
     n = env.n
     reach = np.zeros((episodes, n), dtype=bool)
     reach5 = np.zeros((episodes, n), dtype=bool)
@@ -104,6 +108,8 @@ def run_episodes(
             obs, _, _, _, info = env.step(controller(obs))
             if any(v["collision"] for v in info.values()):
                 collision[k] = True
+            if on_step is not None:
+                on_step(k, env)
         for i, agent in enumerate(env.possible_agents):
             item = info[agent]
             reach[k, i] = item["distance"] < env.tolerance
@@ -210,12 +216,14 @@ def evaluate(
     render_png: Path | None = None,
     safety: SafetyConfig | None | Literal["artifact"] = "artifact",
     torch_threads: int | None = None,
+    render_gif: Path | None = None,
 ) -> EvalReport:
     """Evaluate a saved policy artifact on ``n_arms`` arms without retraining.
 
     ``None`` means: the artifact's arm count, ``EvalConfig``'s episodes, seed and torch
-    threads. ``safety``: the safety layer to run under; ``"artifact"`` (default) applies
-    the one the artifact records as its deployment, ``None`` runs without one.
+    threads. ``render_png`` gets the last episode's final poses, ``render_gif`` the whole
+    last episode. ``safety``: the safety layer to run under; ``"artifact"`` (default)
+    applies the one the artifact records as its deployment, ``None`` runs without one.
     """
     defaults = EvalConfig()
     use_eval_threads(torch_threads)
@@ -235,6 +243,7 @@ def evaluate(
     hook = None
     if render_png is not None:
         hook = _render_last(episodes, Path(render_png))
+    gif = LastEpisodeGif(episodes, Path(render_gif)) if render_gif is not None else None
     report = run_episodes(
         env,
         controller,
@@ -242,14 +251,51 @@ def evaluate(
         seed=seed,
         layout_name=layout_name or ("compact" if layout is None else "custom"),
         controller_name=f"policy:{Path(policy_path).name}",
-        on_episode_end=hook,
+        on_episode_end=gif.on_episode_end if gif is not None else hook,
+        on_step=gif.on_step if gif is not None else None,
     )
     if render_png is not None:
         report.extra["render_png"] = str(render_png) if Path(render_png).exists() else None
+    if gif is not None:
+        report.extra["render_gif"] = None if gif.written is None else str(gif.written)
     report.extra["safety_layer"] = None if layer is None else layer.config.to_dict()
     if layer is not None:
         report.extra["safety_stats"] = layer.stats.summary()
     return report
+
+
+class LastEpisodeGif:
+    """Renders the last of ``episodes`` episodes to an animated GIF, through the
+    ``on_step`` / ``on_episode_end`` hooks of :func:`run_episodes`. Without a GL backend it
+    records nothing (``written`` stays None) and says why once, in the log."""
+
+    def __init__(self, episodes: int, path: Path) -> None:
+        self.last, self.path = episodes - 1, Path(path)
+        self.recorder: Any = None
+        self.unavailable: str | None = None
+        self.written: Path | None = None
+
+    def on_step(self, k: int, env: MultiUR5Env) -> None:
+        if k != self.last or self.unavailable is not None:
+            return
+        if self.recorder is None:
+            from services.sim.render import EpisodeRecorder, GLUnavailableError
+
+            try:
+                self.recorder = EpisodeRecorder(env.model)
+            except GLUnavailableError as exc:
+                self.unavailable = str(exc)
+                log.warning("no rendered episode: %s", exc)
+                return
+        self.recorder.capture(env.data)
+
+    def on_episode_end(self, k: int, env: MultiUR5Env) -> None:
+        if k == self.last and self.recorder is not None:
+            try:
+                self.written = self.recorder.write_gif(self.path, control_hz=env.config.control_hz)
+            finally:
+                self.recorder.close()
+                self.recorder = None
 
 
 def _render_last(episodes: int, path: Path) -> Callable[[int, MultiUR5Env], None]:

@@ -39,6 +39,11 @@ class DeterministicActor(nn.Module):
 def export_onnx(policy: Path, out: Path) -> Path:
     """Write the actor of artifact ``policy`` to ``out`` (dynamic batch axis)."""
     model, _ = load_policy_artifact(policy)
+    return export_model_onnx(model, out)
+
+
+def export_model_onnx(model: SAC, out: Path) -> Path:
+    """Write the actor of a loaded model to ``out`` (the worker exports at write-back)."""
     actor = DeterministicActor(model).eval()
     obs_dim = int(np.prod(model.observation_space.shape or (1,)))
     out = Path(out)

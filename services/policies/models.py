@@ -33,11 +33,20 @@ class PolicyOut(BaseModel):
     solved_for: list[str] = Field(default_factory=list, description="Tasks, configurations and resources it solves.")
     fused_into: str | None = Field(default=None, description="Eq. 13: the better policy this one was fused into.")
     artifact_available: bool = Field(description="The artifact is in this service's store (downloadable, loadable).")
+    episode_available: bool = Field(default=False, description="A rendered evaluation episode is at `/episode`.")
+    onnx_available: bool = Field(default=False, description="The actor exported as ONNX is at `/onnx`.")
     curve: list[dict[str, Any]] = Field(default_factory=list, description="Learning-curve points.")
     created_at: str | None = None
 
     @classmethod
-    def from_row(cls, row: dict[str, Any], *, artifact_available: bool) -> PolicyOut:
+    def from_row(
+        cls,
+        row: dict[str, Any],
+        *,
+        artifact_available: bool,
+        episode_available: bool = False,
+        onnx_available: bool = False,
+    ) -> PolicyOut:
         p = row["policy"]
         try:
             versions = json.loads(p.get("versions_json") or "{}")
@@ -62,6 +71,8 @@ class PolicyOut(BaseModel):
             solved_for=row.get("solved_for") or [],
             fused_into=p.get("fused_into"),
             artifact_available=artifact_available,
+            episode_available=episode_available,
+            onnx_available=onnx_available,
             curve=curve if isinstance(curve, list) else [],
             created_at=p.get("created_at"),
         )

@@ -25,6 +25,7 @@ from services.decomposition.marl_spec import (
 )
 from services.decomposition.marl_spec import config_hash as spec_hash
 from services.jobs.sync_graph import SyncGraph
+from services.policies.media import committed_media
 from services.policies.packaging import (
     PolicyMetrics,
     configuration_id_for,
@@ -140,7 +141,8 @@ def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph
             curve_sha256=curve_sha,
             job_id=None,
             source=source,
-        ),
+        )
+        | committed_media(store, committed.artifact_dir),
         configuration_id=configuration_id_for(digest),
         configuration=configuration_properties(env, digest, source=source, spec_json=spec.model_dump_json()),
         task_id=committed.task_id,

@@ -1,13 +1,13 @@
-"""Policy verbs: ``get``, ``artifact_bytes``, ``curve_png``, ``find_reusable`` (the reuse half of Self-X)."""
+"""Policy verbs: ``get``, ``artifact_bytes``, ``curve_png``, ``episode_gif``, ``onnx_bytes``,
+``find_reusable`` (the reuse half of Self-X)."""
 
 from __future__ import annotations
 
 import asyncio
-from typing import Literal
 
 from services.graph.client import GraphClient
 from services.policies.models import PolicyOut
-from services.policies.store import ArtifactStore, check_digest
+from services.policies.store import ArtifactKind, ArtifactStore, check_digest
 
 
 class PolicyNotFound(LookupError):
@@ -19,19 +19,25 @@ class ArtifactUnavailable(LookupError):
     """The policy has no artifact in this service's store (e.g. an ingested Policy node)."""
 
 
-def _available(store: ArtifactStore, sha256: object) -> bool:
-    return isinstance(sha256, str) and store.has(sha256, "zip")
+def _available(store: ArtifactStore, sha256: object, kind: ArtifactKind = "zip") -> bool:
+    return isinstance(sha256, str) and store.has(sha256, kind)
 
 
 async def get(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> PolicyOut:
     rows = await client.read_named("policies/get_policy", id=policy_id)
     if not rows:
         raise PolicyNotFound(policy_id)
-    return PolicyOut.from_row(rows[0], artifact_available=_available(store, rows[0]["policy"].get("sha256")))
+    p = rows[0]["policy"]
+    return PolicyOut.from_row(
+        rows[0],
+        artifact_available=_available(store, p.get("sha256")),
+        episode_available=_available(store, p.get("episode_sha256"), "gif"),
+        onnx_available=_available(store, p.get("onnx_sha256"), "onnx"),
+    )
 
 
 async def _stored_bytes(
-    client: GraphClient, store: ArtifactStore, *, policy_id: str, digest_key: str, kind: Literal["zip", "png"]
+    client: GraphClient, store: ArtifactStore, *, policy_id: str, digest_key: str, kind: ArtifactKind
 ) -> tuple[str, bytes]:
     rows = await client.read_named("policies/get_policy", id=policy_id)
     if not rows:
@@ -53,6 +59,14 @@ async def artifact_bytes(client: GraphClient, store: ArtifactStore, *, policy_id
 
 async def curve_png(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> tuple[str, bytes]:
     return await _stored_bytes(client, store, policy_id=policy_id, digest_key="curve_sha256", kind="png")
+
+
+async def episode_gif(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> tuple[str, bytes]:
+    return await _stored_bytes(client, store, policy_id=policy_id, digest_key="episode_sha256", kind="gif")
+
+
+async def onnx_bytes(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> tuple[str, bytes]:
+    return await _stored_bytes(client, store, policy_id=policy_id, digest_key="onnx_sha256", kind="onnx")
 
 
 async def find_reusable(

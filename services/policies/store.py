@@ -20,7 +20,7 @@ import tempfile
 from pathlib import Path
 from typing import Literal
 
-ArtifactKind = Literal["zip", "json", "png", "pt"]
+ArtifactKind = Literal["zip", "json", "png", "pt", "gif", "onnx"]
 _SHA256 = re.compile(r"^[0-9a-f]{64}$")
 
 

@@ -1,7 +1,10 @@
-"""``GET /v1/policies/{id}``, ``/artifact`` (the SB3 zip) and ``/curve.png`` (the learning curve)."""
+"""``GET /v1/policies/{id}``, ``/artifact`` (the SB3 zip), ``/curve.png`` (the learning curve),
+``/episode`` (a rendered evaluation episode) and ``/onnx`` (the actor as ONNX)."""
 
 from __future__ import annotations
 
+from collections.abc import Awaitable, Callable
+from dataclasses import dataclass
 from typing import Annotated
 
 from fastapi import APIRouter, Depends, Path, Request, Response
@@ -40,21 +43,37 @@ async def get_policy(policy_id: PolicyId, client: ClientDep, store: StoreDep) ->
         return problem(404, "Policy not found", str(exc))
 
 
-async def _file(policy_id: str, client: ClientDep, store: StoreDep, *, curve: bool) -> Response:
-    getter = service.curve_png if curve else service.artifact_bytes
+@dataclass(frozen=True)
+class StoredFile:
+    """One downloadable file of a policy: how it is fetched from the store and served."""
+
+    getter: Callable[..., Awaitable[tuple[str, bytes]]]
+    media_type: str
+    suffix: str
+    disposition: str
+
+
+FILES = {
+    "artifact": StoredFile(service.artifact_bytes, "application/zip", ".zip", "attachment"),
+    "curve": StoredFile(service.curve_png, "image/png", ".png", "inline"),
+    "episode": StoredFile(service.episode_gif, "image/gif", ".gif", "inline"),
+    "onnx": StoredFile(service.onnx_bytes, "application/octet-stream", ".onnx", "attachment"),
+}
+
+
+async def _file(policy_id: str, client: ClientDep, store: StoreDep, *, kind: str) -> Response:
+    file = FILES[kind]
     try:
-        digest, data = await getter(client, store, policy_id=policy_id)
+        digest, data = await file.getter(client, store, policy_id=policy_id)
     except service.PolicyNotFound as exc:
         return problem(404, "Policy not found", str(exc))
     except (service.ArtifactUnavailable, ArtifactMissing) as exc:
         return problem(404, "Artifact not in the store", str(exc))
     except ArtifactCorrupt as exc:
         return problem(404, "Artifact failed its sha256 check", str(exc))
-    media = "image/png" if curve else "application/zip"
-    name = policy_id.replace(":", "_") + (".png" if curve else ".zip")
-    disposition = "inline" if curve else "attachment"
-    headers = {"Content-Disposition": f'{disposition}; filename="{name}"', "X-Content-SHA256": digest}
-    return Response(content=data, media_type=media, headers=headers)
+    name = policy_id.replace(":", "_") + file.suffix
+    headers = {"Content-Disposition": f'{file.disposition}; filename="{name}"', "X-Content-SHA256": digest}
+    return Response(content=data, media_type=file.media_type, headers=headers)
 
 
 @router.get(
@@ -64,7 +83,7 @@ async def _file(policy_id: str, client: ClientDep, store: StoreDep, *, curve: bo
     summary="Download the policy artifact (sha256-verified)",
 )
 async def get_artifact(policy_id: PolicyId, client: ClientDep, store: StoreDep) -> Response:
-    return await _file(policy_id, client, store, curve=False)
+    return await _file(policy_id, client, store, kind="artifact")
 
 
 @router.get(
@@ -74,4 +93,34 @@ async def get_artifact(policy_id: PolicyId, client: ClientDep, store: StoreDep) 
     summary="The learning curve as a PNG",
 )
 async def get_curve(policy_id: PolicyId, client: ClientDep, store: StoreDep) -> Response:
-    return await _file(policy_id, client, store, curve=True)
+    return await _file(policy_id, client, store, kind="curve")
+
+
+@router.get(
+    "/{policy_id}/episode",
+    responses={
+        **_ERRORS,
+        200: {"content": {"image/gif": {}}, "description": "The last episode of the final evaluation, rendered"},
+    },
+    response_class=Response,
+    summary="A rendered evaluation episode (animated GIF, sha256-verified)",
+)
+async def get_episode(policy_id: PolicyId, client: ClientDep, store: StoreDep) -> Response:
+    """Written by the worker at write-back (``ikg marl eval --render episode.gif`` does the
+    same by hand); 404 for a policy stored without one (no GL backend on its worker)."""
+    return await _file(policy_id, client, store, kind="episode")
+
+
+@router.get(
+    "/{policy_id}/onnx",
+    responses={
+        **_ERRORS,
+        200: {"content": {"application/octet-stream": {}}, "description": "The deterministic actor as ONNX"},
+    },
+    response_class=Response,
+    summary="Download the actor exported as ONNX (sha256-verified)",
+)
+async def get_onnx(policy_id: PolicyId, client: ClientDep, store: StoreDep) -> Response:
+    """Input `observation` (batch x observation size), output `action` in [-1, 1]; the
+    artifact's JSON says how to build the observation and what an action of 1 means."""
+    return await _file(policy_id, client, store, kind="onnx")
