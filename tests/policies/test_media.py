@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import asyncio
 import hashlib
+import json
 import math
 from pathlib import Path
 
@@ -13,8 +14,10 @@ import numpy as np
 import pytest
 from fastapi.testclient import TestClient
 from PIL import Image
+from typer.testing import CliRunner
 
 from services.cli.graph_commands import default_seed_files
+from services.cli.marl import app as marl_app
 from services.core.settings import REPO_ROOT, Settings
 from services.marl.artifact import load_policy_artifact
 from services.marl.evaluate import LastEpisodeGif, PolicyController, run_episodes
@@ -45,6 +48,20 @@ def test_the_last_episode_is_rendered_at_its_real_speed(tmp_path: Path) -> None:
     assert image.size == EPISODE_SIZE
     assert image.n_frames == math.ceil(9 / EPISODE_EVERY), "only the last episode, every other step"
     assert image.info["duration"] == round(1000 * EPISODE_EVERY / env.config.control_hz)
+
+
+@needs_gl
+def test_ikg_marl_eval_renders_the_whole_last_episode_to_a_gif_path(tmp_path: Path) -> None:
+    out, still = tmp_path / "run.gif", tmp_path / "poses.png"
+    args = ["eval", "--policy", str(HEADLINE), "--arms", "2", "--episodes", "1", "--horizon", "9", "--json"]
+    result = CliRunner().invoke(marl_app, [*args, "--render", str(out)])
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.output)["extra"]["render_gif"] == str(out)
+    assert Image.open(out).n_frames == math.ceil(9 / EPISODE_EVERY)
+    result = CliRunner().invoke(marl_app, [*args, "--render", str(still)])  # any other suffix: the final poses
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.output)["extra"]["render_png"] == str(still)
+    assert Image.open(still).format == "PNG"
 
 
 def test_store_media_exports_an_onnx_actor_that_acts_like_the_model(tmp_path: Path) -> None:

@@ -19,6 +19,7 @@ from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.graph.client import GraphClient
 from services.jobs.sync_graph import SyncGraph
+from services.ontology import get_ontology
 from services.policies import service
 from services.policies.seed import register_committed
 from services.policies.store import ArtifactStore
@@ -75,6 +76,36 @@ def test_a_forged_policy_is_refused_and_never_reused(
     # Reads still return what the service wrote.
     node = store_api.get("/v1/nodes/policy:ur5x4").json()
     assert node["label"] == "Policy" and node["properties"]["sha256"] == committed["sha256"]
+
+
+def test_every_stored_file_hash_is_service_owned() -> None:
+    """A Policy names its zip, curve, episode GIF and ONNX export by sha256; a client that
+    could set one could point a policy at other bytes. All of them are the service's."""
+    ontology = get_ontology()
+    hashes = {
+        (label.name, name)
+        for label in ontology.labels.values()
+        for name in label.properties
+        if name == "sha256" or name.endswith("_sha256")
+    }
+    assert {("Policy", "episode_sha256"), ("Policy", "onnx_sha256"), ("Policy", "curve_sha256")} <= hashes
+    assert [h for h in sorted(hashes) if not ontology.label(h[0]).properties[h[1]].owned] == []
+
+
+def test_a_forged_media_hash_is_refused(store_api: TestClient, clean_graph: neo4j.Driver) -> None:
+    forged = {
+        "nodes": [
+            {
+                "id": "policy:forged",
+                "label": "Policy",
+                "properties": {"name": "forged", "episode_sha256": FORGED_HASH, "onnx_sha256": FORGED_HASH},
+            }
+        ]
+    }
+    response = store_api.post("/v1/ingest", json=forged)
+    assert response.status_code == 422, response.text
+    assert _paths(response) == [("nodes[0].label", "service_owned")]
+    assert count_graph(clean_graph) == (0, 0)
 
 
 def test_a_forged_queued_job_is_refused_and_never_trained(store_api: TestClient, store_settings: Settings) -> None:
