@@ -91,6 +91,8 @@ labels:
       kind: {type: string, description: "base, joint, link, end_effector, ..."}
       joint_index: {type: integer, description: "Index of the joint it carries, 0-based, if any."}
       mass_kg: {type: float}
+      joint_range_deg: {type: float, description: "Motion range of the joint, +/- degrees."}
+      max_speed_deg_s: {type: float, description: "Maximum speed of the joint, +/- degrees per second."}
   Configuration:
     description: "A MARL configuration: reward, observation and action spaces, agents and layout (Algorithm 1 output)."
     properties:
@@ -112,6 +114,7 @@ labels:
     properties:
       kind: {type: string, enum: [model_conflict, workspace_overlap, payload_limit, safety_distance, sequence, other]}
       min_distance_m: {type: float}
+      max_distance_m: {type: float, description: "Largest admissible distance (\"within 0.85 m of the torch\")."}
       severity: {type: string, enum: [info, warning, blocking]}
   Case:
     description: "An empirical successful case: an earlier configuration that worked."
@@ -139,6 +142,8 @@ labels:
       versions_json: {type: string, description: "Library versions the policy was trained with, as JSON."}
       curve_json: {type: string, description: "Learning curve points (timesteps, success, collision) as JSON."}
       curve_sha256: {type: string, description: "sha256 of the learning-curve PNG in the artifact store."}
+      episode_sha256: {type: string, description: "sha256 of the rendered evaluation episode (GIF) in the artifact store."}
+      onnx_sha256: {type: string, description: "sha256 of the deterministic actor exported as ONNX, in the artifact store."}
       job_id: {type: string, description: "The training job that produced the policy."}
       created_at: {type: string, description: "ISO 8601 time of the write-back."}
       fused_into: {type: string, description: "Eq. 13 fusion: id of the better policy this one was fused into."}

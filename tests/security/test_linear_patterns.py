@@ -53,6 +53,7 @@ ALLOWED = {
 BUILT_AT_RUN_TIME = {
     ("spec_sheet.py", "NODE_ID_PATTERN"): "anchored, one bounded class run",
     ("prerequisites.py", "re.search(pattern"): "version probes of the local tools (make test), not client text",
+    ("service.py", "re.search(NOT_BLANK"): "one character class, found once (extraction.models.NOT_BLANK)",
 }
 """Where a pattern that is not a literal may reach ``re``: (file name, text of the line)."""
 MATCHERS = {"compile", "search", "match", "fullmatch", "sub", "subn", "findall", "finditer", "split"}

@@ -7,10 +7,11 @@ from typing import Annotated
 from fastapi import APIRouter, HTTPException, Query, Request, Response
 
 from services.api.deps import ClientDep, ReadScope
+from services.api.json_body import JsonSchemaRoute
 from services.quality.checks import Check, QualityReport
 from services.quality.service import QualityGate, QualityTooLarge, quality_json
 
-router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadScope])
+router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 
 
 @router.get(
