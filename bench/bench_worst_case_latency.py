@@ -292,7 +292,9 @@ def main() -> None:
     partial = len(args.only) < len(SECTIONS)
     result: dict[str, Any] = json.loads(out.read_text()) if out.is_file() and partial else {}
     result.update(
-        command="python bench/bench_worst_case_latency.py" + (f" --calls {args.calls}" if args.calls != 5 else ""),
+        command="python bench/bench_worst_case_latency.py"
+        + (f" --calls {args.calls}" if args.calls != 5 else "")
+        + (f" --only {' '.join(args.only)}" if partial else ""),
         started=datetime.now(UTC).isoformat(),
         machine=machine_info(),
     )

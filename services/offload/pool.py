@@ -20,7 +20,7 @@ lower CPU priority than the API, so ``/healthz`` and the light reads keep their 
   string store, matcher caches) grows without bound.
 
 ``bench/bench_worst_case_latency.py`` compares this with the ``default`` Celery queue on
-the same work; the process pool answered with less overhead (docs/performance.md).
+the same work.
 """
 
 from __future__ import annotations
