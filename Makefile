@@ -54,6 +54,7 @@ run: prerequisites-run
 	  echo "Generated dev API key (write scope, kept in $(RUN_DIR)/api-key): $$key"; \
 	else rm -f $(RUN_DIR)/api-key; echo "Using IKG_API_KEYS from the environment"; fi; \
 	echo "API docs: http://$${IKG_API_HOST:-127.0.0.1}:$${IKG_API_PORT:-8000}/docs"; \
+	echo "Web console: http://$${IKG_API_HOST:-127.0.0.1}:$${IKG_API_PORT:-8000}/console/ (sign in with the key)"; \
 	exec $(IKG) serve
 
 ## Stop the worker, Redis and Neo4j started by `make run`.

@@ -90,11 +90,13 @@ def with_key(page: Page, key: str, scope: str) -> Page:
     return page
 
 
-def first_paint(context: BrowserContext, url: str, *, key: str, scope: str = "read") -> dict[str, float]:
-    """First contentful paint of ``url`` and the time until its view has rendered (ms)."""
+def first_paint(
+    context: BrowserContext, url: str, *, key: str, scope: str = "read", ready: str = "body[data-ready]"
+) -> dict[str, float]:
+    """First contentful paint of ``url`` and the time until ``ready`` shows (its view rendered), ms."""
     page = with_key(context.new_page(), key, scope)
     page.goto(url)
-    page.wait_for_selector("body[data-ready]")
+    page.wait_for_selector(ready)
     timing: dict[str, float] = page.evaluate(
         """() => {
           const fcp = performance.getEntriesByName("first-contentful-paint")[0];
@@ -135,10 +137,12 @@ def neighbourhood_render(
     result = {
         "nodes_drawn": int(canvas.get_attribute("data-nodes") or 0),
         "render_ms": float(canvas.get_attribute("data-render-ms") or "nan"),
+        "slices": int(canvas.get_attribute("data-slices") or 0),
         "longest_task_ms": max(tasks, default=0.0),
         "blocking_ms": sum(max(0.0, t - 50.0) for t in tasks),
         "long_tasks": len(tasks),
         "max_frame_gap_ms": max(perf["gaps"], default=0.0),
+        "frames": len(perf["gaps"]),
     }
     page.close()
     return result

@@ -6,12 +6,14 @@ also shows that the console works air-gapped."""
 from __future__ import annotations
 
 import hashlib
+import io
 import re
 import time
 from pathlib import Path
 from typing import Any
 from urllib.parse import unquote
 
+from PIL import Image
 from playwright.sync_api import Page, expect
 
 from services.decomposition.models import PAPER_EXAMPLE
@@ -274,3 +276,68 @@ def test_a_read_key_sees_every_view_and_no_action(console_stack: ConsoleStack, c
     page.close()
     with console_stack.api() as api:
         assert api.delete(f"/v1/jobs/{job['id']}").status_code == 200
+
+
+def test_the_policy_view_plays_its_episode_and_offers_both_downloads(
+    console_stack: ConsoleStack, chromium: Any, shots: Path
+) -> None:
+    with console_stack.api(READ_KEY) as api:
+        policy = api.get("/v1/policies/policy:ur5x4").json()
+        episode = api.get("/v1/policies/policy:ur5x4/episode")
+        onnx = api.get("/v1/policies/policy:ur5x4/onnx")
+    assert policy["episode_available"] and policy["onnx_available"], policy
+    assert episode.status_code == 200 and onnx.status_code == 200
+    page = open_console(chromium, console_stack, READ_KEY)
+    with page.expect_response(lambda r: r.url.endswith("/v1/policies/policy%3Aur5x4/episode")) as fetched:
+        page.goto(f"{console_stack.console}#/policies/policy%3Aur5x4")
+    wait_view(page, "#policy-metrics")
+    # The page shows the verified bytes the API serves, which the store addressed by their sha256.
+    served = fetched.value
+    assert served.ok and served.headers["x-content-sha256"] == episode.headers["X-Content-SHA256"]
+    assert hashlib.sha256(served.body()).hexdigest() == episode.headers["X-Content-SHA256"]
+    gif = page.locator("#policy-episode img")
+    expect(gif).to_be_visible()
+    expect(gif).to_have_attribute("alt", re.compile("rendered evaluation episode"))
+    page.wait_for_function("document.querySelector('#policy-episode img').naturalWidth > 0")
+    size = gif.evaluate("(img) => [img.naturalWidth, img.naturalHeight]")
+    assert tuple(size) == Image.open(io.BytesIO(episode.content)).size
+    assert_every_control_labelled(page)
+    # Both downloads are buttons the keyboard reaches and presses.
+    downloads = page.locator("#policy-downloads button")
+    expect(downloads).to_have_text(["Download artifact (SB3 zip)", "Download ONNX actor"])
+    for button, digest in ((downloads.nth(0), policy["sha256"]), (downloads.nth(1), onnx.headers["X-Content-SHA256"])):
+        button.focus()
+        with page.expect_download() as download:
+            page.keyboard.press("Enter")
+        assert sha256_of(Path(download.value.path())) == digest
+    assert download.value.suggested_filename == "policy_ur5x4.onnx"
+    expect(page.locator("#policy-downloads")).to_contain_text("saved.")
+    shot(page, shots, "policy")
+    page.close()
+
+
+def test_a_1000_node_neighbourhood_is_drawn_in_slices_and_the_page_keeps_answering(
+    console_stack: ConsoleStack, chromium: Any, shots: Path
+) -> None:
+    """Last in this module: the hub it ingests stays in the graph the other tests share."""
+    hub, n = "resource:console_hub_1000", 1000
+    with console_stack.api() as api:
+        assert api.post("/v1/ingest", json=browser.hub_batch(hub, n)).status_code == 200
+    result = browser.neighbourhood_render(chromium, console_stack.console, hub, key=READ_KEY, limit=n)
+    assert result["nodes_drawn"] == n + 1, result
+    # The drawing yields to the browser between slices (nodes, then edges, a slice per
+    # animation frame in graph_view.js), so frames are painted while it comes in.
+    assert result["slices"] > 2 and result["frames"] >= result["slices"], result
+    # And it answers the keyboard afterwards: expanding a part from the table selects it.
+    page = open_console(chromium, console_stack, READ_KEY)
+    page.goto(f"{console_stack.console}#/graph/{hub.replace(':', '%3A')}?limit={n}")
+    expect(page.locator("#graph-canvas")).to_have_attribute("data-nodes", str(n + 1), timeout=120_000)
+    expect(page.locator("#graph-status")).to_contain_text(f"{n} neighbour(s) of {hub}")
+    shot(page, shots, "graph-1000")
+    row = page.locator("section[aria-label=Neighbours] tr", has_text="part 0007")
+    row.get_by_role("button", name="Expand").focus()
+    page.keyboard.press("Enter")
+    expect(page.locator("#graph-status")).to_contain_text(f"1 neighbour(s) of {hub}:part_0007, 0 new")
+    expect(page.locator("aside.selected")).to_contain_text(f"{hub}:part_0007")
+    assert page.locator("#graph-canvas").get_attribute("data-nodes") == str(n + 1)
+    page.close()

@@ -161,9 +161,11 @@ export async function graphView(container, { onSelect } = {}) {
     if (existing.empty()) fitTo(nodes.map((e) => e.position));
     // Nodes, then the edges between them, a slice per animation frame: the page keeps
     // drawing and answering input while a large neighbourhood comes in.
+    let slices = 0;
     for (const group of [nodes, edges]) {
       for (let i = 0; i < group.length; i += CHUNK) {
         cy.batch(() => cy.add(group.slice(i, i + CHUNK)));
+        slices += 1;
         await nextFrames(1);
       }
     }
@@ -174,6 +176,7 @@ export async function graphView(container, { onSelect } = {}) {
     performance.mark("ikg:draw-end");
     container.dataset.nodes = String(cy.nodes().length);
     container.dataset.renderMs = ms.toFixed(1);
+    container.dataset.slices = String(slices);
     return { nodes: fresh.length, edges: elements.length - fresh.length, ms };
   }
 
