@@ -33,7 +33,7 @@ from bench_ingest_throughput import install_sigterm, machine_info, package_versi
 from worker_stack import Stack, stack  # noqa: E402
 
 from services.core.results import add_output_options, output_path  # noqa: E402
-from workers.app import PING_TASK, make_celery  # noqa: E402
+from services.jobs.celery_app import PING_TASK, make_celery  # noqa: E402
 
 POLL_S = 0.01
 

@@ -12,29 +12,26 @@ import os
 import threading
 from typing import Any
 
-import redis
 from celery import Task
 from celery.signals import worker_init, worker_process_init, worker_ready, worker_shutdown
 from pydantic import BaseModel, ConfigDict, Field
 
 from services.embedding.refresh_schedule import run_scheduled_refresh
+from services.graph.sync_client import process_graph
 from services.ingest.models import NODE_ID_PATTERN
-from services.jobs.queue import enqueue
-from services.jobs.reconciler import ReconcileReport, reconcile
-from services.jobs.runner import run_job
-from services.jobs.sync_graph import process_graph
-from services.policies.complement import run_complement
-from workers.app import (
+from services.jobs.celery_app import (
     COMPLEMENT_TASK,
     DEFAULT_QUEUE,
     EMBEDDING_REFRESH_TASK,
     PING_TASK,
     RECONCILE_TASK,
     RUN_JOB_TASK,
-    TRAINING_QUEUE,
-    app,
     settings_of,
 )
+from services.jobs.reconciler import reconcile_once
+from services.jobs.runner import run_job
+from services.policies.complement import run_complement
+from workers.app import app
 
 log = logging.getLogger(__name__)
 
@@ -71,7 +68,9 @@ def complement_task(payload: dict[str, Any]) -> dict[str, Any]:
     body = ComplementPayload.model_validate(payload)
     settings = settings_of(app)
     report = run_complement(settings, configuration_id=body.configuration_id, new_node_ids=body.new_node_ids)
-    process_graph(settings).write("jobs/set_job_props", id=body.job_id, props={"complement_json": json.dumps(report)})
+    process_graph(settings).write_named(
+        "jobs/set_job_props", id=body.job_id, props={"complement_json": json.dumps(report)}
+    )
     return report
 
 
@@ -81,20 +80,9 @@ def embedding_refresh_task() -> dict[str, Any]:
     return run_scheduled_refresh(settings_of(app))
 
 
-def reconcile_once() -> ReconcileReport:
-    settings = settings_of(app)
-    return reconcile(
-        graph=process_graph(settings),
-        redis_client=redis.Redis.from_url(settings.redis_url, socket_timeout=5),
-        enqueue=lambda job_id: (enqueue(app, job_id, task=RUN_JOB_TASK, queue=TRAINING_QUEUE), None)[1],
-        settings=settings,
-        queue=TRAINING_QUEUE,
-    )
-
-
 @app.task(name=RECONCILE_TASK)
 def reconcile_task() -> dict[str, list[str]]:
-    report = reconcile_once()
+    report = reconcile_once(app)
     return {
         "requeued_stale": report.requeued_stale,
         "failed_stale": report.failed_stale,
@@ -132,7 +120,7 @@ def _reconcile_forever() -> None:
     every = settings_of(app).reconcile_every_s
     while True:
         try:
-            reconcile_once()
+            reconcile_once(app)
         except Exception:  # Neo4j or Redis down: try again next round
             log.warning("reconciler round failed", exc_info=True)
         if _stop_reconciler.wait(every):

@@ -35,6 +35,7 @@ from services.core.settings import Settings, get_settings
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
+from services.jobs.celery_app import make_celery
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
 from services.policies.store import ArtifactStore
@@ -150,6 +151,4 @@ def settle_heap() -> None:
 
 def _make_celery(settings: Settings) -> Celery:
     """The API only publishes; the app connects to Redis on first use, not at start-up."""
-    from workers.app import make_celery
-
     return make_celery(settings, results=False)

@@ -22,11 +22,15 @@ def register(app: typer.Typer) -> None:
         hostname: str = typer.Option("ikg@%h", help="Worker node name (unique per worker on a host)."),
         pool: str = typer.Option("prefork", help="prefork (default; a killed child is detected) or solo."),
     ) -> None:
+        from celery.bin.celery import celery as celery_cli
+        from click.exceptions import Exit
+
         from services.core.settings import get_settings
-        from workers.app import app as celery_app
+        from services.jobs.celery_app import WORKER_APP
 
         settings = get_settings()
         argv = [
+            f"--app={WORKER_APP}",
             "worker",
             f"--queues={queues}",
             f"--concurrency={concurrency or settings.worker_concurrency}",
@@ -35,14 +39,20 @@ def register(app: typer.Typer) -> None:
             f"--pool={pool}",
             "--prefetch-multiplier=1",
         ]
-        celery_app.worker_main(argv)
+        # Celery loads the worker's app by name, as `celery -A workers.app worker` would.
+        try:
+            celery_cli.main(args=argv, prog_name="celery", standalone_mode=False)
+        except Exit as exc:
+            raise typer.Exit(exc.exit_code) from None
 
     @jobs_app.command("reconcile")
     def reconcile() -> None:
         """Re-queue jobs whose worker died and re-enqueue queued jobs Redis lost (one round)."""
-        from workers.tasks import reconcile_once
+        from services.core.settings import get_settings
+        from services.jobs.celery_app import make_celery
+        from services.jobs.reconciler import reconcile_once
 
-        report = reconcile_once()
+        report = reconcile_once(make_celery(get_settings(), results=False))
         typer.echo(
             json.dumps(
                 {

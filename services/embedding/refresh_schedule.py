@@ -29,6 +29,7 @@ from celery import Celery
 from services.core.settings import Settings
 from services.graph.client import GraphClient
 from services.ingest.models import IngestResult
+from services.jobs.celery_app import DEFAULT_QUEUE, EMBEDDING_REFRESH_TASK
 
 log = logging.getLogger(__name__)
 
@@ -64,8 +65,6 @@ class RefreshScheduler:
 
     def request(self) -> bool:
         """Publish one refresh unless one is pending; True when this call published it. Blocking."""
-        from workers.app import DEFAULT_QUEUE, EMBEDDING_REFRESH_TASK
-
         debounce = self.settings.embedding_refresh_debounce_s
         client = self._client()
         if not client.set(PENDING_KEY, "1", nx=True, ex=int(debounce) + PENDING_GRACE_S):

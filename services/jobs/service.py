@@ -21,6 +21,7 @@ from celery import Celery
 
 from services.graph.client import GraphClient
 from services.graph.named import write_named
+from services.jobs.celery_app import RUN_JOB_TASK, TRAINING_QUEUE
 from services.jobs.models import JobCreate, JobOut, JobPage
 from services.jobs.queue import QueueUnavailable, enqueue
 
@@ -85,8 +86,6 @@ async def create(
 
     ``config_hash`` and ``marl_spec_json`` come from ``/v1/configure``: the Policy the
     worker writes carries that hash, so the reuse lookup of Algorithm 1 finds it."""
-    from workers.app import RUN_JOB_TASK, TRAINING_QUEUE
-
     job_id = body.id or f"job:{uuid.uuid4().hex}"
     now = time.time()
     rows = await write_named(

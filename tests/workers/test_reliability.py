@@ -16,8 +16,8 @@ import pytest
 from fastapi.testclient import TestClient
 
 from services.core.settings import Settings
+from services.jobs.celery_app import TRAINING_QUEUE, make_celery
 from tests.workers.conftest import RedisServer, WorkerProcess, launch_worker, tiny_job, wait_for_job
-from workers.app import TRAINING_QUEUE, make_celery
 
 FINAL = {"succeeded", "failed", "cancelled"}
 

@@ -9,10 +9,10 @@ import neo4j
 from fastapi.testclient import TestClient
 
 from services.core.settings import Settings
+from services.jobs.celery_app import RUN_JOB_TASK, TRAINING_QUEUE, make_celery
 from services.policies.loader import load_model
 from services.policies.store import ArtifactStore
 from tests.workers.conftest import WorkerProcess, tiny_job, wait_for_job
-from workers.app import RUN_JOB_TASK, TRAINING_QUEUE, make_celery
 
 
 def _links(driver: neo4j.Driver, policy_id: str) -> set[tuple[str, str]]:
