@@ -18,9 +18,12 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import redis
+from celery import Celery
 
 from services.core.settings import Settings
-from services.jobs.sync_graph import SyncGraph
+from services.graph.sync_client import SyncGraph, process_graph
+from services.jobs.celery_app import RUN_JOB_TASK, TRAINING_QUEUE, settings_of
+from services.jobs.queue import enqueue as enqueue_job
 
 log = logging.getLogger(__name__)
 Enqueue = Callable[[str], None]
@@ -38,6 +41,19 @@ class ReconcileReport:
         return bool(self.requeued_stale or self.failed_stale or self.reenqueued_lost)
 
 
+def reconcile_once(celery: Celery) -> ReconcileReport:
+    """One round with the app's settings: what every worker runs each
+    ``reconcile_every_s`` and ``ikg jobs reconcile`` runs once."""
+    settings = settings_of(celery)
+    return reconcile(
+        graph=process_graph(settings),
+        redis_client=redis.Redis.from_url(settings.redis_url, socket_timeout=5),
+        enqueue=lambda job_id: (enqueue_job(celery, job_id, task=RUN_JOB_TASK, queue=TRAINING_QUEUE), None)[1],
+        settings=settings,
+        queue=TRAINING_QUEUE,
+    )
+
+
 def reconcile(
     *,
     graph: SyncGraph,
@@ -50,8 +66,8 @@ def reconcile(
     now = time.time() if now is None else now
     report = ReconcileReport()
     stale_before = now - settings.job_stale_after_s
-    for row in graph.read("jobs/stale_running", stale_before=stale_before):
-        done = graph.write(
+    for row in graph.read_named("jobs/stale_running", stale_before=stale_before):
+        done = graph.write_named(
             "jobs/requeue_stale",
             id=row["id"],
             stale_before=stale_before,
@@ -76,7 +92,7 @@ def reconcile(
         missing &= _queued_not_in_redis(graph, redis_client, queue, before)
     for job_id in sorted(missing):
         enqueue(job_id)
-        graph.write("jobs/mark_enqueued", id=job_id, now=now)
+        graph.write_named("jobs/mark_enqueued", id=job_id, now=now)
         report.reenqueued_lost.append(job_id)
     if report.changed:
         log.warning("reconciler: %s", report)
@@ -86,7 +102,7 @@ def reconcile(
 def _queued_not_in_redis(graph: SyncGraph, redis_client: redis.Redis, queue: str, before: float) -> set[str]:
     from services.jobs.queue import job_ids_in_redis
 
-    queued = {row["id"] for row in graph.read("jobs/queued_jobs", before=before)}
+    queued = {row["id"] for row in graph.read_named("jobs/queued_jobs", before=before)}
     if not queued:
         return set()
     return queued - job_ids_in_redis(redis_client, queue)

@@ -20,8 +20,8 @@ from pathlib import Path
 from typing import Any
 
 from services.core.settings import Settings
+from services.graph.sync_client import SyncGraph
 from services.jobs.spec import Budget, TrainingSpec
-from services.jobs.sync_graph import SyncGraph
 from services.policies.packaging import (
     PolicyMetrics,
     configuration_id_for,
@@ -106,7 +106,7 @@ class Heartbeat(threading.Thread):
         self._done = threading.Event()
 
     def beat(self) -> None:
-        rows = self.graph.write(
+        rows = self.graph.write_named(
             "jobs/heartbeat",
             id=self.job_id,
             claim=self.claim,
@@ -156,13 +156,13 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
 
     ``on_policy`` gets the write-back summary (job, policy, configuration and linked node
     ids) once the Policy is in the graph; the worker uses it to queue the complement."""
-    rows = graph.read("jobs/get_job", id=job_id)
+    rows = graph.read_named("jobs/get_job", id=job_id)
     if not rows:
         return {"job_id": job_id, "outcome": "missing"}
     claim = uuid.uuid4().hex
     now = time.time()
     attempt_dir = settings.job_runs_dir / job_id.replace(":", "_") / f"attempt-{claim[:8]}"
-    claimed = graph.write(
+    claimed = graph.write_named(
         "jobs/claim_job",
         id=job_id,
         claim=claim,
@@ -176,7 +176,7 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
         return {"job_id": job_id, "outcome": "duplicate", "state": rows[0]["job"].get("status")}
     job = claimed[0]["job"]
     if job.get("kind") == "noop":
-        graph.write("jobs/finish_job", id=job_id, claim=claim, status="succeeded", now=time.time(), props={})
+        graph.write_named("jobs/finish_job", id=job_id, claim=claim, status="succeeded", now=time.time(), props={})
         return {"job_id": job_id, "outcome": "succeeded"}
     # The heartbeat runs until the very end (training, evaluation and write-back), so a
     # slow evaluation on a busy host is not mistaken for a dead worker.
@@ -191,7 +191,9 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
     except Exception as exc:
         log.exception("job %s failed", job_id)
         error = f"{type(exc).__name__}: {exc}"[:MAX_ERROR_CHARS]
-        graph.write("jobs/finish_job", id=job_id, claim=claim, status="failed", now=time.time(), props={"error": error})
+        graph.write_named(
+            "jobs/finish_job", id=job_id, claim=claim, status="failed", now=time.time(), props={"error": error}
+        )
         return {"job_id": job_id, "outcome": "failed", "error": error}
     finally:
         heartbeat.stop()
@@ -221,7 +223,7 @@ def _train(
         return {"job_id": job_id, "outcome": "lost_claim"}
     done = {**progress_properties(state.progress), "train_s": train_s, "timesteps": result.timesteps}
     if state.stop_reason == "cancelled":
-        graph.write("jobs/finish_job", id=job_id, claim=claim, status="cancelled", now=time.time(), props=done)
+        graph.write_named("jobs/finish_job", id=job_id, claim=claim, status="cancelled", now=time.time(), props=done)
         return {"job_id": job_id, "outcome": "cancelled", "checkpoint": str(result.artifact_path)}
     return _evaluate_and_write_back(
         job, spec=spec, claim=claim, result=result, state=state, done=done, settings=settings, graph=graph
@@ -292,7 +294,7 @@ def _evaluate_and_write_back(
     policy_id = policy_id_for_job(job_id)
     configuration_id = str(job.get("configuration_id") or configuration_id_for(config_hash))
     source = f"training job {job_id}"
-    rows = graph.write(
+    rows = graph.write_named(
         "policies/write_back",
         job_id=job_id,
         claim=claim,

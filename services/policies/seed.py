@@ -24,7 +24,7 @@ from services.decomposition.marl_spec import (
     TargetModel,
 )
 from services.decomposition.marl_spec import config_hash as spec_hash
-from services.jobs.sync_graph import SyncGraph
+from services.graph.sync_client import SyncGraph
 from services.policies.media import committed_media
 from services.policies.packaging import (
     PolicyMetrics,
@@ -127,7 +127,7 @@ def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph
     spec = marl_spec_of(env, committed.resource_ids[0], seed=int(meta["seed"]))
     digest = spec_hash(spec)
     source = f"committed artifact {committed.artifact_dir.relative_to(REPO_ROOT)}"
-    rows = graph.write(
+    rows = graph.write_named(
         "policies/register_policy",
         policy_id=committed.policy_id,
         policy=policy_properties(
@@ -148,7 +148,7 @@ def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph
         task_id=committed.task_id,
         resource_ids=list(committed.resource_ids),
     )
-    graph.write(
+    graph.write_named(
         "policies/register_case",
         configuration_id=configuration_id_for(digest),
         case_id=committed.policy_id.replace("policy:", "case:policy_"),

@@ -18,7 +18,7 @@ from fastapi.testclient import TestClient
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.graph.client import GraphClient
-from services.jobs.sync_graph import SyncGraph
+from services.graph.sync_client import SyncGraph
 from services.ontology import get_ontology
 from services.policies import service
 from services.policies.seed import register_committed
@@ -131,7 +131,7 @@ def test_a_forged_queued_job_is_refused_and_never_trained(store_api: TestClient,
     # What the reconciler re-enqueues: queued jobs it has not enqueued recently. Empty.
     graph = SyncGraph(store_settings)
     try:
-        assert graph.read("jobs/queued_jobs", before=time.time() + 3600) == []
+        assert graph.read_named("jobs/queued_jobs", before=time.time() + 3600) == []
     finally:
         graph.close()
 

@@ -13,7 +13,7 @@ from services import embedding
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.graph.client import GraphClient
-from services.jobs.sync_graph import SyncGraph
+from services.graph.sync_client import SyncGraph
 from services.policies.complement import complement, representative
 from services.policies.seed import register_committed
 from services.seed.loader import seed_files
@@ -38,7 +38,7 @@ def register_old_policy(settings: Settings) -> None:
     """The earlier policy through the service's own statement (ingest refuses Policy nodes)."""
     graph = SyncGraph(settings)
     try:
-        graph.write(
+        graph.write_named(
             "policies/register_policy",
             policy_id="policy:old4",
             policy=OLD_POLICY,
