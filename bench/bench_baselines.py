@@ -19,9 +19,9 @@ from pathlib import Path
 from typing import Any
 
 from services.core.results import add_output_options, output_path
-from services.marl.baselines import BASELINE_MODES, BASELINES
 from services.marl.config import EvalConfig, SafetyConfig
 from services.marl.evaluate import baseline_report
+from services.marl.registry import BASELINE_MODES, BASELINES
 from services.marl.safety import install_safety_layer
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env

@@ -15,7 +15,7 @@ HEADLINE_GLOB = "learning_contested_s*.json"
 def baseline_label(controller: str) -> str:
     """Privileged kinds (they look ahead in the simulator or see every arm: references and
     demonstrators, not decentralised controllers) are labelled as such."""
-    from services.marl.baselines import CENTRALISED, PRIVILEGED
+    from services.marl.registry import CENTRALISED, PRIVILEGED
 
     if controller in PRIVILEGED:
         kind = "centralised, privileged" if controller in CENTRALISED else "privileged"

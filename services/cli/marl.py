@@ -17,8 +17,8 @@ from typing import Any
 import typer
 
 from services.cli.dataclass_options import OptionGroup, with_options
-from services.marl.baselines import BASELINE_MODES
 from services.marl.config import EvalConfig, SafetyConfig, TrainConfig
+from services.marl.registry import BASELINE_MODES
 from services.sim.config import EnvConfig
 
 app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
@@ -52,7 +52,7 @@ def _param(name: str, default: Any, annotation: Any) -> inspect.Parameter:
 
 def train_config_from(values: dict[str, Any], base: TrainConfig | None = None) -> TrainConfig:
     """``base`` (default ``TrainConfig()``) with the options the user set applied."""
-    from services.marl.baselines import BASELINES
+    from services.marl.registry import BASELINES
 
     base = base or TrainConfig()
     env = base.env.with_(**ENV_OPTIONS.changes(values))
@@ -230,8 +230,8 @@ def baseline_cmd(**values: Any) -> None:
 
     Each kind commands its own action mode (recorded with the whole env config).
     """
-    from services.marl.baselines import BASELINES
     from services.marl.evaluate import baseline_report
+    from services.marl.registry import BASELINES
     from services.marl.safety import install_safety_layer
     from services.sim.env import MultiUR5Env
 

@@ -16,21 +16,20 @@
   times the path at the joint limits, and the arms track it. Centralised and privileged;
   the demonstrator of the headline policy.
 
-Each baseline names the action mode it commands (``BASELINE_MODES``); the harness builds
-the environment in that mode and records it in the result.
+Each baseline names the action mode it commands (``services.marl.registry.BASELINE_MODES``);
+the harness builds the environment in that mode and records it in the result.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from typing import Any
 
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from services.sim.config import ActionMode
 from services.sim.env import MultiUR5Env
 from services.sim.ik import solve_position_ik
 from services.sim.observation import OBS, POSITION_SCALE
@@ -38,16 +37,6 @@ from services.sim.ur5 import MAX_JOINT_SPEED
 
 FloatArray = NDArray[np.float64]
 Obs = dict[str, NDArray[Any]]
-
-BASELINE_MODES: dict[str, ActionMode] = {
-    "scripted": "joint",
-    "cartesian": "task",
-    "cylindrical": "cylindrical",
-    "prioritised": "cylindrical",
-    "planned": "cylindrical",
-    "ompl": "joint",
-}
-"""Baseline kind -> the action mode it commands."""
 
 
 class ScriptedIKController:
@@ -210,33 +199,3 @@ class PrioritisedController(CylindricalPController):
             x = obs[agent]
             out[agent] = self._retreat(k, x) if blocked else self.command(k, x)
         return out
-
-
-def _planned(env: MultiUR5Env) -> Any:
-    """The look-ahead planner: ``services.marl.planner`` builds on this module, so it is
-    imported on use."""
-    from services.marl.planner import PlannedController
-
-    return PlannedController(env)
-
-
-def _ompl(env: MultiUR5Env) -> Any:
-    """The OMPL reference (``services.marl.motion.reference``), imported on use: it loads OMPL."""
-    from services.marl.motion.reference import OmplReferenceController
-
-    return OmplReferenceController(env)
-
-
-BASELINES: dict[str, Callable[[MultiUR5Env], Any]] = {
-    "scripted": ScriptedIKController,
-    "cartesian": CartesianPController,
-    "cylindrical": CylindricalPController,
-    "prioritised": PrioritisedController,
-    "planned": _planned,
-    "ompl": _ompl,
-}
-"""Baseline kind -> controller factory."""
-PRIVILEGED: frozenset[str] = frozenset({"planned", "ompl"})
-"""Kinds that see the simulator's future or every arm's state: references, not baselines."""
-CENTRALISED: frozenset[str] = frozenset({"planned", "ompl"})
-"""Kinds that decide for every arm at once."""

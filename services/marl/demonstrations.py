@@ -22,8 +22,8 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.buffers import ReplayBuffer
 
-from services.marl.baselines import BASELINE_MODES, BASELINES
 from services.marl.config import SafetyConfig
+from services.marl.registry import BASELINE_MODES, BASELINES
 from services.marl.safety import install_safety_layer
 from services.marl.vec_env import AgentSlotVecEnv
 from services.sim.config import EnvConfig

@@ -320,7 +320,7 @@ def baseline_report(
 ) -> EvalReport:
     """A hand-written controller (``services.marl.baselines``) in the policy's harness, with
     what the safety layer did and, for the references, how they planned."""
-    from services.marl.baselines import BASELINES, CENTRALISED, PRIVILEGED
+    from services.marl.registry import BASELINES, CENTRALISED, PRIVILEGED
 
     controller = BASELINES[kind](env)
     grades: list[str] = []

@@ -5,7 +5,7 @@ from __future__ import annotations
 from typer.testing import CliRunner
 
 from services.cli.main import app
-from services.marl.baselines import BASELINES
+from services.marl.registry import BASELINES
 
 
 def test_kind_help_lists_every_baseline() -> None:

@@ -7,8 +7,6 @@ import numpy as np
 import pytest
 
 from services.marl.baselines import (
-    BASELINE_MODES,
-    BASELINES,
     CylindricalPController,
     PrioritisedController,
     ScriptedIKController,
@@ -16,6 +14,7 @@ from services.marl.baselines import (
 )
 from services.marl.evaluate import run_episodes
 from services.marl.planner import CLEARANCES, PlannedController, candidate_orders
+from services.marl.registry import BASELINE_MODES, BASELINES
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 from services.sim.ik import solve_position_ik

@@ -6,7 +6,6 @@ import mujoco
 import numpy as np
 import pytest
 
-from services.marl.baselines import BASELINE_MODES, BASELINES, CENTRALISED, PRIVILEGED
 from services.marl.config import EvalConfig
 from services.marl.demonstrations import relabel_task_actions
 from services.marl.evaluate import baseline_report
@@ -14,6 +13,7 @@ from services.marl.motion.clearance import ClearanceChecker
 from services.marl.motion.ompl_planner import OmplConfig, plan_episode
 from services.marl.motion.reference import OmplReferenceController
 from services.marl.motion.timing import parametrise
+from services.marl.registry import BASELINE_MODES, BASELINES, CENTRALISED, PRIVILEGED
 from services.sim.config import EnvConfig
 from services.sim.env import MultiUR5Env
 from services.sim.ik import solve_position_ik
