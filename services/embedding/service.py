@@ -42,10 +42,6 @@ class ModelRecordInvalid(ModelUnusable):
     has the wrong type)."""
 
 
-class NodeWithoutEmbedding(LookupError):
-    """A node exists but has no embedding and none could be computed."""
-
-
 @dataclass(frozen=True)
 class ModelInfo:
     """An ``EmbeddingModel`` node, decoded. What it says is a description only: the
@@ -556,7 +552,6 @@ __all__ = [
     "ModelUnusable",
     "NewNode",
     "NoEmbeddingModel",
-    "NodeWithoutEmbedding",
     "RefreshResult",
     "SearchResult",
     "Source",
