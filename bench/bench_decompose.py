@@ -69,7 +69,7 @@ from services.decomposition.semantic import METHOD_SETS  # noqa: E402
 from services.decomposition.semantic_index import ensure_embeddings  # noqa: E402
 from services.embedding.config import EmbeddingConfig  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
-from services.jobs.sync_graph import SyncGraph  # noqa: E402
+from services.graph.sync_client import SyncGraph  # noqa: E402
 from services.policies.packaging import PolicyMetrics, policy_properties  # noqa: E402
 from services.seed.default import seed_default  # noqa: E402
 
@@ -214,7 +214,7 @@ def make_paper_example_reusable(settings: Settings, base: str) -> dict[str, Any]
     )  # fmt: skip
     graph = SyncGraph(settings)
     try:
-        graph.write(
+        graph.write_named(
             "policies/register_policy",
             policy_id=REUSE_POLICY,
             policy=policy_properties(
