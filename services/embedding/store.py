@@ -211,6 +211,9 @@ async def node_embeddings(client: GraphClient, ids: Sequence[str], *, version: i
 async def query_index(
     client: GraphClient, *, label: str, vector: Sequence[float], k: int, version: int
 ) -> list[dict[str, Any]]:
+    if label == MODEL_LABEL:
+        # The model's own node is never embedded, so it has no index: nothing to find.
+        return []
     return await client.read_named(
         "embedding/query_vector", index=vector_index_name(label), k=k, vector=list(vector), version=version
     )

@@ -47,6 +47,10 @@ def test_cosine_search_from_text_with_threshold(trained_api: TestClient) -> None
     assert data["results"][0]["id"] == "object:battery_module" and data["results"][0]["distance"] is None
     empty = trained_api.post("/v1/query/semantic", json={**body, "target_label": "Job"})
     assert empty.status_code == 200 and empty.json()["results"] == []  # a label with no nodes yet
+    for unembedded in ({**body, "target_label": "EmbeddingModel"}, {**body, "relation": "HAS_PROPERTY"}):
+        # The model's own node is never embedded and has no vector index.
+        response = trained_api.post("/v1/query/semantic", json={**unembedded, "target_label": "EmbeddingModel"})
+        assert response.status_code == 200 and response.json()["results"] == [], response.text
     strict = trained_api.post("/v1/query/semantic", json={**body, "threshold": 1.0}).json()
     assert strict["matched"] is False and strict["threshold"] == 1.0
 
