@@ -32,6 +32,7 @@ from services.api.routes import (
 )
 from services.console.router import mount_console
 from services.core.settings import Settings, get_settings
+from services.decomposition.semantic_index import semantic_index
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
@@ -64,6 +65,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         client = GraphClient(settings, queries)
         app.state.graph = client
+        app.state.semantic_index = semantic_index(client)
         try:
             await client.ensure_schema()
         except GraphUnavailable:

@@ -1,5 +1,6 @@
-"""Dependencies shared by the routers: the graph client, the settings, the ontology and
-the API-key scopes.
+"""Dependencies shared by the routers: the graph client, the settings, the ontology, the
+Celery publisher, the artifact store, the semantic index and the API-key scopes. Every
+``*Dep`` alias lives here.
 
 **Every route declares a scope**, on its router or on the route itself::
 
@@ -22,14 +23,17 @@ import secrets
 from dataclasses import dataclass
 from typing import Annotated, Any
 
+from celery import Celery
 from fastapi import Depends, FastAPI, HTTPException, Request, Security
 from fastapi.routing import APIRoute, iter_route_contexts
 from fastapi.security import APIKeyHeader
 
 from services.core.settings import Scope, Settings
+from services.decomposition.semantic import SemanticIndex
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient
 from services.ontology import Ontology
+from services.policies.store import ArtifactStore
 
 API_KEY_HEADER = "X-API-Key"
 _api_key_header = APIKeyHeader(name=API_KEY_HEADER, auto_error=False, description="A key from IKG_API_KEYS.")
@@ -55,7 +59,27 @@ async def get_refresh_scheduler(request: Request) -> RefreshScheduler:
     return scheduler
 
 
+async def get_celery(request: Request) -> Celery:
+    celery: Celery = request.app.state.celery
+    return celery
+
+
+async def get_store(request: Request) -> ArtifactStore:
+    store: ArtifactStore = request.app.state.artifacts
+    return store
+
+
+async def get_index(request: Request) -> SemanticIndex:
+    index: SemanticIndex = request.app.state.semantic_index
+    return index
+
+
 ClientDep = Annotated[GraphClient, Depends(get_client)]
+CeleryDep = Annotated[Celery, Depends(get_celery)]
+"""Publishes tasks (the API never reads their results)."""
+StoreDep = Annotated[ArtifactStore, Depends(get_store)]
+IndexDep = Annotated[SemanticIndex, Depends(get_index)]
+"""The graph embeddings as the decomposition's semantic steps use them (Eqs. 2-3)."""
 RefreshDep = Annotated[RefreshScheduler, Depends(get_refresh_scheduler)]
 """Asks for the debounced embedding refresh after a write (``services.embedding.refresh_schedule``)."""
 SettingsDep = Annotated[Settings, Depends(get_settings_dep)]

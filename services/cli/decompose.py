@@ -48,7 +48,7 @@ def run_cmd(
     """Decompose and configure one task against the configured Neo4j; print the JSON answer."""
     from services.core.settings import get_settings
     from services.decomposition.models import TaskRequest
-    from services.decomposition.semantic_index import cli_semantic_index
+    from services.decomposition.semantic_index import semantic_index
     from services.decomposition.service import NothingToSimulate, configure, decompose
     from services.graph.client import GraphClient
 
@@ -58,7 +58,7 @@ def run_cmd(
     async def run() -> str:
         client = GraphClient(settings)
         try:
-            index = await cli_semantic_index(client)
+            index = semantic_index(client)
             if decompose_only:
                 return (await decompose(client, request, settings, index)).model_dump_json(indent=2)
             return (await configure(client, request, settings, index)).model_dump_json(indent=2)

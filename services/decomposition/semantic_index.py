@@ -1,10 +1,9 @@
 """Which :class:`SemanticIndex` the service uses: the graph embeddings of
-:mod:`services.embedding` (one index per app, kept on ``app.state``)."""
+:mod:`services.embedding` (the API makes one per app at start-up)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
 
 from services.core.settings import Settings
 from services.decomposition.embedding_index import GraphEmbeddingIndex
@@ -15,18 +14,10 @@ Progress = Callable[[int, float], None]
 """(epoch, mean loss), as ``services.embedding.train.Progress`` (not imported: it pulls in torch)."""
 
 
-def semantic_index(app: Any, client: GraphClient) -> SemanticIndex:
-    """The app's index over the graph embeddings (it finds nothing while no model exists),
-    with the search steps ``IKG_DECOMPOSITION_METHODS`` allows."""
-    index = getattr(app.state, "semantic_index", None)
-    if index is None:
-        index = index_for(client.settings.decomposition_methods, GraphEmbeddingIndex(client))
-        app.state.semantic_index = index
-    return index  # type: ignore[no-any-return]
-
-
-async def cli_semantic_index(client: GraphClient) -> SemanticIndex:
-    """The index for command-line runs (no app), with the steps ``IKG_DECOMPOSITION_METHODS`` allows."""
+def semantic_index(client: GraphClient) -> SemanticIndex:
+    """The index over the graph embeddings (it finds nothing while no model exists), with
+    the search steps ``IKG_DECOMPOSITION_METHODS`` allows. Stateless: the API keeps one per
+    app, a command-line run makes its own."""
     return index_for(client.settings.decomposition_methods, GraphEmbeddingIndex(client))
 
 

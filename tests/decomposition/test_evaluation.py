@@ -10,7 +10,7 @@ from services.cli.decompose import DEFAULT_CASES
 from services.core.settings import Settings
 from services.decomposition.evaluation import Report, evaluate, load_cases
 from services.decomposition.semantic import MethodSet
-from services.decomposition.semantic_index import cli_semantic_index
+from services.decomposition.semantic_index import semantic_index
 from services.graph.client import GraphClient
 
 
@@ -25,7 +25,7 @@ def _evaluate(settings: Settings, method_set: MethodSet) -> Report:
     async def run() -> Report:
         client = GraphClient(settings)
         try:
-            index = await cli_semantic_index(client)
+            index = semantic_index(client)
             return await evaluate(client, load_cases(DEFAULT_CASES), settings, index, method_set=method_set)
         finally:
             await client.close()

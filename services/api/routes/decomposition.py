@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from fastapi import APIRouter, Body, Depends, Request
+from fastapi import APIRouter, Body, Depends
 from fastapi.responses import JSONResponse
 
-from services.api.deps import ClientDep, ReadScope, SettingsDep, require_read
+from services.api.deps import CeleryDep, ClientDep, IndexDep, ReadScope, SettingsDep, StoreDep, require_read
 from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
 from services.api.problems import problem
@@ -19,8 +19,6 @@ from services.decomposition.models import (
     DecomposeResult,
     TaskRequest,
 )
-from services.decomposition.semantic import SemanticIndex
-from services.decomposition.semantic_index import semantic_index
 from services.decomposition.service import NothingToSimulate, decompose
 from services.jobs.configure import ConfigureAnswer, ConfigureRequest, configure_with_reuse
 
@@ -52,11 +50,6 @@ CONFIGURE_EXAMPLES: dict[str, Any] = {
 ConfigureBody = Annotated[ConfigureRequest, Body(openapi_examples=CONFIGURE_EXAMPLES)]
 
 
-async def get_index(request: Request, client: ClientDep) -> SemanticIndex:
-    return semantic_index(request.app, client)
-
-
-IndexDep = Annotated[SemanticIndex, Depends(get_index)]
 _ERRORS: dict[int | str, dict[str, Any]] = {
     401: {"description": "No or unknown API key"},
     503: {"description": "Neo4j is unavailable; see Retry-After"},
@@ -98,7 +91,8 @@ async def configure_route(
     client: ClientDep,
     settings: SettingsDep,
     index: IndexDep,
-    request: Request,
+    celery: CeleryDep,
+    store: StoreDep,
     scope: Annotated[Scope, Depends(require_read)],
 ) -> ConfigureAnswer | JSONResponse:
     """Decompose, then Find_configuration per sub-task, Conflict (Eq. 4) and Fusion (PageRank
@@ -115,8 +109,8 @@ async def configure_route(
             body=task,
             settings=settings,
             index=index,
-            celery=request.app.state.celery,
-            store=request.app.state.artifacts,
+            celery=celery,
+            store=store,
         )
     except NothingToSimulate as exc:
         return problem(

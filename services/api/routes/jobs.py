@@ -4,11 +4,10 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from celery import Celery
-from fastapi import APIRouter, Depends, Path, Query, Request, Response
+from fastapi import APIRouter, Path, Query, Response
 from fastapi.responses import JSONResponse
 
-from services.api.deps import ClientDep, ReadScope, SettingsDep, WriteScope
+from services.api.deps import CeleryDep, ClientDep, ReadScope, SettingsDep, WriteScope
 from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
 from services.api.problems import problem
@@ -25,14 +24,6 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
     422: {"description": "Invalid request; `violations` lists every problem"},
     503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
-
-
-async def get_celery(request: Request) -> Celery:
-    celery: Celery = request.app.state.celery
-    return celery
-
-
-CeleryDep = Annotated[Celery, Depends(get_celery)]
 
 
 def budget_violations(body: JobCreate, settings: Settings) -> list[dict[str, str]]:

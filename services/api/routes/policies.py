@@ -7,16 +7,16 @@ from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
 from typing import Annotated
 
-from fastapi import APIRouter, Depends, Path, Request, Response
+from fastapi import APIRouter, Path, Response
 from fastapi.responses import JSONResponse
 
-from services.api.deps import ClientDep, ReadScope
+from services.api.deps import ClientDep, ReadScope, StoreDep
 from services.api.json_body import JsonSchemaRoute
 from services.api.problems import problem
 from services.ingest.models import NODE_ID_PATTERN
 from services.policies import service
 from services.policies.models import PolicyOut
-from services.policies.store import ArtifactCorrupt, ArtifactMissing, ArtifactStore
+from services.policies.store import ArtifactCorrupt, ArtifactMissing
 
 router = APIRouter(prefix="/v1/policies", tags=["policies"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 PolicyId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["policy:ur5x4"])]
@@ -25,14 +25,6 @@ _ERRORS: dict[int | str, dict[str, str]] = {
     404: {"description": "No such policy, or its file is not in the artifact store"},
     503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
-
-
-async def get_store(request: Request) -> ArtifactStore:
-    store: ArtifactStore = request.app.state.artifacts
-    return store
-
-
-StoreDep = Annotated[ArtifactStore, Depends(get_store)]
 
 
 @router.get("/{policy_id}", response_model=PolicyOut, responses=_ERRORS, summary="A stored policy and its metrics")
