@@ -25,7 +25,6 @@ class WhoAmI(BaseModel):
     "/whoami",
     response_model=WhoAmI,
     summary="The scope of the presented API key",
-    responses={401: {"description": "No or unknown API key"}},
 )
 async def whoami(scope: Annotated[Scope, Depends(require_read)]) -> WhoAmI:
     return WhoAmI(scope=scope)

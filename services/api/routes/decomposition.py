@@ -50,17 +50,11 @@ CONFIGURE_EXAMPLES: dict[str, Any] = {
 ConfigureBody = Annotated[ConfigureRequest, Body(openapi_examples=CONFIGURE_EXAMPLES)]
 
 
-_ERRORS: dict[int | str, dict[str, Any]] = {
-    401: {"description": "No or unknown API key"},
-    503: {"description": "Neo4j is unavailable; see Retry-After"},
-}
-
-
 @router.post(
     "/decompose",
     response_model=DecomposeResult,
     summary="Algorithm 1, lines 1-25: components and sub-tasks",
-    responses={**_ERRORS, 422: {"description": "Out-of-bounds or malformed task; every violation listed"}},
+    responses={422: {"description": "Out-of-bounds or malformed task; every violation listed"}},
 )
 async def decompose_route(task: TaskBody, client: ClientDep, settings: SettingsDep, index: IndexDep) -> DecomposeResult:
     """Divide_component, then per component Task_search_rule, Task_search_semantic (Eq. 2)
@@ -75,7 +69,6 @@ async def decompose_route(task: TaskBody, client: ClientDep, settings: SettingsD
     response_model=ConfigureAnswer,
     summary="Algorithm 1, lines 26-41: configuration set, marl_spec, and policy reuse or a training job",
     responses={
-        **_ERRORS,
         403: {"description": "`train` or `force_train` needs a write key"},
         422: {
             **beyond_schema(

@@ -15,7 +15,6 @@ router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[R
     "",
     response_model=EmbeddingStatusOut,
     summary="Current embedding model: version, when trained, metrics, nodes newer than it",
-    responses={401: {"description": "No or unknown API key"}, 503: {"description": "Neo4j is unavailable"}},
 )
 async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
     """`model` is null before the first training; `usable` says whether its weights are in

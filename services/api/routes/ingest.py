@@ -31,7 +31,6 @@ BATCH_RULES = (
     VType.SERVICE_OWNED,
 )
 _ERRORS: dict[int | str, dict[str, Any]] = {
-    401: {"description": "No or unknown API key"},
     403: {"description": "The key has read scope only"},
     413: {"description": "More nodes+edges than `IKG_INGEST_MAX_ITEMS`"},
     422: {
@@ -59,7 +58,6 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
             }
         },
     },
-    503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
 _CSV_ERRORS: dict[int | str, dict[str, Any]] = {
     **_ERRORS,

@@ -19,10 +19,8 @@ from services.jobs.models import JobCreate, JobOut, JobPage, JobState
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], route_class=JsonSchemaRoute)
 JobId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["job:3f2a9c"])]
 _ERRORS: dict[int | str, dict[str, Any]] = {
-    401: {"description": "No or unknown API key"},
     404: {"description": "No such job"},
     422: {"description": "Invalid request; `violations` lists every problem"},
-    503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
 
 

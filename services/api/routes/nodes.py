@@ -19,10 +19,8 @@ from services.ontology.violations import ViolationError, VType, unknown_label, u
 router = APIRouter(prefix="/v1/nodes", tags=["nodes"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 NodeId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["resource:ur5"])]
 _ERRORS: dict[int | str, dict[str, Any]] = {
-    401: {"description": "No or unknown API key"},
     404: {"description": "No such node"},
     422: {"description": "Invalid parameter"},
-    503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
 # A cursor is a token this service issued for this query; no schema can say which.
 _PAGE_ERRORS = {

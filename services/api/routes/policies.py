@@ -21,9 +21,7 @@ from services.policies.store import ArtifactCorrupt, ArtifactMissing
 router = APIRouter(prefix="/v1/policies", tags=["policies"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 PolicyId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["policy:ur5x4"])]
 _ERRORS: dict[int | str, dict[str, str]] = {
-    401: {"description": "No or unknown API key"},
     404: {"description": "No such policy, or its file is not in the artifact store"},
-    503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
 
 

@@ -19,9 +19,7 @@ router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadSco
     response_model=QualityReport,
     summary="Uniqueness, validity, consistency, dangling and orphan checks",
     responses={
-        401: {"description": "No or unknown API key"},
         422: {"description": "An unknown check name or a bad limit, with its path"},
-        503: {"description": "Neo4j is unavailable"},
     },
 )
 async def get_quality(

@@ -30,12 +30,10 @@ router = APIRouter(prefix="/v1/query", tags=["query"], dependencies=[ReadScope],
     response_model=RuleQueryResult,
     summary="Rule-based search: structural + feature conditions",
     responses={
-        401: {"description": "No or unknown API key"},
         422: beyond_schema(
             "Unknown label/type/property, wrong operator or value type; every violation listed",
             *QUERY_RULES,
         ),
-        503: {"description": "Neo4j is unavailable; see Retry-After"},
     },
 )
 async def rule_query(query: RuleQuery, client: ClientDep, ontology: OntologyDep) -> RuleQueryResult:

@@ -55,7 +55,6 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
     response_model=SemanticResult,
     summary="Semantic search over the graph embeddings (translation or cosine)",
     responses={
-        401: {"description": "No or unknown API key"},
         404: {"description": "The source node id is not in the graph"},
         409: {
             "description": "No embedding model has been trained yet, or the current one is unusable (its weights "
@@ -67,7 +66,6 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
             "vector for; every violation listed",
             NO_RELATION_VECTOR,
         ),
-        503: {"description": "Neo4j is unavailable; see Retry-After"},
     },
 )
 async def semantic_query(
