@@ -22,6 +22,8 @@ from services.ingest.csv_reader import TooManyRows
 from services.ingest.writer import BatchTooLarge
 from services.nodes.service import BadCursor, NodeNotFound
 from services.ontology.violations import Violation, ViolationError, bad_cursor
+from services.policies.service import ArtifactUnavailable, PolicyNotFound
+from services.policies.store import ArtifactCorrupt, ArtifactMissing
 
 log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
@@ -85,6 +87,19 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
     @app.exception_handler(NodeNotFound)
     async def _not_found(_: Request, exc: NodeNotFound) -> JSONResponse:
         return problem(404, "Node not found", str(exc))
+
+    @app.exception_handler(PolicyNotFound)
+    async def _no_policy(_: Request, exc: PolicyNotFound) -> JSONResponse:
+        return problem(404, "Policy not found", str(exc))
+
+    @app.exception_handler(ArtifactUnavailable)
+    @app.exception_handler(ArtifactMissing)
+    async def _no_artifact(_: Request, exc: Exception) -> JSONResponse:
+        return problem(404, "Artifact not in the store", str(exc))
+
+    @app.exception_handler(ArtifactCorrupt)
+    async def _corrupt_artifact(_: Request, exc: ArtifactCorrupt) -> JSONResponse:
+        return problem(404, "Artifact failed its sha256 check", str(exc))
 
     @app.exception_handler(GraphUnavailable)
     async def _unavailable(_: Request, exc: GraphUnavailable) -> JSONResponse:

@@ -5,10 +5,8 @@ from __future__ import annotations
 from fastapi import APIRouter
 from fastapi.responses import JSONResponse
 
-from services.api.deps import ClientDep, SettingsDep
+from services.api.deps import ClientDep
 from services.api.json_body import JsonSchemaRoute
-from services.api.problems import problem
-from services.graph.client import GraphUnavailable
 
 router = APIRouter(tags=["health"], route_class=JsonSchemaRoute)
 
@@ -30,10 +28,8 @@ async def healthz() -> dict[str, str]:
         503: {"description": "Neo4j is unreachable", "content": {"application/problem+json": {}}},
     },
 )
-async def readyz(client: ClientDep, settings: SettingsDep) -> JSONResponse:
-    try:
-        await client.ping()
-        await client.ensure_schema()
-    except GraphUnavailable:
-        return problem(503, "Not ready", "Neo4j is unreachable", headers={"Retry-After": str(settings.retry_after_s)})
+async def readyz(client: ClientDep) -> JSONResponse:
+    # GraphUnavailable is the central 503 with Retry-After (services/api/problems.py).
+    await client.ping()
+    await client.ensure_schema()
     return JSONResponse({"status": "ready", "neo4j": "ok"})

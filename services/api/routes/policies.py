@@ -8,15 +8,12 @@ from dataclasses import dataclass
 from typing import Annotated
 
 from fastapi import APIRouter, Path, Response
-from fastapi.responses import JSONResponse
 
 from services.api.deps import ClientDep, ReadScope, StoreDep
 from services.api.json_body import JsonSchemaRoute
-from services.api.problems import problem
 from services.ingest.models import NODE_ID_PATTERN
 from services.policies import service
 from services.policies.models import PolicyOut
-from services.policies.store import ArtifactCorrupt, ArtifactMissing
 
 router = APIRouter(prefix="/v1/policies", tags=["policies"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 PolicyId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["policy:ur5x4"])]
@@ -26,11 +23,8 @@ _ERRORS: dict[int | str, dict[str, str]] = {
 
 
 @router.get("/{policy_id}", response_model=PolicyOut, responses=_ERRORS, summary="A stored policy and its metrics")
-async def get_policy(policy_id: PolicyId, client: ClientDep, store: StoreDep) -> PolicyOut | JSONResponse:
-    try:
-        return await service.get(client, store, policy_id=policy_id)
-    except service.PolicyNotFound as exc:
-        return problem(404, "Policy not found", str(exc))
+async def get_policy(policy_id: PolicyId, client: ClientDep, store: StoreDep) -> PolicyOut:
+    return await service.get(client, store, policy_id=policy_id)
 
 
 @dataclass(frozen=True)
@@ -53,14 +47,8 @@ FILES = {
 
 async def _file(policy_id: str, client: ClientDep, store: StoreDep, *, kind: str) -> Response:
     file = FILES[kind]
-    try:
-        digest, data = await file.getter(client, store, policy_id=policy_id)
-    except service.PolicyNotFound as exc:
-        return problem(404, "Policy not found", str(exc))
-    except (service.ArtifactUnavailable, ArtifactMissing) as exc:
-        return problem(404, "Artifact not in the store", str(exc))
-    except ArtifactCorrupt as exc:
-        return problem(404, "Artifact failed its sha256 check", str(exc))
+    # PolicyNotFound, ArtifactUnavailable, ArtifactMissing, ArtifactCorrupt: 404s (problems.py).
+    digest, data = await file.getter(client, store, policy_id=policy_id)
     name = policy_id.replace(":", "_") + file.suffix
     headers = {"Content-Disposition": f'{file.disposition}; filename="{name}"', "X-Content-SHA256": digest}
     return Response(content=data, media_type=file.media_type, headers=headers)
