@@ -10,6 +10,7 @@ import { labelColor } from "./colors.js";
 const CYTOSCAPE = "../../vendor/cytoscape-3.35.0/cytoscape.esm.min.mjs";
 const NODE_SPACING = 34; // px along a ring
 const RING_GAP = 110; // px between rings
+const RING_CAPACITY = 120; // most nodes on one ring
 const LABELLED_EDGES = 80; // above this many edges, types show on selection only
 const NAMED_NODES = 300; // above this many nodes, names show on selection only
 const NEAR_LABELS = 120; // most elements a selection labels
@@ -70,25 +71,31 @@ function nodeData(node) {
   return { id: node.id, name: String(name), label: node.label, color: labelColor(node.label) };
 }
 
-// Rings around `origin`: ring k holds the nodes at distance k, evenly spaced, and is wide
-// enough that neighbouring nodes stay NODE_SPACING apart.
+// Rings around `origin`: the nodes at distance k fill rings of at most RING_CAPACITY,
+// evenly spaced, each wide enough that neighbouring nodes stay NODE_SPACING apart. A hub's
+// 1,000 neighbours make a few rings, not one so wide that the fitted view shrinks the
+// nodes to dots.
 export function ringPositions(origin, nodes) {
-  const rings = new Map();
+  const byDistance = new Map();
   for (const node of nodes) {
     const k = Math.max(1, node.distance || 1);
-    if (!rings.has(k)) rings.set(k, []);
-    rings.get(k).push(node.id);
+    if (!byDistance.has(k)) byDistance.set(k, []);
+    byDistance.get(k).push(node.id);
   }
   const positions = new Map();
   let radius = 0;
-  for (const k of [...rings.keys()].sort((a, b) => a - b)) {
-    const ids = rings.get(k);
-    radius = Math.max(radius + RING_GAP, (ids.length * NODE_SPACING) / (2 * Math.PI));
-    const offset = k * 0.7;
-    ids.forEach((id, i) => {
-      const angle = offset + (2 * Math.PI * i) / ids.length;
-      positions.set(id, { x: origin.x + radius * Math.cos(angle), y: origin.y + radius * Math.sin(angle) });
-    });
+  for (const k of [...byDistance.keys()].sort((a, b) => a - b)) {
+    const all = byDistance.get(k);
+    for (let start = 0, ring = 0; start < all.length; start += RING_CAPACITY, ring += 1) {
+      const ids = all.slice(start, start + RING_CAPACITY);
+      const gap = ring === 0 ? RING_GAP : RING_GAP / 2;
+      radius = Math.max(radius + gap, (ids.length * NODE_SPACING) / (2 * Math.PI));
+      const offset = k * 0.7 + ring * 0.35;
+      ids.forEach((id, i) => {
+        const angle = offset + (2 * Math.PI * i) / ids.length;
+        positions.set(id, { x: origin.x + radius * Math.cos(angle), y: origin.y + radius * Math.sin(angle) });
+      });
+    }
   }
   return positions;
 }
