@@ -20,8 +20,11 @@ SET_NAMES = {
 def render(results_dir: Path) -> str:
     data = load(results_dir, "extraction_eval")
     rows = []
-    for half, figures in data["halves"].items():
-        name = SET_NAMES.get(half, half)
+    runs = [("term list", data["halves"])]
+    if data.get("open_vocabulary"):
+        runs.append(("term list + open vocabulary", data["open_vocabulary"]["halves"]))
+    for pipeline, half, figures in ((p, h, f) for p, halves in runs for h, f in halves.items()):
+        name = f"{SET_NAMES.get(half, half)}; {pipeline}"
         for part in ("entities", "relations", "attributes"):
             s = figures[part]
             rows.append(
@@ -43,6 +46,13 @@ def render(results_dir: Path) -> str:
         )
         + ".\n"
     )
+    if data.get("open_vocabulary"):
+        ov = data["open_vocabulary"]
+        out += "With open vocabulary: " + ", ".join(
+            f"{SET_NAMES.get(half, half).split(' (')[0]} **{figures['attribute_accuracy']:.3f}**"
+            for half, figures in ov["halves"].items()
+        )
+        out += f" (`{ov['extractor']}`, accept similarity {ov['accept_similarity']}).\n"
     res = data["resolution"]
     out += (
         f"\nEntity resolution on {res['variants']} gold name variants (against the seed graph, merge threshold "

@@ -83,8 +83,11 @@ def register(app: typer.Typer) -> None:
         settings = get_settings()
         report = run_eval(model=settings.extraction_spacy_model, merge_threshold=settings.extraction_merge_threshold)
         typer.echo(f"pipeline: {report['pipeline']}")
-        for half, figures in report["halves"].items():
-            typer.echo(f"{half} ({figures['documents']} documents, {figures['tokens']} tokens)")
+        runs = [("", report["halves"])]
+        if report["open_vocabulary"] is not None:
+            runs.append((" + open vocabulary", report["open_vocabulary"]["halves"]))
+        for suffix, half, figures in ((s, h, f) for s, halves in runs for h, f in halves.items()):
+            typer.echo(f"{half}{suffix} ({figures['documents']} documents, {figures['tokens']} tokens)")
             for part in ("entities", "relations", "attributes"):
                 typer.echo(f"  {part:<10} {_fmt(figures[part])}")
             typer.echo(f"  attribute accuracy {figures['attribute_accuracy']:.3f}")

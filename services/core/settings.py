@@ -139,6 +139,9 @@ class Settings(BaseSettings):
     """Characters per document; a longer one is a 422 naming its path."""
     extraction_max_known_entities: int = Field(default=200_000, ge=1)
     """Graph nodes loaded into the term corpus and the resolution index."""
+    extraction_open_vocabulary: bool = False
+    """Also extract terms no gazetteer lists (noun phrases typed by MiniLM similarity, needs
+    the ``bench`` dependency group); off by default: it costs precision on known text."""
     extraction_merge_threshold: float = Field(default=0.9, ge=0.0, le=1.0)
     """Resolution score at or above which an extracted entity becomes the existing node."""
     extraction_proposal_threshold: float = Field(default=0.75, ge=0.0, le=1.0)

@@ -17,6 +17,7 @@ from spacy.tokens import Doc, Span
 
 from services.extraction import units
 from services.extraction.models import Attribute, Mention
+from services.extraction.open_vocab import EXTRACTOR as OPEN_VOCAB_EXTRACTOR
 
 EXTRACTOR = "units-pint/1"
 _NUM = r"\d+(?:[.,]\d+)?"
@@ -203,7 +204,9 @@ def _environment(owner: tuple[int, Mention], q: _Quantity, before: list[str]) ->
     index, mention = owner
     doc_id = mention.document_id
     expected = ENV_UNITS.get(mention.kind or "")
-    if expected is None or not units.same_dimension(q.unit, expected):
+    # A process parameter no term list names ("welding current") takes its value in SI.
+    open_parameter = mention.kind is None and mention.extractor == OPEN_VOCAB_EXTRACTOR
+    if not open_parameter and (expected is None or not units.same_dimension(q.unit, expected)):
         return []
     low = units.to_si(q.low, q.unit)
     if q.high is not None:

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from services.extraction.models import Conflict, DocumentExtraction, MergeDecision, TextDocument
+from services.extraction.open_vocab import EXTRACTOR as OPEN_VOCAB_EXTRACTOR
 from services.extraction.resolution import KnownEntity, ResolutionIndex
 from services.extraction.terms import content_words
 from services.ingest.models import EdgeIn, IngestBatch, NodeIn
@@ -69,6 +70,8 @@ class _Entity:
     confidence: float = 0.0
     attributes: dict[str, tuple[Any, str]] = field(default_factory=dict)
     """property -> (value, document id)"""
+    open_vocabulary: bool = True
+    """Every mention came from the open-vocabulary extractor: resolution only proposes."""
 
 
 @dataclass
@@ -109,6 +112,7 @@ def _entities(
             if entity is None:
                 entity = entities[key] = _Entity(key, m.label, name, m.kind, m.node_id)
             entity.surfaces.add(m.text)
+            entity.open_vocabulary &= m.extractor == OPEN_VOCAB_EXTRACTOR
             if len(entity.spans) < MAX_SPANS:
                 entity.spans.append(f"{m.document_id}#{m.start}-{m.end}")
             if m.document_id not in entity.documents:
@@ -165,7 +169,8 @@ def plan_batch(
                     entity=new_id,
                     candidate=best.entity.id,
                     score=best.score,
-                    applied=best.score >= merge_threshold,
+                    # A term no gazetteer lists is never merged silently: at most proposed.
+                    applied=best.score >= merge_threshold and not entity.open_vocabulary,
                     reasons=best.reasons,
                 )
                 (merges if decision.applied else proposals).append(decision)

@@ -24,6 +24,8 @@ import yaml
 
 from services.core.settings import REPO_ROOT
 from services.extraction.models import DocumentExtraction, TextDocument
+from services.extraction.open_vocab import ACCEPT_SIMILARITY, LabelTyper, default_typer
+from services.extraction.open_vocab import EXTRACTOR as OPEN_VOCAB_EXTRACTOR
 from services.extraction.pipeline import TermMatcher, extract_documents, load_nlp
 from services.extraction.resolution import KnownEntity, ResolutionIndex
 from services.extraction.terms import build_corpus, surface_key
@@ -182,12 +184,13 @@ def _score_attributes(
         score.spurious.append(f"{ex.document_id}: {sorted(pred[p[0]].surfaces)}.{p[1]}={p[2]}")
 
 
-def evaluate_half(docs: list[dict[str, Any]], model: str = "") -> dict[str, Any]:
+def evaluate_half(docs: list[dict[str, Any]], model: str = "", typer: LabelTyper | None = None) -> dict[str, Any]:
+    """``typer`` None: the term matcher alone; a typer adds the open-vocabulary mentions."""
     nlp = load_nlp(model)
     matcher = TermMatcher.build(nlp, build_corpus(get_ontology()))
     inputs = [TextDocument(id=d["id"], text=d["text"]) for d in docs]
     started = time.perf_counter()
-    extractions = list(extract_documents(inputs, nlp, matcher))
+    extractions = list(extract_documents(inputs, nlp, matcher, typer=typer))
     elapsed = time.perf_counter() - started
     entities, relations, attributes = Score(), Score(), Score()
     for doc, ex in zip(docs, extractions, strict=True):
@@ -252,8 +255,18 @@ def evaluate_resolution(
 
 
 def evaluate(corpus_dir: Path = CORPUS_DIR, model: str = "", merge_threshold: float = 0.9) -> dict[str, Any]:
+    """Every set with the term matcher alone (``halves``) and, when MiniLM is installed,
+    again with open-vocabulary extraction (``open_vocabulary``), in the same run."""
+    typer = default_typer()
     return {
         "pipeline": model or "blank:en",
         "halves": {half: evaluate_half(load_half(half, corpus_dir), model) for half in HALVES},
+        "open_vocabulary": {
+            "extractor": OPEN_VOCAB_EXTRACTOR,
+            "accept_similarity": ACCEPT_SIMILARITY,
+            "halves": {half: evaluate_half(load_half(half, corpus_dir), model, typer) for half in HALVES},
+        }
+        if typer is not None
+        else None,
         "resolution": evaluate_resolution(corpus_dir / "name_variants.yaml", merge_threshold=merge_threshold),
     }

@@ -90,9 +90,23 @@ class Attribute(BaseModel):
     extractor: str
 
 
+class TermProposal(BaseModel):
+    """A candidate term no gazetteer lists and no label fits well enough: reported for
+    review, never written or merged."""
+
+    document_id: str
+    start: int
+    end: int
+    text: str
+    label: str | None = Field(default=None, description="The closest ontology label, if any was scored.")
+    confidence: float = 0.0
+    scores: dict[str, float] = Field(default_factory=dict, description="Similarity to the closest labels.")
+
+
 class DocumentExtraction(BaseModel):
     document_id: str
     mentions: list[Mention] = Field(default_factory=list)
+    term_proposals: list[TermProposal] = Field(default_factory=list)
     relations: list[Relation] = Field(default_factory=list)
     attributes: list[Attribute] = Field(default_factory=list)
     tokens: int = 0
@@ -124,5 +138,8 @@ class TextIngestResponse(BaseModel):
     batch: IngestBatch
     merges: list[MergeDecision] = Field(default_factory=list)
     proposals: list[MergeDecision] = Field(default_factory=list)
+    term_proposals: list[TermProposal] = Field(
+        default_factory=list, description="Open-vocabulary candidates no label fits well enough: not written."
+    )
     conflicts: list[Conflict] = Field(default_factory=list)
     result: IngestResult | None = Field(default=None, description="Write counts; null on a dry run.")

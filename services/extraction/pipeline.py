@@ -26,7 +26,8 @@ from spacy.util import filter_spans
 
 from services.extraction.attributes import extract_attributes
 from services.extraction.errors import ModelNotInstalled
-from services.extraction.models import DocumentExtraction, Mention, TextDocument
+from services.extraction.models import Attribute, DocumentExtraction, Mention, TermProposal, TextDocument
+from services.extraction.open_vocab import LabelTyper, open_vocabulary
 from services.extraction.relations import extract_relations
 from services.extraction.terms import TermCorpus, TermSense, build_corpus
 from services.ontology import Ontology
@@ -180,21 +181,51 @@ def mentions_of(doc: Doc, document_id: str, matcher: TermMatcher) -> list[Mentio
     return mentions
 
 
-def extract_doc(doc: Doc, document_id: str, matcher: TermMatcher) -> DocumentExtraction:
+def _with_open_vocabulary(
+    doc: Doc, document_id: str, known: list[Mention], typer: LabelTyper | None, corpus: TermCorpus
+) -> tuple[list[Mention], list[Attribute], list[TermProposal]]:
+    """Term-matcher mentions plus the open-vocabulary ones; a new phrase replaces the
+    known terms inside it ("layer gripper" replaces "gripper")."""
+    found = open_vocabulary(doc, document_id, known, typer, corpus)
+    kept = [m for m in known if not any(n.start <= m.start and m.end <= n.end for n in found.mentions)]
+    mentions = sorted([*kept, *found.mentions], key=lambda m: (m.start, -m.end))
+    position = {id(m): i for i, m in enumerate(mentions)}
+    attributes = [a.model_copy(update={"mention": position[id(found.mentions[i])]}) for i, a in found.attributes]
+    return mentions, attributes, found.proposals
+
+
+def extract_doc(
+    doc: Doc, document_id: str, matcher: TermMatcher, typer: LabelTyper | str | None = None
+) -> DocumentExtraction:
+    """``typer``: ``None`` keeps only the term matcher's mentions; a :class:`LabelTyper`
+    adds the open-vocabulary ones typed by MiniLM; ``"rules"`` adds those the rules type
+    and proposes every other phrase (no model)."""
     mentions = mentions_of(doc, document_id, matcher)
+    extra: list[Attribute] = []
+    proposals: list[TermProposal] = []
+    if typer is not None:
+        chosen = typer if isinstance(typer, LabelTyper) else None
+        mentions, extra, proposals = _with_open_vocabulary(doc, document_id, mentions, chosen, matcher.corpus)
+    taken = [(a.start, a.end) for a in extra]
+    attributes = [a for a in extract_attributes(doc, mentions) if not any(s <= a.start < e for s, e in taken)]
     return DocumentExtraction(
         document_id=document_id,
         mentions=mentions,
+        term_proposals=proposals,
         relations=extract_relations(doc, mentions),
-        attributes=extract_attributes(doc, mentions),
+        attributes=sorted([*attributes, *extra], key=lambda a: a.start),
         tokens=len(doc),
     )
 
 
 def extract_documents(
-    documents: Iterable[TextDocument], nlp: Language, matcher: TermMatcher, batch_size: int = 32
+    documents: Iterable[TextDocument],
+    nlp: Language,
+    matcher: TermMatcher,
+    batch_size: int = 32,
+    typer: LabelTyper | str | None = None,
 ) -> Iterator[DocumentExtraction]:
     """Run the pipeline over documents with ``nlp.pipe`` (batched tokenisation)."""
     docs = list(documents)
     for doc, document in zip(nlp.pipe((d.text for d in docs), batch_size=batch_size), docs, strict=True):
-        yield extract_doc(doc, document.id, matcher)
+        yield extract_doc(doc, document.id, matcher, typer)

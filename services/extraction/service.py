@@ -58,6 +58,7 @@ def plan_documents(
     documents: list[TextDocument], known_rows: list[dict[str, Any]], settings: Settings, ontology: Ontology
 ) -> tuple[Plan, list[Any]]:
     """CPU part (spaCy + resolution); runs in a worker thread from the API."""
+    from services.extraction.open_vocab import typer_for
     from services.extraction.pipeline import EXTRACTOR, extract_documents, load_nlp, matcher_for
 
     nlp = load_nlp(settings.extraction_spacy_model)
@@ -66,7 +67,8 @@ def plan_documents(
         for r in known_rows
     ]
     matcher = matcher_for(nlp, ontology, graph_rows)
-    extractions = list(extract_documents(documents, nlp, matcher))
+    typer = typer_for(settings.extraction_open_vocabulary)
+    extractions = list(extract_documents(documents, nlp, matcher, typer=typer))
     plan = plan_batch(
         documents,
         extractions,
@@ -127,6 +129,7 @@ async def ingest_text(client: GraphClient, request: TextIngestRequest) -> TextIn
         batch=plan.batch,
         merges=plan.merges,
         proposals=plan.proposals,
+        term_proposals=[t for ex in extractions for t in ex.term_proposals],
         conflicts=plan.conflicts,
         result=result,
     )

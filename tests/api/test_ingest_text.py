@@ -121,3 +121,33 @@ def test_conflicting_value_is_flagged_or_refused(neo4j_settings: Settings, clean
 def api_payload(driver: neo4j.Driver) -> float:
     records, _, _ = driver.execute_query("MATCH (n:IkgNode {id: 'resource:ur5'}) RETURN n.payload_kg AS p")
     return float(records[0]["p"])
+
+
+def test_open_vocabulary_is_off_by_default_and_proposals_are_listed(api: TestClient, clean_graph: neo4j.Driver) -> None:
+    """With the default settings only the term list extracts: no open-vocabulary mention,
+    and the (empty) list of term proposals is part of the answer."""
+    text = "The welding jig clamps the bracket. An operator stays within 0.85 m of the torch."
+    response = post(api, [{"id": "doc-ov", "text": text}], dry_run=True)
+    assert response.status_code == 200, response.text
+    body = response.json()
+    assert body["term_proposals"] == []
+    assert all(m["extractor"] != "open-vocab/1" for ex in body["extractions"] for m in ex["mentions"])
+    assert count_graph(clean_graph) == (0, 0)
+
+
+def test_open_vocabulary_adds_unlisted_terms_to_the_dry_run(
+    neo4j_settings: Settings, clean_graph: neo4j.Driver
+) -> None:
+    """IKG_EXTRACTION_OPEN_VOCABULARY=true: a "within X" distance becomes a Constraint
+    with max_distance_m, and the dry run still writes nothing."""
+    from services.api.app import create_app
+
+    settings = neo4j_settings.model_copy(update={"extraction_open_vocabulary": True})
+    with TestClient(create_app(settings), headers={"X-API-Key": WRITE_KEY}) as client:
+        text = "The light curtain stops the robots when an operator comes within 0.85 m of the torch."
+        response = post(client, [{"id": "doc-ov", "text": text}], dry_run=True)
+    assert response.status_code == 200, response.text
+    nodes = response.json()["batch"]["nodes"]
+    within = [n for n in nodes if n["label"] == "Constraint" and n["properties"]["extractor"] == "spacy-rules/1"]
+    assert [n["properties"].get("max_distance_m") for n in within] == [0.85]
+    assert count_graph(clean_graph) == (0, 0)

@@ -29,3 +29,14 @@ def extract(matcher: TermMatcher) -> Any:
 
 def triples(ex: DocumentExtraction) -> set[tuple[str, str, str]]:
     return {(ex.mentions[r.source].text, r.type, ex.mentions[r.target].text) for r in ex.relations}
+
+
+@pytest.fixture(scope="session")
+def extract_open(matcher: TermMatcher) -> Any:
+    """The pipeline with open-vocabulary rules but no MiniLM typer (proposals only)."""
+    nlp = load_nlp("")
+
+    def run(text: str, doc_id: str = "d") -> DocumentExtraction:
+        return extract_doc(nlp(text), doc_id, matcher, typer="rules")
+
+    return run
