@@ -25,6 +25,7 @@ over tokens is one pass per sentence, and no pattern backtracks.
 from __future__ import annotations
 
 import os
+from bisect import bisect_left, bisect_right
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -320,6 +321,34 @@ def default_typer() -> LabelTyper | None:
 # --- mentions ----------------------------------------------------------------------------
 
 
+class MentionIndex:
+    """Non-overlapping mentions (or attributes) by character offset: each look-up is a
+    bisection, so the pass over a document's phrases stays linear in its length (up to a
+    log factor)."""
+
+    def __init__(self, mentions: Sequence[Any]) -> None:
+        self.items = sorted(mentions, key=lambda m: m.start)
+        self.starts = [m.start for m in self.items]
+        self.by_end = {m.end: m for m in self.items}
+
+    def overlapping(self, start: int, end: int) -> list[Mention]:
+        lo = max(0, bisect_left(self.starts, start) - 1)
+        hi = bisect_left(self.starts, end)
+        return [m for m in self.items[lo:hi] if m.start < end and start < m.end]
+
+    def inside(self, start: int, end: int) -> list[Mention]:
+        return [m for m in self.overlapping(start, end) if start <= m.start and m.end <= end]
+
+    def covers(self, position: int) -> bool:
+        i = bisect_right(self.starts, position) - 1
+        return i >= 0 and self.items[i].start <= position < self.items[i].end
+
+    def contains(self, start: int, end: int) -> bool:
+        """One item spans all of ``start``-``end``."""
+        i = bisect_right(self.starts, start) - 1
+        return i >= 0 and self.items[i].start <= start and end <= self.items[i].end
+
+
 @dataclass
 class OpenVocabulary:
     mentions: list[Mention]
@@ -377,9 +406,10 @@ def _within(doc: Doc, sentence: Span, document_id: str) -> list[tuple[Mention, A
     return out
 
 
-def _continues_a_name(doc: Doc, span: Span, known: list[Mention]) -> bool:
+def _continues_a_name(doc: Doc, span: Span, known: MentionIndex) -> bool:
     """ "KUKA KR 6 R900": a phrase right after a named mention, with only a space between."""
-    return any(not m.generic and m.end <= span.start_char and doc.text[m.end : span.start_char] == " " for m in known)
+    before = known.by_end.get(span.start_char - 1)
+    return before is not None and not before.generic and doc.text[before.end : span.start_char] == " "
 
 
 def _names_parameter(doc: Doc, end: int, sentence: Span) -> bool:
@@ -411,6 +441,7 @@ def open_vocabulary(
     the caller drops the known mentions they replace (same character span inside)."""
     lex = lexicon()
     out = OpenVocabulary([], [], [])
+    index = MentionIndex(known)
     task_tokens = frozenset(
         t.i
         for m in known
@@ -427,13 +458,13 @@ def open_vocabulary(
         found = candidates(sentence, lex, task_tokens)
         for verb in found.verbs:
             span = doc[verb.start : verb.end]
-            if any(m.start <= span.start_char < m.end for m in known):
+            if index.covers(span.start_char):
                 continue
             out.mentions.append(_mention(doc, verb.start, verb.end, "Task", document_id, RULE_CONFIDENCE[verb.kind]))
         for start, end in found.phrases:
             span = doc[start:end]
-            inside = [m for m in known if span.start_char <= m.start and m.end <= span.end_char]
-            overlapping = [m for m in known if m.start < span.end_char and span.start_char < m.end]
+            inside = index.inside(span.start_char, span.end_char)
+            overlapping = index.overlapping(span.start_char, span.end_char)
             if len(overlapping) != len(inside):
                 continue  # crosses a known term's boundary: the term matcher's reading stands
             if any(m.end == span.end_char and m.start == span.start_char for m in inside):
@@ -443,7 +474,7 @@ def open_vocabulary(
             span = doc[start:end]
             if start >= end or any(m.start == span.start_char and m.end == span.end_char for m in inside):
                 continue
-            if surface_key(span.text) in corpus.senses or _continues_a_name(doc, span, known):
+            if surface_key(span.text) in corpus.senses or _continues_a_name(doc, span, index):
                 continue  # a term the matcher read (or dropped) on purpose, or the rest of a name
             # A gerund before a noun is part of the noun ("welding jig", "clamping fixture").
             inside = [m for m in inside if not (m.end < span.end_char and m.text.lower().endswith("ing"))]

@@ -27,7 +27,7 @@ from spacy.util import filter_spans
 from services.extraction.attributes import extract_attributes
 from services.extraction.errors import ModelNotInstalled
 from services.extraction.models import Attribute, DocumentExtraction, Mention, TermProposal, TextDocument
-from services.extraction.open_vocab import LabelTyper, open_vocabulary
+from services.extraction.open_vocab import LabelTyper, MentionIndex, open_vocabulary
 from services.extraction.relations import extract_relations
 from services.extraction.terms import TermCorpus, TermSense, build_corpus
 from services.ontology import Ontology
@@ -187,7 +187,8 @@ def _with_open_vocabulary(
     """Term-matcher mentions plus the open-vocabulary ones; a new phrase replaces the
     known terms inside it ("layer gripper" replaces "gripper")."""
     found = open_vocabulary(doc, document_id, known, typer, corpus)
-    kept = [m for m in known if not any(n.start <= m.start and m.end <= n.end for n in found.mentions)]
+    new = MentionIndex(found.mentions)
+    kept = [m for m in known if not new.contains(m.start, m.end)]
     mentions = sorted([*kept, *found.mentions], key=lambda m: (m.start, -m.end))
     position = {id(m): i for i, m in enumerate(mentions)}
     attributes = [a.model_copy(update={"mention": position[id(found.mentions[i])]}) for i, a in found.attributes]
@@ -206,8 +207,8 @@ def extract_doc(
     if typer is not None:
         chosen = typer if isinstance(typer, LabelTyper) else None
         mentions, extra, proposals = _with_open_vocabulary(doc, document_id, mentions, chosen, matcher.corpus)
-    taken = [(a.start, a.end) for a in extra]
-    attributes = [a for a in extract_attributes(doc, mentions) if not any(s <= a.start < e for s, e in taken)]
+    taken = MentionIndex(extra)  # "within 0.85 m" is read by the open-vocabulary rules alone
+    attributes = [a for a in extract_attributes(doc, mentions) if not taken.covers(a.start)]
     return DocumentExtraction(
         document_id=document_id,
         mentions=mentions,
