@@ -17,9 +17,11 @@ from neo4j.exceptions import ConstraintError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from services.api.deps import route_table
+from services.decomposition.service import NothingToSimulate
 from services.graph.client import GraphBusy, GraphTimeout, GraphUnavailable
 from services.ingest.csv_reader import TooManyRows
 from services.ingest.writer import BatchTooLarge
+from services.jobs.service import BadJobCursor, JobFinished, JobNotFound
 from services.nodes.service import BadCursor, NodeNotFound
 from services.ontology.violations import Violation, ViolationError, bad_cursor
 from services.policies.service import ArtifactUnavailable, PolicyNotFound
@@ -73,8 +75,22 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
         return violation_problem(exc)
 
     @app.exception_handler(BadCursor)
-    async def _bad_cursor(_: Request, exc: BadCursor) -> JSONResponse:
+    @app.exception_handler(BadJobCursor)
+    async def _bad_cursor(_: Request, exc: Exception) -> JSONResponse:
         return violation_problem(ViolationError([bad_cursor(("query", "cursor"), str(exc))]))
+
+    @app.exception_handler(NothingToSimulate)
+    async def _nothing_to_simulate(_: Request, exc: NothingToSimulate) -> JSONResponse:
+        detail = "The task names no resource that the IKG knows and the simulator can model."
+        return problem(422, "Nothing to simulate", detail, violations=[v.as_dict() for v in exc.violations])
+
+    @app.exception_handler(JobNotFound)
+    async def _no_job(_: Request, exc: JobNotFound) -> JSONResponse:
+        return problem(404, "Job not found", str(exc))
+
+    @app.exception_handler(JobFinished)
+    async def _job_finished(_: Request, exc: JobFinished) -> JSONResponse:
+        return problem(409, "Job already finished", str(exc))
 
     @app.exception_handler(BatchTooLarge)
     async def _too_large(_: Request, exc: BatchTooLarge) -> JSONResponse:

@@ -7,10 +7,18 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Body, Depends
 from fastapi.responses import JSONResponse
 
-from services.api.deps import CeleryDep, ClientDep, IndexDep, ReadScope, SettingsDep, StoreDep, require_read
+from services.api.deps import (
+    AuthProblem,
+    CeleryDep,
+    ClientDep,
+    IndexDep,
+    ReadScope,
+    SettingsDep,
+    StoreDep,
+    require_read,
+)
 from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
-from services.api.problems import problem
 from services.core.settings import Scope
 from services.decomposition.models import (
     PAPER_EXAMPLE,
@@ -95,20 +103,6 @@ async def configure_route(
     configuration, or `reused: false`: with `train: true` the `job_id` of the training job
     queued for it (`GET /v1/jobs/{id}`), else `training_needed: true`."""
     if (task.train or task.force_train) and scope != "write":
-        return problem(403, "Forbidden", "this API key has read scope; queueing training needs write")
-    try:
-        return await configure_with_reuse(
-            client,
-            body=task,
-            settings=settings,
-            index=index,
-            celery=celery,
-            store=store,
-        )
-    except NothingToSimulate as exc:
-        return problem(
-            422,
-            "Nothing to simulate",
-            "The task names no resource that the IKG knows and the simulator can model.",
-            violations=[v.as_dict() for v in exc.violations],
-        )
+        raise AuthProblem(403, "this API key has read scope; queueing training needs write")
+    # NothingToSimulate is a 422 with its violations (services/api/problems.py).
+    return await configure_with_reuse(client, body=task, settings=settings, index=index, celery=celery, store=store)

@@ -81,20 +81,13 @@ async def list_jobs(
     state: Annotated[JobState | None, Query(description="Only jobs in this state.")] = None,
     limit: Annotated[int, Query(ge=1, le=200)] = 20,
     cursor: Annotated[str | None, Query(max_length=500, description="`next_cursor` of the previous page.")] = None,
-) -> JobPage | JSONResponse:
-    try:
-        return await service.list_jobs(client, state=state, limit=limit, cursor=cursor)
-    except service.BadJobCursor as exc:
-        violation = {"path": "query.cursor", "message": str(exc), "type": "bad_cursor"}
-        return problem(422, "Invalid request", str(exc), violations=[violation])
+) -> JobPage:
+    return await service.list_jobs(client, state=state, limit=limit, cursor=cursor)
 
 
 @router.get("/{job_id}", response_model=JobOut, responses=_ERRORS, dependencies=[ReadScope], summary="One job")
-async def get_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
-    try:
-        return await service.get(client, job_id=job_id)
-    except service.JobNotFound as exc:
-        return problem(404, "Job not found", str(exc))
+async def get_job(job_id: JobId, client: ClientDep) -> JobOut:
+    return await service.get(client, job_id=job_id)
 
 
 @router.delete(
@@ -104,10 +97,5 @@ async def get_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
     dependencies=[WriteScope],
     summary="Cancel a job (a running one stops cleanly and keeps its partial checkpoint)",
 )
-async def cancel_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
-    try:
-        return await service.cancel(client, job_id=job_id)
-    except service.JobNotFound as exc:
-        return problem(404, "Job not found", str(exc))
-    except service.JobFinished as exc:
-        return problem(409, "Job already finished", str(exc))
+async def cancel_job(job_id: JobId, client: ClientDep) -> JobOut:
+    return await service.cancel(client, job_id=job_id)
