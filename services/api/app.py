@@ -33,9 +33,11 @@ from services.api.routes import (
 )
 from services.console.router import mount_console
 from services.core.settings import Settings, get_settings
+from services.decomposition.semantic_index import semantic_index
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
+from services.jobs.celery_app import make_celery
 from services.offload.pool import ProcessPool, install, installed
 from services.ontology import get_ontology
 from services.ontology.docs import render_markdown
@@ -67,6 +69,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         client = GraphClient(settings, queries)
         app.state.graph = client
+        app.state.semantic_index = semantic_index(client)
         try:
             await client.ensure_schema()
         except GraphUnavailable:
@@ -176,6 +179,4 @@ def cpu_pool(settings: Settings) -> ProcessPool:
 
 def _make_celery(settings: Settings) -> Celery:
     """The API only publishes; the app connects to Redis on first use, not at start-up."""
-    from workers.app import make_celery
-
     return make_celery(settings, results=False)

@@ -17,12 +17,16 @@ from neo4j.exceptions import ConstraintError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from services.api.deps import route_table
+from services.decomposition.service import NothingToSimulate
 from services.graph.client import GraphBusy, GraphTimeout, GraphUnavailable
 from services.ingest.csv_reader import TooManyRows
 from services.ingest.writer import BatchTooLarge
+from services.jobs.service import BadJobCursor, JobFinished, JobNotFound
 from services.nodes.service import BadCursor, NodeNotFound
 from services.offload.pool import PoolBusy, WorkFailed, WorkTimeout
 from services.ontology.violations import Violation, ViolationError, bad_cursor
+from services.policies.service import ArtifactUnavailable, PolicyNotFound
+from services.policies.store import ArtifactCorrupt, ArtifactMissing
 
 log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
@@ -72,8 +76,22 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
         return violation_problem(exc)
 
     @app.exception_handler(BadCursor)
-    async def _bad_cursor(_: Request, exc: BadCursor) -> JSONResponse:
+    @app.exception_handler(BadJobCursor)
+    async def _bad_cursor(_: Request, exc: Exception) -> JSONResponse:
         return violation_problem(ViolationError([bad_cursor(("query", "cursor"), str(exc))]))
+
+    @app.exception_handler(NothingToSimulate)
+    async def _nothing_to_simulate(_: Request, exc: NothingToSimulate) -> JSONResponse:
+        detail = "The task names no resource that the IKG knows and the simulator can model."
+        return problem(422, "Nothing to simulate", detail, violations=[v.as_dict() for v in exc.violations])
+
+    @app.exception_handler(JobNotFound)
+    async def _no_job(_: Request, exc: JobNotFound) -> JSONResponse:
+        return problem(404, "Job not found", str(exc))
+
+    @app.exception_handler(JobFinished)
+    async def _job_finished(_: Request, exc: JobFinished) -> JSONResponse:
+        return problem(409, "Job already finished", str(exc))
 
     @app.exception_handler(BatchTooLarge)
     async def _too_large(_: Request, exc: BatchTooLarge) -> JSONResponse:
@@ -86,6 +104,19 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
     @app.exception_handler(NodeNotFound)
     async def _not_found(_: Request, exc: NodeNotFound) -> JSONResponse:
         return problem(404, "Node not found", str(exc))
+
+    @app.exception_handler(PolicyNotFound)
+    async def _no_policy(_: Request, exc: PolicyNotFound) -> JSONResponse:
+        return problem(404, "Policy not found", str(exc))
+
+    @app.exception_handler(ArtifactUnavailable)
+    @app.exception_handler(ArtifactMissing)
+    async def _no_artifact(_: Request, exc: Exception) -> JSONResponse:
+        return problem(404, "Artifact not in the store", str(exc))
+
+    @app.exception_handler(ArtifactCorrupt)
+    async def _corrupt_artifact(_: Request, exc: ArtifactCorrupt) -> JSONResponse:
+        return problem(404, "Artifact failed its sha256 check", str(exc))
 
     @app.exception_handler(GraphUnavailable)
     async def _unavailable(_: Request, exc: GraphUnavailable) -> JSONResponse:

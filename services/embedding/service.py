@@ -43,10 +43,6 @@ class ModelRecordInvalid(ModelUnusable):
     has the wrong type)."""
 
 
-class NodeWithoutEmbedding(LookupError):
-    """A node exists but has no embedding and none could be computed."""
-
-
 @dataclass(frozen=True)
 class ModelInfo:
     """An ``EmbeddingModel`` node, decoded. What it says is a description only: the
@@ -590,7 +586,6 @@ __all__ = [
     "ModelUnusable",
     "NewNode",
     "NoEmbeddingModel",
-    "NodeWithoutEmbedding",
     "RefreshResult",
     "SearchResult",
     "Source",

@@ -60,6 +60,7 @@ def plan_documents(
     documents: list[TextDocument], known_rows: list[dict[str, Any]], settings: Settings, ontology: Ontology
 ) -> tuple[Plan, list[Any]]:
     """CPU part (spaCy + resolution), one pool stage per document (each has its own time bound)."""
+    from services.extraction.open_vocab import typer_for
     from services.extraction.pipeline import EXTRACTOR, extract_doc, load_nlp, matcher_for
 
     stage("term corpus", settings.extraction_corpus_timeout_s)
@@ -69,10 +70,11 @@ def plan_documents(
         for r in known_rows
     ]
     matcher = matcher_for(nlp, ontology, graph_rows)
+    typer = typer_for(settings.extraction_open_vocabulary)
     extractions = []
     for i, document in enumerate(documents):
         stage(f"documents[{i}]")
-        extractions.append(extract_doc(nlp(document.text), document.id, matcher))
+        extractions.append(extract_doc(nlp(document.text), document.id, matcher, typer))
     stage("resolution")
     plan = plan_batch(
         documents,
@@ -118,6 +120,7 @@ def plan_text(
         batch=plan.batch,
         merges=plan.merges,
         proposals=plan.proposals,
+        term_proposals=[t for ex in extractions for t in ex.term_proposals],
         conflicts=plan.conflicts,
     )
     return PlannedText([], None if dry_run else plan.batch, response.model_dump_json(exclude={"result"}).encode())

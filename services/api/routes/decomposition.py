@@ -4,13 +4,21 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from fastapi import APIRouter, Body, Depends, Request
+from fastapi import APIRouter, Body, Depends
 from fastapi.responses import JSONResponse
 
-from services.api.deps import ClientDep, ReadScope, SettingsDep, require_read
+from services.api.deps import (
+    AuthProblem,
+    CeleryDep,
+    ClientDep,
+    IndexDep,
+    ReadScope,
+    SettingsDep,
+    StoreDep,
+    require_read,
+)
 from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
-from services.api.problems import problem
 from services.core.settings import Scope
 from services.decomposition.models import (
     PAPER_EXAMPLE,
@@ -19,8 +27,6 @@ from services.decomposition.models import (
     DecomposeResult,
     TaskRequest,
 )
-from services.decomposition.semantic import SemanticIndex
-from services.decomposition.semantic_index import semantic_index
 from services.decomposition.service import NothingToSimulate, decompose
 from services.jobs.configure import ConfigureAnswer, ConfigureRequest, configure_with_reuse
 
@@ -52,17 +58,11 @@ CONFIGURE_EXAMPLES: dict[str, Any] = {
 ConfigureBody = Annotated[ConfigureRequest, Body(openapi_examples=CONFIGURE_EXAMPLES)]
 
 
-async def get_index(request: Request, client: ClientDep) -> SemanticIndex:
-    return semantic_index(request.app, client)
-
-
-IndexDep = Annotated[SemanticIndex, Depends(get_index)]
 _ERRORS: dict[int | str, dict[str, Any]] = {
-    401: {"description": "No or unknown API key"},
     429: {"description": "Every worker for inductive embeddings is busy; see Retry-After"},
     504: {"description": "An inductive embedding ran past `IKG_EMBEDDING_INFERENCE_TIMEOUT_S`"},
-    503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
+"""Where a semantic step embeds a text in the CPU pool (services/embedding)."""
 
 
 @router.post(
@@ -100,7 +100,8 @@ async def configure_route(
     client: ClientDep,
     settings: SettingsDep,
     index: IndexDep,
-    request: Request,
+    celery: CeleryDep,
+    store: StoreDep,
     scope: Annotated[Scope, Depends(require_read)],
 ) -> ConfigureAnswer | JSONResponse:
     """Decompose, then Find_configuration per sub-task, Conflict (Eq. 4) and Fusion (PageRank
@@ -110,20 +111,6 @@ async def configure_route(
     configuration, or `reused: false`: with `train: true` the `job_id` of the training job
     queued for it (`GET /v1/jobs/{id}`), else `training_needed: true`."""
     if (task.train or task.force_train) and scope != "write":
-        return problem(403, "Forbidden", "this API key has read scope; queueing training needs write")
-    try:
-        return await configure_with_reuse(
-            client,
-            body=task,
-            settings=settings,
-            index=index,
-            celery=request.app.state.celery,
-            store=request.app.state.artifacts,
-        )
-    except NothingToSimulate as exc:
-        return problem(
-            422,
-            "Nothing to simulate",
-            "The task names no resource that the IKG knows and the simulator can model.",
-            violations=[v.as_dict() for v in exc.violations],
-        )
+        raise AuthProblem(403, "this API key has read scope; queueing training needs write")
+    # NothingToSimulate is a 422 with its violations (services/api/problems.py).
+    return await configure_with_reuse(client, body=task, settings=settings, index=index, celery=celery, store=store)

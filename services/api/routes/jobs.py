@@ -4,11 +4,10 @@ from __future__ import annotations
 
 from typing import Annotated, Any
 
-from celery import Celery
-from fastapi import APIRouter, Depends, Path, Query, Request, Response
+from fastapi import APIRouter, Path, Query, Response
 from fastapi.responses import JSONResponse
 
-from services.api.deps import ClientDep, ReadScope, SettingsDep, WriteScope
+from services.api.deps import CeleryDep, ClientDep, ReadScope, SettingsDep, WriteScope
 from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
 from services.api.problems import problem
@@ -20,19 +19,9 @@ from services.jobs.models import JobCreate, JobOut, JobPage, JobState
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], route_class=JsonSchemaRoute)
 JobId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["job:3f2a9c"])]
 _ERRORS: dict[int | str, dict[str, Any]] = {
-    401: {"description": "No or unknown API key"},
     404: {"description": "No such job"},
     422: {"description": "Invalid request; `violations` lists every problem"},
-    503: {"description": "Neo4j is unavailable; see Retry-After"},
 }
-
-
-async def get_celery(request: Request) -> Celery:
-    celery: Celery = request.app.state.celery
-    return celery
-
-
-CeleryDep = Annotated[Celery, Depends(get_celery)]
 
 
 def budget_violations(body: JobCreate, settings: Settings) -> list[dict[str, str]]:
@@ -92,20 +81,13 @@ async def list_jobs(
     state: Annotated[JobState | None, Query(description="Only jobs in this state.")] = None,
     limit: Annotated[int, Query(ge=1, le=200)] = 20,
     cursor: Annotated[str | None, Query(max_length=500, description="`next_cursor` of the previous page.")] = None,
-) -> JobPage | JSONResponse:
-    try:
-        return await service.list_jobs(client, state=state, limit=limit, cursor=cursor)
-    except service.BadJobCursor as exc:
-        violation = {"path": "query.cursor", "message": str(exc), "type": "bad_cursor"}
-        return problem(422, "Invalid request", str(exc), violations=[violation])
+) -> JobPage:
+    return await service.list_jobs(client, state=state, limit=limit, cursor=cursor)
 
 
 @router.get("/{job_id}", response_model=JobOut, responses=_ERRORS, dependencies=[ReadScope], summary="One job")
-async def get_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
-    try:
-        return await service.get(client, job_id=job_id)
-    except service.JobNotFound as exc:
-        return problem(404, "Job not found", str(exc))
+async def get_job(job_id: JobId, client: ClientDep) -> JobOut:
+    return await service.get(client, job_id=job_id)
 
 
 @router.delete(
@@ -115,10 +97,5 @@ async def get_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
     dependencies=[WriteScope],
     summary="Cancel a job (a running one stops cleanly and keeps its partial checkpoint)",
 )
-async def cancel_job(job_id: JobId, client: ClientDep) -> JobOut | JSONResponse:
-    try:
-        return await service.cancel(client, job_id=job_id)
-    except service.JobNotFound as exc:
-        return problem(404, "Job not found", str(exc))
-    except service.JobFinished as exc:
-        return problem(409, "Job already finished", str(exc))
+async def cancel_job(job_id: JobId, client: ClientDep) -> JobOut:
+    return await service.cancel(client, job_id=job_id)

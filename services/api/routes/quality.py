@@ -19,11 +19,9 @@ router = APIRouter(prefix="/v1/quality", tags=["quality"], dependencies=[ReadSco
     response_model=QualityReport,
     summary="Uniqueness, validity, consistency, dangling and orphan checks",
     responses={
-        401: {"description": "No or unknown API key"},
         413: {"description": "The graph holds more nodes or relationships than `IKG_QUALITY_MAX_ITEMS`"},
         422: {"description": "An unknown check name or a bad limit, with its path"},
         429: {"description": "`IKG_QUALITY_CONCURRENCY` checks are already running; see Retry-After"},
-        503: {"description": "Neo4j is unavailable"},
         504: {"description": "The checks ran past `IKG_QUALITY_TIMEOUT_S`"},
     },
 )

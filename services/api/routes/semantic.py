@@ -55,7 +55,6 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
     response_model=SemanticResult,
     summary="Semantic search over the graph embeddings (translation or cosine)",
     responses={
-        401: {"description": "No or unknown API key"},
         404: {"description": "The source node id is not in the graph"},
         409: {
             "description": "No embedding model has been trained yet, or the current one is unusable (its weights "
@@ -69,7 +68,6 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
         ),
         429: {"description": "Every worker for inductive embeddings is busy; see Retry-After"},
         504: {"description": "An inductive embedding ran past `IKG_EMBEDDING_INFERENCE_TIMEOUT_S`"},
-        503: {"description": "Neo4j is unavailable; see Retry-After"},
     },
 )
 async def semantic_query(
