@@ -33,7 +33,7 @@ def _nodes(driver: neo4j.Driver, count: int, stem: str = "robot arm") -> None:
 def limited_api(neo4j_settings: Settings, clean_graph: neo4j.Driver) -> Iterator[TestClient]:
     from services.api.app import create_app
 
-    settings = neo4j_settings.model_copy(update={"quality_max_items": 100, "quality_timeout_s": 0.05})
+    settings = neo4j_settings.model_copy(update={"quality_max_items": 100, "quality_timeout_s": 0.0001})
     with TestClient(create_app(settings), headers={"X-API-Key": WRITE_KEY}) as client:
         yield client
 
@@ -48,10 +48,10 @@ def test_a_graph_over_the_limit_is_refused_before_it_is_read(
 
 
 def test_checks_past_their_time_bound_are_a_504(limited_api: TestClient, clean_graph: neo4j.Driver) -> None:
-    _nodes(clean_graph, 100)  # 100 near-duplicate names: the uniqueness check has work to do
+    _nodes(clean_graph, 100)  # 100 near-duplicate names: more than 0.1 ms of checks on any machine
     response = limited_api.get("/v1/quality")
     assert response.status_code == 504, response.text
-    assert "checks took longer than 0.05 s" in response.json()["detail"]
+    assert "checks took longer than 0.0001 s" in response.json()["detail"]
 
 
 def test_a_second_check_while_one_runs_is_a_429_with_retry_after(
