@@ -151,7 +151,7 @@ def _targets(headline: dict[str, Any] | None, runs: list[dict[str, Any]], ompl: 
         f"(held-out {'not measured' if hold is None else pct(hold['success_rate'])}){ref}: {_mark(ok)}"
     )
     seeds = sorted({int(r["seed"]) for r in runs})
-    lines.append(f"* 3 training seeds under the layer: {len(seeds)} finished {seeds}: {_mark(len(seeds) >= 3)}")
+    lines.append(f"* 3 training seeds under the layer: {len(seeds)} run {seeds}: {_mark(len(seeds) >= 3)}")
     if not runs:
         lines.append(
             "* at most 60 CPU-min per seed, with the learning curve at 30 CPU-min: no training under the layer "
@@ -172,7 +172,9 @@ def _targets(headline: dict[str, Any] | None, runs: list[dict[str, Any]], ompl: 
             f"* at most 60 CPU-min per seed (`{run['_name']}`): {cpu + prior:.1f} CPU-min"
             + (f" ({prior:.1f} of them before, in the run it was fine-tuned from)" if prior else "")
             + f", {run['train']['timesteps'] / 1000:.0f}k transitions on {run['machine']['cpu_model']}; "
-            f"at 30 CPU-min: {curve}: {_mark(cpu + prior <= 60)}"
+            f"at 30 CPU-min: {curve}"
+            + (f" ({run['provenance']})" if run.get("provenance") else "")
+            + f": {_mark(cpu + prior <= 60 and at30 is not None)}"
         )
     timing = headline.get("decision_time")
     if timing is not None:
