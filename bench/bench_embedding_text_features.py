@@ -1,6 +1,6 @@
 """Which text encoder serves semantic search better: hashed n-grams or packaged MiniLM.
 
-The same GCN + TransE model (Eq. 1-2) is trained on the seed IKG (``schema/seed``, 10% of
+The same encoder + TransE model (Eq. 1-2) is trained on the seed IKG (``schema/seed``, 10% of
 the edges held out, the split of ``bench_embedding_quality``) once per text encoder of
 ``EmbeddingConfig.text_encoder``, with every other field, the seed and the split equal.
 Each model then answers the bare-text queries of ``bench/data/semantic_queries.yaml`` the
@@ -8,7 +8,8 @@ way ``POST /v1/query/semantic`` with a text source and no relation does
 (*Find_maxprob_task*, Eq. 3): the text is embedded inductively as a new node of the
 query's label with no neighbours (``embed_text`` -> ``encode_subgraph``), and the nodes of
 that label are ranked by cosine to it. Reported per encoder: MRR and Hits@1/3 of the
-intended node (realistic ties), per query kind, also on the text block alone (no GCN);
+intended node (realistic ties), per query kind, on three features: the trained embedding,
+the text block alone (no encoder) and their fusion (``search_ranks``);
 link-prediction MRR on the held-out edges; training time (features included) and
 feature-encoding time of the graph and per 1k texts.
 
@@ -50,6 +51,8 @@ from services.embedding.train import GraphData, TrainedEmbedding, encode_subgrap
 
 QUERIES = REPO / "bench" / "data" / "semantic_queries.yaml"
 SEARCH_METRICS = ("mrr", "hits_at_1", "hits_at_3")
+SEARCH_FEATURES = {"embedding": "search", "text": "search_text_block_only", "fusion": "search_fusion"}
+"""The features a bare-text query is ranked on -> its section of the results."""
 
 
 def load_queries(path: Path) -> list[dict[str, str]]:
@@ -78,27 +81,34 @@ def cosine_rank(vector: np.ndarray, candidates: np.ndarray, true_row: int) -> fl
     return realistic_rank(candidates @ vector / np.where(norms > 0, norms, 1.0), true_row)
 
 
-def search_ranks(trained: TrainedEmbedding, data: GraphData, queries: Sequence[dict[str, str]]) -> list[float]:
-    """Rank of each query's node among the trained embeddings of its label."""
-    row_of = {node_id: i for i, node_id in enumerate(data.node_ids)}
-    ranks = []
-    for query in queries:
-        rows = [i for i, label in enumerate(data.labels) if label == query["label"]]
-        vector = query_vector(trained, query["text"], query["label"])
-        ranks.append(cosine_rank(vector, trained.embeddings[rows], rows.index(row_of[query["id"]])))
-    return ranks
-
-
-def text_block_ranks(trained: TrainedEmbedding, data: GraphData, queries: Sequence[dict[str, str]]) -> list[float]:
-    """The same ranking on the text features alone (no GCN): what the encoder brings."""
+def search_ranks(
+    trained: TrainedEmbedding, data: GraphData, queries: Sequence[dict[str, str]], features: str
+) -> list[float]:
+    """Rank of each query's node among the nodes of its label by cosine (Eq. 3) on
+    ``features``: ``"embedding"``, the trained embeddings (the query embedded inductively);
+    ``"text"``, the text block alone (no encoder); ``"fusion"``, the mean of the two
+    cosines (both vectors unit-normalised and concatenated, equal weight, untuned)."""
     node_block = trained.features.encode_texts(data.texts)
     row_of = {node_id: i for i, node_id in enumerate(data.node_ids)}
     ranks = []
     for query in queries:
         rows = [i for i, label in enumerate(data.labels) if label == query["label"]]
-        vector = trained.features.encode_texts([NodeRow("", query["label"], {"name": query["text"]}).text])[0]
-        ranks.append(cosine_rank(vector, node_block[rows], rows.index(row_of[query["id"]])))
+        true_row = rows.index(row_of[query["id"]])
+        learned = unit(query_vector(trained, query["text"], query["label"])), unit(trained.embeddings[rows])
+        text = trained.features.encode_texts([NodeRow("", query["label"], {"name": query["text"]}).text])[0]
+        lexical = unit(text), unit(node_block[rows])
+        vector, candidates = {
+            "embedding": learned,
+            "text": lexical,
+            "fusion": (np.concatenate([learned[0], lexical[0]]), np.concatenate([learned[1], lexical[1]], axis=1)),
+        }[features]
+        ranks.append(cosine_rank(vector, candidates, true_row))
     return ranks
+
+
+def unit(vectors: np.ndarray) -> np.ndarray:
+    norms = np.linalg.norm(vectors, axis=-1, keepdims=True)
+    return np.asarray(vectors / np.where(norms > 0, norms, 1.0))
 
 
 def by_kind(ranks: Sequence[float], queries: Sequence[dict[str, str]]) -> dict[str, Any]:
@@ -132,8 +142,9 @@ def run_encoder(
     trained.features.transform(data.labels, data.texts, data.numerics)
     graph_feature_seconds = time.perf_counter() - started
     return {
-        "search": by_kind(search_ranks(trained, data, queries), queries),
-        "search_text_block_only": by_kind(text_block_ranks(trained, data, queries), queries),
+        **{
+            section: by_kind(search_ranks(trained, data, queries, f), queries) for f, section in SEARCH_FEATURES.items()
+        },
         "link_prediction": link_prediction(trained, test, known),
         "train_seconds": trained.train_seconds,
         "graph_feature_seconds": graph_feature_seconds,
@@ -152,7 +163,7 @@ def mean_sd(values: Sequence[float]) -> dict[str, float]:
 def aggregate(runs: Sequence[dict[str, Any]]) -> dict[str, Any]:
     """Mean and sd over seeds of the headline figures."""
     out: dict[str, Any] = {}
-    for section in ("search", "search_text_block_only"):
+    for section in SEARCH_FEATURES.values():
         out[section] = {
             kind: {m: mean_sd([r[section][kind][m] for r in runs]) for m in SEARCH_METRICS} for kind in runs[0][section]
         }

@@ -1,4 +1,4 @@
-"""Graph embeddings of the IKG: a GCN encoder (Eq. 1, plain torch) with a TransE head (Eq. 2),
+"""Graph embeddings of the IKG: a relation-aware GCN encoder (Eq. 1, PyTorch Geometric) with a TransE head (Eq. 2),
 written back to Neo4j with a cosine vector index, and the semantic searches built on
 them (Eq. 2 translation search, Eq. 3 cosine max-probability match, SEM_D).
 

@@ -1,4 +1,4 @@
-"""Hyper-parameters of the GCN + TransE embedding (the one source of their defaults)."""
+"""Hyper-parameters of the encoder + TransE embedding (the one source of their defaults)."""
 
 from __future__ import annotations
 
@@ -6,12 +6,19 @@ from dataclasses import asdict, dataclass, fields
 from typing import Any, Literal
 
 TextEncoderName = Literal["hashed", "minilm"]
+EncoderName = Literal["compgcn", "gcn"]
+LossName = Literal["softmax", "adversarial", "margin"]
 
 
 @dataclass(frozen=True)
 class EmbeddingConfig:
     """Every field is recorded on the ``EmbeddingModel`` node and in benchmark JSON."""
 
+    encoder: EncoderName = "compgcn"
+    """The propagation of Eq. 1: ``"compgcn"``, relation-aware (a neighbour's message is
+    composed with its edge type's vector, one weight per edge direction), or ``"gcn"``,
+    Eq. 1 as written with PyG's ``GCNConv`` (relation-blind). Both use Eq. 1's
+    ``D~^-1/2 A~ D~^-1/2`` normalisation."""
     dim: int = 64
     """Embedding dimension d of entities and relations (output of the last GCN layer)."""
     hidden: int = 64
@@ -40,6 +47,9 @@ class EmbeddingConfig:
     id_dropout: float = 0.3
     """Probability of hiding a node's free vector in a training step, so the encoder also
     learns to embed a node from features and neighbours alone (the inductive case)."""
+    inductive_sample: int = 1024
+    """Nodes drawn per step for the inductive consistency loss (all of them on graphs this
+    small or smaller), so its cost does not grow with the graph."""
     inductive_weight: float = 1.0
     """Weight of the inductive consistency loss 1 - cos(alone_i, z_i): the encoder's output
     for a node seen alone (features only, no neighbours, no free vector) is pulled towards
@@ -53,9 +63,19 @@ class EmbeddingConfig:
     """Adam learning rate."""
     weight_decay: float = 0.0
     margin: float = 1.0
-    """TransE margin gamma of the ranking loss max(0, gamma + d(h,r,t) - d(h',r,t'))."""
-    negatives: int = 4
-    """Corrupted triples per positive (head or tail replaced uniformly at random)."""
+    """Margin gamma of the ``"margin"`` loss max(0, gamma + d(h,r,t) - d(h,r,t')) and the
+    offset of the ``"adversarial"`` one."""
+    negatives: int = 256
+    """Candidate nodes per step, shared by every triple of the batch and scored as both
+    the corrupted head and the corrupted tail (every node, when the graph has no more)."""
+    loss: LossName = "softmax"
+    """Ranking loss over the Eq. 2 distances: ``"softmax"``, cross-entropy of the true node
+    against the candidates with logits ``-scale * d``; ``"adversarial"``, RotatE's
+    self-adversarial negative sampling loss; ``"margin"``, TransE's margin ranking."""
+    scale: float = 10.0
+    """Inverse temperature of the distances in the ``"softmax"`` and ``"adversarial"`` losses."""
+    adversarial_temperature: float = 1.0
+    """Temperature of the ``"adversarial"`` loss's weights over the negatives."""
     p_norm: float = 2.0
     """Norm of the translation distance ||h + e_r - t|| (Eq. 2)."""
     seed: int = 0

@@ -303,15 +303,18 @@ async def embed_around(
     texts = [rows[i][0].text for i in ids] + [NodeRow("", n.label, dict(n.properties)).text for n in new_nodes]
     numerics = [rows[i][0].numeric for i in ids] + [numeric_properties(dict(n.properties)) for n in new_nodes]
     node_ids: list[str | None] = [*ids, *([None] * len(new_nodes))]
-    pairs = [(position[s], position[t]) for s, _, t in edges if s in position and t in position]
+    typed: list[tuple[int, str | None, int]] = [
+        (position[s], r, position[t]) for s, r, t in edges if s in position and t in position
+    ]
     seen_degree = np.zeros(len(node_ids), dtype=np.float64)
-    for s, t in pairs:
+    for s, _, t in typed:
         seen_degree[s] += 1
         seen_degree[t] += 1
     for k, node in enumerate(new_nodes):
         for neighbor in node.neighbor_ids:
             if neighbor in position:
-                pairs.append((len(ids) + k, position[neighbor]))
+                # A named neighbour has no relationship type: no relation vector to compose.
+                typed.append((len(ids) + k, None, position[neighbor]))
                 seen_degree[len(ids) + k] += 1
                 seen_degree[position[neighbor]] += 1
     # The outer ring: pad its degree to the true one (+1 per new node it touches).
@@ -327,7 +330,7 @@ async def embed_around(
         if deficit > 0:
             loops.append((i, 1.0 + deficit))
     vectors = encode_subgraph(
-        trained, labels=labels, texts=texts, numerics=numerics, node_ids=node_ids, edges=pairs, self_loops=loops
+        trained, labels=labels, texts=texts, numerics=numerics, node_ids=node_ids, edges=typed, self_loops=loops
     )
     known = {c: vectors[position[c]] for c in centers if c in position}
     return known, [vectors[len(ids) + k] for k in range(len(new_nodes))]

@@ -1,7 +1,10 @@
-"""Training of the GCN + TransE model on an in-memory graph: pure, seeded, reproducible.
+"""Training of the encoder + TransE model on an in-memory graph: pure, seeded, reproducible.
 
 Neo4j access lives in :mod:`services.embedding.service`; this module only sees arrays,
 so the same code trains on the IKG and on any triple files (``ikg embed eval``).
+:mod:`services.embedding.model` (and so PyTorch Geometric, a few CPU-seconds to import)
+is imported by the functions that build, train or run a model, not by this module: the
+modules that only carry ``GraphData`` or stored vectors stay light.
 """
 
 from __future__ import annotations
@@ -9,15 +12,17 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
+import torch.nn.functional as F
 
 from services.embedding.config import EmbeddingConfig
 from services.embedding.features import FeatureSpace
-from services.embedding.model import GCNTransE, identity_adjacency, normalised_adjacency, undirected
-from services.embedding.optim import Adam
+
+if TYPE_CHECKING:
+    from services.embedding.model import GraphTransE
 
 Progress = Callable[[int, float], None]
 """Called after every epoch with (epoch, mean loss)."""
@@ -51,7 +56,7 @@ class TrainedEmbedding:
     features: FeatureSpace
     relations: list[str]
     node_ids: list[str]
-    model: GCNTransE
+    model: GraphTransE
     embeddings: np.ndarray
     """(n, dim) unit-norm entity embeddings of the training nodes, row i = node_ids[i]."""
     train_seconds: float
@@ -82,9 +87,11 @@ class TrainedEmbedding:
 
     @classmethod
     def from_state(cls, state: dict[str, Any], embeddings: np.ndarray | None = None) -> TrainedEmbedding:
+        from services.embedding.model import GraphTransE
+
         config = EmbeddingConfig.from_dict(state["config"])
         features = FeatureSpace.from_dict(state["features"])
-        model = GCNTransE(features.dim, len(state["node_ids"]), len(state["relations"]), config)
+        model = GraphTransE(features.dim, len(state["node_ids"]), len(state["relations"]), config)
         model.load_state_dict(state["state_dict"])
         model.eval()
         empty = np.zeros((0, config.dim), dtype=np.float32)
@@ -117,21 +124,63 @@ def seed_everything(seed: int) -> torch.Generator:
     return torch.Generator().manual_seed(seed)
 
 
-def corrupt(triples: torch.Tensor, num_nodes: int, negatives: int, generator: torch.Generator) -> torch.Tensor:
-    """``negatives`` copies of each triple with the head or the tail (half each, at
-    random) replaced by a uniformly drawn node: TransE's negative sampling."""
-    repeated = triples.repeat(negatives, 1)
-    random_nodes = torch.randint(0, num_nodes, (repeated.shape[0],), generator=generator)
-    replace_head = torch.rand(repeated.shape[0], generator=generator) < 0.5
-    repeated[:, 0] = torch.where(replace_head, random_nodes, repeated[:, 0])
-    repeated[:, 2] = torch.where(replace_head, repeated[:, 2], random_nodes)
-    return repeated
-
-
 def rows(z: torch.Tensor, index: torch.Tensor) -> torch.Tensor:
     """``z[index]`` by ``index_select``, whose backward is a plain ``index_add`` rather
-    than advanced indexing's sort-then-accumulate (a third of an epoch at 100k edges)."""
+    than advanced indexing's sort-then-accumulate."""
     return z.index_select(0, index)
+
+
+def candidate_nodes(num_nodes: int, count: int, generator: torch.Generator) -> torch.Tensor:
+    """The step's shared negative candidates: every node when the graph has at most
+    ``count`` (1-N scoring), else ``count`` drawn uniformly."""
+    if num_nodes <= count:
+        return torch.arange(num_nodes)
+    return torch.randint(0, num_nodes, (count,), generator=generator)
+
+
+def ranking_loss(
+    model: GraphTransE, z: torch.Tensor, batch: torch.Tensor, candidates: torch.Tensor, config: EmbeddingConfig
+) -> torch.Tensor:
+    """Both-direction loss of a batch of triples against shared candidates (Eq. 2 distances)."""
+    relation = model.relations(batch[:, 1])
+    heads, tails = rows(z, batch[:, 0]), rows(z, batch[:, 2])
+    pool = rows(z, candidates)
+    total = torch.zeros(())
+    for query, true, true_index in ((heads + relation, tails, batch[:, 2]), (tails - relation, heads, batch[:, 0])):
+        positive = torch.linalg.vector_norm(query - true, ord=config.p_norm, dim=-1)
+        negative = torch.cdist(query, pool, p=config.p_norm)
+        same = candidates.unsqueeze(0) == true_index.unsqueeze(1)
+        total = total + LOSSES[config.loss](positive, negative, same, config)
+    return total / 2.0
+
+
+def softmax_loss(
+    positive: torch.Tensor, negative: torch.Tensor, same: torch.Tensor, config: EmbeddingConfig
+) -> torch.Tensor:
+    logits = -config.scale * torch.cat([positive.unsqueeze(1), negative.masked_fill(same, float("inf"))], dim=1)
+    return F.cross_entropy(logits, torch.zeros(logits.shape[0], dtype=torch.long))
+
+
+def adversarial_loss(
+    positive: torch.Tensor, negative: torch.Tensor, same: torch.Tensor, config: EmbeddingConfig
+) -> torch.Tensor:
+    pos = -F.logsigmoid(config.scale * (config.margin - positive))
+    neg_logit = config.scale * (negative - config.margin)
+    weights = torch.softmax(
+        (-config.adversarial_temperature * neg_logit).masked_fill(same, float("-inf")), dim=1
+    ).detach()
+    neg = -(weights * F.logsigmoid(neg_logit)).sum(dim=1)
+    return (pos + neg).mean()
+
+
+def margin_loss(
+    positive: torch.Tensor, negative: torch.Tensor, same: torch.Tensor, config: EmbeddingConfig
+) -> torch.Tensor:
+    hinge = torch.relu(config.margin + positive.unsqueeze(1) - negative).masked_fill(same, 0.0)
+    return hinge.sum() / (~same).sum().clamp(min=1)
+
+
+LOSSES = {"softmax": softmax_loss, "adversarial": adversarial_loss, "margin": margin_loss}
 
 
 def train(
@@ -141,21 +190,26 @@ def train(
     label_vocabulary: Sequence[str] = (),
     progress: Progress | None = None,
 ) -> TrainedEmbedding:
-    """Train GCN (Eq. 1) + TransE (Eq. 2) with margin ranking over negative samples.
+    """Train the encoder (Eq. 1) + TransE (Eq. 2) on ``data.triples``.
 
-    Message passing uses ``data.triples`` (the training edges only, so held-out edges
-    never leak). Each step encodes the whole graph and scores one batch of triples."""
+    Message passing uses the training edges only, so held-out edges never leak. Each step
+    encodes the whole graph and scores one batch of triples."""
+    from services.embedding.model import GraphTransE, relational_graph
+
     generator = seed_everything(config.seed)
     started = time.perf_counter()
     features = fit_features(data, config, label_vocabulary)
     x = features.transform(data.labels, data.texts, data.numerics)
     triples = torch.as_tensor(data.triples, dtype=torch.long).reshape(-1, 3)
-    edge_index = undirected(triples[:, [0, 2]].t().contiguous())
-    propagation = normalised_adjacency(edge_index, None, data.num_nodes)
-    alone_propagation = identity_adjacency(data.num_nodes)
+    num_relations = max(len(data.relations), 1)
+    graph = relational_graph(triples[:, [0, 2]].t().contiguous(), triples[:, 1], data.num_nodes, num_relations)
+    alone_count = min(data.num_nodes, config.inductive_sample)
+    alone_graph = relational_graph(
+        torch.zeros((2, 0), dtype=torch.long), torch.zeros(0, dtype=torch.long), alone_count, num_relations
+    )
     node_index = torch.arange(data.num_nodes)
-    model = GCNTransE(features.dim, data.num_nodes, len(data.relations), config)
-    optimiser = Adam(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
+    model = GraphTransE(features.dim, data.num_nodes, len(data.relations), config)
+    optimiser = torch.optim.Adam(model.parameters(), lr=config.lr, weight_decay=config.weight_decay)
     epoch_seconds: list[float] = []
     epoch_cpu_seconds: list[float] = []
     losses: list[float] = []
@@ -166,15 +220,14 @@ def train(
         total, steps = 0.0, 0
         for start in range(0, triples.shape[0], config.batch_size):
             batch = triples[order[start : start + config.batch_size]]
-            negative = corrupt(batch, data.num_nodes, config.negatives, generator)
+            candidates = candidate_nodes(data.num_nodes, config.negatives, generator)
             optimiser.zero_grad()
-            z = model.encode(x, edge_index, node_index, id_dropout=config.id_dropout, propagation=propagation)
-            positive_d = model.distance(rows(z, batch[:, 0]), batch[:, 1], rows(z, batch[:, 2]))
-            negative_d = model.distance(rows(z, negative[:, 0]), negative[:, 1], rows(z, negative[:, 2]))
-            loss = torch.relu(config.margin + positive_d.repeat(config.negatives) - negative_d).mean()
-            if config.inductive_weight > 0.0:
-                alone = model.encode(x, edge_index, None, propagation=alone_propagation)
-                consistency = (1.0 - (alone * z.detach()).sum(dim=-1)).mean()
+            z = model.encode(x, graph, node_index, id_dropout=config.id_dropout)
+            loss = ranking_loss(model, z, batch, candidates, config)
+            if config.inductive_weight > 0.0 and alone_count:
+                sample = torch.randperm(data.num_nodes, generator=generator)[:alone_count]
+                alone = model.encode(rows(x, sample), alone_graph)
+                consistency = (1.0 - (alone * rows(z, sample).detach()).sum(dim=-1)).mean()
                 loss = loss + config.inductive_weight * consistency
             loss.backward()  # type: ignore[no-untyped-call]
             optimiser.step()
@@ -187,7 +240,7 @@ def train(
             progress(epoch + 1, losses[-1])
     model.eval()
     with torch.no_grad():
-        embeddings = model.encode(x, edge_index, node_index, propagation=propagation).numpy().copy()
+        embeddings = model.encode(x, graph, node_index).numpy().copy()
     return TrainedEmbedding(
         config=config,
         features=features,
@@ -209,25 +262,32 @@ def encode_subgraph(
     texts: Sequence[str],
     numerics: Sequence[dict[str, float]],
     node_ids: Sequence[str | None],
-    edges: Sequence[tuple[int, int]],
+    edges: Sequence[tuple[int, str | None, int]],
     self_loops: Sequence[tuple[int, float]] = (),
 ) -> np.ndarray:
     """Inductive embedding: run the trained encoder on a small graph, no retraining.
 
     ``node_ids[i]`` is the IKG id of row ``i`` (its learned free vector is used when the
     model was trained with it) or ``None`` for a node or text the model never saw.
-    ``self_loops`` are ``(row, weight)`` self-loops replacing GCN's unit one, so a node
-    cut off at the subgraph's border keeps its true degree in D^-1/2 A D^-1/2."""
+    ``edges`` are ``(head row, relationship type, tail row)``; a type the model never saw
+    (or ``None``) is propagated without a relation vector. ``self_loops`` are ``(row, weight)``
+    self-loops replacing the unit one, so a node cut off at the subgraph's border keeps
+    its true degree in D^-1/2 A D^-1/2."""
+    from services.embedding.model import UNKNOWN_RELATION, relational_graph
+
     index_of = {node_id: i for i, node_id in enumerate(trained.node_ids)}
+    relation_of = {relation: i for i, relation in enumerate(trained.relations)}
     x = trained.features.transform(labels, texts, numerics)
     node_index = torch.tensor([index_of.get(n, -1) if n is not None else -1 for n in node_ids], dtype=torch.long)
-    pairs = torch.tensor(list(edges), dtype=torch.long).reshape(-1, 2).t().contiguous()
-    edge_index = undirected(pairs)
-    weight = torch.ones(edge_index.shape[1])
-    if self_loops:
-        rows = torch.tensor([r for r, _ in self_loops], dtype=torch.long)
-        edge_index = torch.cat([edge_index, torch.stack([rows, rows])], dim=1)
-        weight = torch.cat([weight, torch.tensor([w for _, w in self_loops], dtype=torch.float32)])
+    pairs = torch.tensor([(h, t) for h, _, t in edges], dtype=torch.long).reshape(-1, 2).t().contiguous()
+    types = torch.tensor(
+        [UNKNOWN_RELATION if r is None else relation_of.get(r, UNKNOWN_RELATION) for _, r, _ in edges],
+        dtype=torch.long,
+    )
+    loop_weight = torch.ones(len(labels))
+    for row, weight in self_loops:
+        loop_weight[row] = weight
+    graph = relational_graph(pairs, types, len(labels), trained.model.num_relations, loop_weight=loop_weight)
     trained.model.eval()
     with torch.no_grad():
-        return trained.model.encode(x, edge_index, node_index, edge_weight=weight).numpy().copy()
+        return trained.model.encode(x, graph, node_index).numpy().copy()

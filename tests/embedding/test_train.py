@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import torch
 
 from services.embedding.config import EmbeddingConfig
@@ -43,31 +44,34 @@ def test_training_reduces_loss_and_ranks_true_edges_well() -> None:
 
 
 def _full_encode(trained: TrainedEmbedding, data: GraphData) -> np.ndarray:
-    edges = [(int(h), int(t)) for h, _, t in data.triples]
+    edges = [(int(h), data.relations[r], int(t)) for h, r, t in data.triples]
     return encode_subgraph(
         trained, labels=data.labels, texts=data.texts, numerics=data.numerics, node_ids=data.node_ids, edges=edges
     )
 
 
-def test_encode_subgraph_on_the_whole_graph_reproduces_training_output() -> None:
+@pytest.mark.parametrize("encoder", ["compgcn", "gcn"])
+def test_encode_subgraph_on_the_whole_graph_reproduces_training_output(encoder: str) -> None:
     data = ring_graph()
-    trained = train(data, EmbeddingConfig(epochs=3, seed=1))
+    trained = train(data, EmbeddingConfig(epochs=3, seed=1, encoder=encoder))  # type: ignore[arg-type]
     assert np.allclose(_full_encode(trained, data), trained.embeddings, atol=1e-5)
 
 
-def test_ego_subgraph_with_degree_padding_is_exact_for_its_center() -> None:
-    """A 2-layer GCN output at the center needs the 1-hop ring's full edges and only the
-    degrees of the 2-hop ring, which the weighted self-loops carry."""
+@pytest.mark.parametrize("encoder", ["compgcn", "gcn"])
+def test_ego_subgraph_with_degree_padding_is_exact_for_its_center(encoder: str) -> None:
+    """A 2-layer encoder's output at the center needs the 1-hop ring's full edges and only
+    the degrees of the 2-hop ring, which the weighted self-loops carry."""
     data = ring_graph()
-    trained = train(data, EmbeddingConfig(epochs=3, seed=1))
+    trained = train(data, EmbeddingConfig(epochs=3, seed=1, encoder=encoder))  # type: ignore[arg-type]
     center = 5
-    undirected = [(int(h), int(t)) for h, _, t in data.triples]
+    typed = [(int(h), data.relations[r], int(t)) for h, r, t in data.triples]
+    undirected = [(h, t) for h, _, t in typed]
     neighbours = {center} | {t for h, t in undirected if h == center} | {h for h, t in undirected if t == center}
-    inner_edges = sorted({(h, t) for h, t in undirected if h in neighbours or t in neighbours})
-    nodes = sorted({n for e in inner_edges for n in e})
+    inner_edges = sorted({(h, r, t) for h, r, t in typed if h in neighbours or t in neighbours})
+    nodes = sorted({n for h, _, t in inner_edges for n in (h, t)})
     pos = {n: i for i, n in enumerate(nodes)}
     degree = np.bincount(np.array(undirected).ravel(), minlength=data.num_nodes)
-    seen = np.bincount(np.array([(pos[h], pos[t]) for h, t in inner_edges]).ravel(), minlength=len(nodes))
+    seen = np.bincount(np.array([(pos[h], pos[t]) for h, _, t in inner_edges]).ravel(), minlength=len(nodes))
     loops = [(pos[n], 1.0 + degree[n] - seen[pos[n]]) for n in nodes if degree[n] > seen[pos[n]]]
     assert loops  # the outer ring really is cut
     kwargs = {
@@ -75,7 +79,7 @@ def test_ego_subgraph_with_degree_padding_is_exact_for_its_center() -> None:
         "texts": [data.texts[n] for n in nodes],
         "numerics": [data.numerics[n] for n in nodes],
         "node_ids": [data.node_ids[n] for n in nodes],
-        "edges": [(pos[h], pos[t]) for h, t in inner_edges],
+        "edges": [(pos[h], r, pos[t]) for h, r, t in inner_edges],
     }
     padded = encode_subgraph(trained, self_loops=loops, **kwargs)  # type: ignore[arg-type]
     assert np.allclose(padded[pos[center]], trained.embeddings[center], atol=1e-5)
