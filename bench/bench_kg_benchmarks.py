@@ -164,9 +164,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     add_output_options(parser, "embedding_benchmarks")
     args = parser.parse_args(argv)
     out = output_path(args, "embedding_benchmarks")
-    # The slow PyKEEN cells first, so the pool is never left waiting on one of them at the end.
-    order = sorted(args.models, key=lambda m: (m not in BASELINES, m))
-    cells = [(name, model, seed) for model in order for name in args.datasets for seed in args.seeds]
+    cells = [(name, model, seed) for model in args.models for name in args.datasets for seed in args.seeds]
     runs: dict[tuple[str, str], list[dict[str, Any]]] = {}
     with ProcessPoolExecutor(max_workers=max(1, args.jobs), mp_context=get_context("spawn")) as pool:
         futures = {pool.submit(run_cell, *cell): cell for cell in cells}
