@@ -14,11 +14,14 @@ LossName = Literal["softmax", "adversarial", "margin"]
 class EmbeddingConfig:
     """Every field is recorded on the ``EmbeddingModel`` node and in benchmark JSON."""
 
-    encoder: EncoderName = "compgcn"
+    encoder: EncoderName = "gcn"
     """The propagation of Eq. 1: ``"compgcn"``, relation-aware (a neighbour's message is
     composed with its edge type's vector, one weight per edge direction), or ``"gcn"``,
     Eq. 1 as written with PyG's ``GCNConv`` (relation-blind). Both use Eq. 1's
-    ``D~^-1/2 A~ D~^-1/2`` normalisation."""
+    ``D~^-1/2 A~ D~^-1/2`` normalisation. The default stays ``"gcn"`` until bare-text
+    search ranks on features that do not depend on it: with ``"compgcn"`` a text query
+    lands further from new nodes embedded with their neighbours
+    (``tests/workers/test_embedding_refresh.py``)."""
     dim: int = 64
     """Embedding dimension d of entities and relations (output of the last GCN layer)."""
     hidden: int = 64
@@ -65,10 +68,10 @@ class EmbeddingConfig:
     margin: float = 1.0
     """Margin gamma of the ``"margin"`` loss max(0, gamma + d(h,r,t) - d(h,r,t')) and the
     offset of the ``"adversarial"`` one."""
-    negatives: int = 256
+    negatives: int = 4
     """Candidate nodes per step, shared by every triple of the batch and scored as both
     the corrupted head and the corrupted tail (every node, when the graph has no more)."""
-    loss: LossName = "softmax"
+    loss: LossName = "margin"
     """Ranking loss over the Eq. 2 distances: ``"softmax"``, cross-entropy of the true node
     against the candidates with logits ``-scale * d``; ``"adversarial"``, RotatE's
     self-adversarial negative sampling loss; ``"margin"``, TransE's margin ranking."""

@@ -3,6 +3,9 @@ fused sparse path against its per-edge messages."""
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import torch
 
 from services.embedding.config import EmbeddingConfig, EncoderName
@@ -62,3 +65,12 @@ def test_relation_types_change_the_relation_aware_encoding_only() -> None:
             b = model.encode(x, relational_graph(index, swapped, 6, 3))
         assert torch.allclose(a.norm(dim=1), torch.ones(6), atol=1e-5)
         assert (not torch.allclose(a, b, atol=1e-6)) is differs
+
+
+def test_serving_and_cli_modules_do_not_import_pyg() -> None:
+    """PyG costs a few CPU-seconds to import: only building, loading or running a model
+    pays it, never the API's start-up, ``ikg --help`` or the modules that serve vectors."""
+    modules = "services.api.app, services.cli.main, services.embedding.service, services.embedding.triples"
+    code = f"import sys, {modules}; print('torch_geometric' in sys.modules)"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=600)
+    assert done.stdout.strip() == "False"
