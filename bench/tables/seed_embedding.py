@@ -26,7 +26,8 @@ def render(results_dir: Path) -> str:
         table(["command", "wall (s)", "CPU (s)", "embedding step as printed (s)"], rows)
         + f"\nMedians of {data['reps']} alternating runs, each a fresh process (imports included, bytecode "
         + f"{cache}). Training adds {data['added_cpu_s']:.1f} CPU-seconds ({data['ratio_cpu']:.1f}x the plain "
-        + f"seed), with the default configuration ({config['epochs']} epochs, dim {config['dim']}) on 1 torch "
+        + f"seed), with the configuration the JSON records ({config.get('encoder', 'gcn')} encoder, "
+        + f"{config.get('loss', 'margin')} loss, {config['epochs']} epochs, dim {config['dim']}) on 1 torch "
         + f"thread. Load average {load_average:.1f} on {data['cpu_count']} cores while measuring, so the wall "
         + f"times are longer than on an idle machine. Reproduce: `.venv/bin/python {command}`\n"
     )
