@@ -2,9 +2,9 @@
 Kinships, UMLS): our encoder + TransE head against PyKEEN's TransE and RotatE, on the same
 split in the same run, ranked by the same metric code.
 
-* ``ours``: exactly ``ikg embed eval --train --valid --test`` with its defaults
-  (:class:`EmbeddingConfig`, the relation-aware encoder), one configuration for every
-  dataset;
+* ``ours``: ``ikg embed eval --train --valid --test`` with the relation-aware encoder
+  (``OURS["ours"]`` over :class:`EmbeddingConfig`'s defaults), one configuration for
+  every dataset;
 * ``ours_gcn``: the same with ``encoder=gcn``, Eq. 1 as written (relation-blind), the
   ablation of the relation-aware layer;
 * ``pykeen_transe`` / ``pykeen_rotate``: PyKEEN's ``pipeline`` with its defaults
@@ -49,6 +49,11 @@ from services.embedding.triples import evaluate_triple_files, index_triples, rea
 DATASETS = {"nations": "Nations", "kinships": "Kinships", "umls": "UMLS"}
 """Folder of the wheel's files -> PyKEEN dataset class."""
 BASELINES = {"pykeen_transe": "TransE", "pykeen_rotate": "RotatE"}
+OURS: dict[str, dict[str, Any]] = {
+    "ours": {"encoder": "compgcn", "loss": "softmax", "negatives": 256},
+    "ours_gcn": {"encoder": "gcn", "loss": "softmax", "negatives": 256},
+}
+"""Our configurations: the fields set over :class:`EmbeddingConfig`'s defaults."""
 BASELINE_DIM = 128
 BASELINE_EPOCHS = 200
 SPLITS = ("train", "valid", "test")
@@ -138,10 +143,8 @@ def aggregate(runs: list[dict[str, Any]]) -> dict[str, Any]:
 def run_cell(name: str, model: str, seed: int) -> dict[str, Any]:
     """One (dataset, model, seed) cell, in a worker process of its own."""
     torch.set_num_threads(1)
-    if model == "ours":
-        return run_ours(name, replace(EmbeddingConfig(), seed=seed))
-    if model == "ours_gcn":
-        return run_ours(name, replace(EmbeddingConfig(), seed=seed, encoder="gcn"))
+    if model in OURS:
+        return run_ours(name, replace(EmbeddingConfig(), seed=seed, **OURS[model]))
     return run_pykeen(name, BASELINES[model], seed)
 
 
@@ -157,9 +160,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seeds", type=int, nargs="+", default=[0])
     parser.add_argument("--datasets", nargs="+", choices=sorted(DATASETS), default=list(DATASETS))
-    parser.add_argument(
-        "--models", nargs="+", choices=["ours", "ours_gcn", *BASELINES], default=["ours", "ours_gcn", *BASELINES]
-    )
+    parser.add_argument("--models", nargs="+", choices=[*OURS, *BASELINES], default=[*OURS, *BASELINES])
     parser.add_argument("--jobs", type=int, default=1, help="Cells run in this many processes (1 torch thread each).")
     add_output_options(parser, "embedding_benchmarks")
     args = parser.parse_args(argv)
@@ -193,6 +194,7 @@ def write(out: Path, results: dict[str, Any], args: argparse.Namespace, argv: Se
         "benchmark": "embedding_benchmarks",
         "command": " ".join(["python bench/bench_kg_benchmarks.py", *measured_args(list(argv or sys.argv[1:]))]),
         "config": EmbeddingConfig().to_dict(),
+        "ours": OURS,
         "seeds": args.seeds,
         "baselines": {
             "library": "pykeen " + _version("pykeen"),
