@@ -69,8 +69,9 @@ class EmbeddingConfig:
     """Margin gamma of the ``"margin"`` loss max(0, gamma + d(h,r,t) - d(h,r,t')) and the
     offset of the ``"adversarial"`` one."""
     negatives: int = 4
-    """Candidate nodes per step, shared by every triple of the batch and scored as both
-    the corrupted head and the corrupted tail (every node, when the graph has no more)."""
+    """``"margin"``: corruptions per triple (head or tail replaced at random). The other
+    losses: candidate nodes per step, shared by every triple of the batch and scored as
+    both the corrupted head and the corrupted tail (every node, when the graph has no more)."""
     loss: LossName = "margin"
     """Ranking loss over the Eq. 2 distances: ``"softmax"``, cross-entropy of the true node
     against the candidates with logits ``-scale * d``; ``"adversarial"``, RotatE's

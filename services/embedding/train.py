@@ -138,6 +138,26 @@ def candidate_nodes(num_nodes: int, count: int, generator: torch.Generator) -> t
     return torch.randint(0, num_nodes, (count,), generator=generator)
 
 
+def corrupt(triples: torch.Tensor, num_nodes: int, negatives: int, generator: torch.Generator) -> torch.Tensor:
+    """``negatives`` copies of each triple with the head or the tail (half each, at
+    random) replaced by a uniformly drawn node: TransE's negative sampling."""
+    repeated = triples.repeat(negatives, 1)
+    random_nodes = torch.randint(0, num_nodes, (repeated.shape[0],), generator=generator)
+    replace_head = torch.rand(repeated.shape[0], generator=generator) < 0.5
+    repeated[:, 0] = torch.where(replace_head, random_nodes, repeated[:, 0])
+    repeated[:, 2] = torch.where(replace_head, repeated[:, 2], random_nodes)
+    return repeated
+
+
+def corrupted_margin_loss(
+    model: GraphTransE, z: torch.Tensor, batch: torch.Tensor, negative: torch.Tensor, config: EmbeddingConfig
+) -> torch.Tensor:
+    """TransE's margin ranking max(0, gamma + d(h,r,t) - d(h',r,t')) over per-triple corruptions."""
+    positive_d = model.distance(rows(z, batch[:, 0]), batch[:, 1], rows(z, batch[:, 2]))
+    negative_d = model.distance(rows(z, negative[:, 0]), negative[:, 1], rows(z, negative[:, 2]))
+    return torch.relu(config.margin + positive_d.repeat(config.negatives) - negative_d).mean()
+
+
 def ranking_loss(
     model: GraphTransE, z: torch.Tensor, batch: torch.Tensor, candidates: torch.Tensor, config: EmbeddingConfig
 ) -> torch.Tensor:
@@ -173,14 +193,9 @@ def adversarial_loss(
     return (pos + neg).mean()
 
 
-def margin_loss(
-    positive: torch.Tensor, negative: torch.Tensor, same: torch.Tensor, config: EmbeddingConfig
-) -> torch.Tensor:
-    hinge = torch.relu(config.margin + positive.unsqueeze(1) - negative).masked_fill(same, 0.0)
-    return hinge.sum() / (~same).sum().clamp(min=1)
-
-
-LOSSES = {"softmax": softmax_loss, "adversarial": adversarial_loss, "margin": margin_loss}
+LOSSES = {"softmax": softmax_loss, "adversarial": adversarial_loss}
+"""The losses over shared candidates; ``"margin"`` corrupts each triple on its own
+(:func:`corrupted_margin_loss`)."""
 
 
 def train(
@@ -220,10 +235,16 @@ def train(
         total, steps = 0.0, 0
         for start in range(0, triples.shape[0], config.batch_size):
             batch = triples[order[start : start + config.batch_size]]
-            candidates = candidate_nodes(data.num_nodes, config.negatives, generator)
+            if config.loss == "margin":
+                negative = corrupt(batch, data.num_nodes, config.negatives, generator)
+            else:
+                candidates = candidate_nodes(data.num_nodes, config.negatives, generator)
             optimiser.zero_grad()
             z = model.encode(x, graph, node_index, id_dropout=config.id_dropout)
-            loss = ranking_loss(model, z, batch, candidates, config)
+            if config.loss == "margin":
+                loss = corrupted_margin_loss(model, z, batch, negative, config)
+            else:
+                loss = ranking_loss(model, z, batch, candidates, config)
             if config.inductive_weight > 0.0 and alone_count:
                 sample = torch.randperm(data.num_nodes, generator=generator)[:alone_count]
                 alone = model.encode(rows(x, sample), alone_graph)
