@@ -285,7 +285,7 @@ def encode_with(
     texts: list[str],
     numerics: list[Any],
     node_ids: list[str | None],
-    edges: list[tuple[int, int]],
+    edges: list[tuple[int, str | None, int]],
     self_loops: list[tuple[int, float]],
 ) -> np.ndarray:
     """Eq. 1 over one subgraph with ``model``'s weights, in a pool worker (the weights are
@@ -328,15 +328,18 @@ async def embed_around(
     texts = [rows[i][0].text for i in ids] + [NodeRow("", n.label, dict(n.properties)).text for n in new_nodes]
     numerics = [rows[i][0].numeric for i in ids] + [numeric_properties(dict(n.properties)) for n in new_nodes]
     node_ids: list[str | None] = [*ids, *([None] * len(new_nodes))]
-    pairs = [(position[s], position[t]) for s, _, t in edges if s in position and t in position]
+    typed: list[tuple[int, str | None, int]] = [
+        (position[s], r, position[t]) for s, r, t in edges if s in position and t in position
+    ]
     seen_degree = np.zeros(len(node_ids), dtype=np.float64)
-    for s, t in pairs:
+    for s, _, t in typed:
         seen_degree[s] += 1
         seen_degree[t] += 1
     for k, node in enumerate(new_nodes):
         for neighbor in node.neighbor_ids:
             if neighbor in position:
-                pairs.append((len(ids) + k, position[neighbor]))
+                # A named neighbour has no relationship type: no relation vector to compose.
+                typed.append((len(ids) + k, None, position[neighbor]))
                 seen_degree[len(ids) + k] += 1
                 seen_degree[position[neighbor]] += 1
     # The outer ring: pad its degree to the true one (+1 per new node it touches).
@@ -359,7 +362,7 @@ async def embed_around(
         texts,
         numerics,
         node_ids,
-        pairs,
+        typed,
         loops,
         timeout_s=client.settings.embedding_inference_timeout_s,
         first_stage="inductive embedding",
