@@ -18,6 +18,8 @@ from services.core.settings import REPO_ROOT, Settings
 from services.graph.queries import get_queries
 from tests import session_processes
 
+pytest_plugins = ["tests.workers.fixtures"]  # real Redis and Celery workers, shared by every directory
+
 WRITE_KEY = "test-write-key"
 READ_KEY = "test-read-key"
 TEST_NEO4J_PORT = int(os.environ.get("IKG_TEST_NEO4J_PORT", "17687"))

@@ -82,12 +82,7 @@ def embedding_refresh_task() -> dict[str, Any]:
 
 @app.task(name=RECONCILE_TASK)
 def reconcile_task() -> dict[str, list[str]]:
-    report = reconcile_once(app)
-    return {
-        "requeued_stale": report.requeued_stale,
-        "failed_stale": report.failed_stale,
-        "reenqueued_lost": report.reenqueued_lost,
-    }
+    return reconcile_once(app).to_dict()
 
 
 @app.task(name=PING_TASK)

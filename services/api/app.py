@@ -106,7 +106,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.celery = _make_celery(settings)
     app.state.embedding_refresh = RefreshScheduler(settings, app.state.celery)
-    app.state.artifacts = ArtifactStore(settings.artifact_store_dir)
+    app.state.artifacts = ArtifactStore.from_settings(settings)
 
     def openapi() -> dict[str, Any]:
         return complete_openapi(app, queries.ontology, settings)

@@ -21,7 +21,7 @@ from services.decomposition.service import NothingToSimulate
 from services.graph.client import GraphBusy, GraphTimeout, GraphUnavailable
 from services.ingest.csv_reader import TooManyRows
 from services.ingest.writer import BatchTooLarge
-from services.jobs.service import BadJobCursor, JobFinished, JobNotFound
+from services.jobs.service import BadJobCursor, JobFinished, JobIdTaken, JobNotFound, QueueFull
 from services.nodes.service import BadCursor, NodeNotFound
 from services.ontology.violations import Violation, ViolationError, bad_cursor
 from services.policies.service import ArtifactUnavailable, PolicyNotFound
@@ -99,6 +99,14 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
     @app.exception_handler(TooManyRows)
     async def _too_many_rows(_: Request, exc: TooManyRows) -> JSONResponse:
         return problem(413, "Batch too large", str(exc))
+
+    @app.exception_handler(QueueFull)
+    async def _queue_full(_: Request, exc: QueueFull) -> JSONResponse:
+        return problem(429, "Too many queued jobs", str(exc), headers={"Retry-After": str(exc.retry_after_s)})
+
+    @app.exception_handler(JobIdTaken)
+    async def _id_taken(_: Request, exc: JobIdTaken) -> JSONResponse:
+        return problem(409, "Id taken", str(exc))
 
     @app.exception_handler(NodeNotFound)
     async def _not_found(_: Request, exc: NodeNotFound) -> JSONResponse:

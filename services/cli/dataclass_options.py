@@ -1,7 +1,8 @@
 """CLI options generated from a config dataclass (cleanrl / tyro style).
 
 Each field becomes ``--field-name`` with the field's docstring as help and the
-dataclass default shown, so a default lives in the dataclass and nowhere else. Options
+dataclass default shown; typer shows and enforces the field's range. So a default and a range
+live in the dataclass and nowhere else. Options
 default to ``None`` (= "not given"): :meth:`OptionGroup.changes` returns only what the
 user set, to apply with ``config.with_(**changes)`` on top of any base config (the
 dataclass defaults, or one built from a spec file).
@@ -9,10 +10,8 @@ dataclass defaults, or one built from a spec file).
 
 from __future__ import annotations
 
-import ast
 import dataclasses
 import inspect
-import textwrap
 import types
 import typing
 from collections.abc import Callable, Mapping
@@ -22,22 +21,7 @@ from typing import Any, Literal, get_args, get_origin
 
 import typer
 
-
-def field_docs(cls: type) -> dict[str, str]:
-    """Field name -> the string literal written under it in the class body."""
-    tree = ast.parse(textwrap.dedent(inspect.getsource(cls)))
-    body = tree.body[0].body  # type: ignore[attr-defined]
-    docs: dict[str, str] = {}
-    for node, nxt in zip(body, body[1:], strict=False):
-        if (
-            isinstance(node, ast.AnnAssign)
-            and isinstance(node.target, ast.Name)
-            and isinstance(nxt, ast.Expr)
-            and isinstance(nxt.value, ast.Constant)
-            and isinstance(nxt.value.value, str)
-        ):
-            docs[node.target.id] = " ".join(nxt.value.value.split())
-    return docs
+from services.core.dataclass_fields import field_docs, interval
 
 
 def _strip_optional(tp: Any) -> Any:
@@ -62,6 +46,17 @@ def _int_tuple(value: str) -> tuple[int, ...]:
         return tuple(int(v) for v in value.split(",") if v.strip())
     except ValueError as exc:
         raise typer.BadParameter(f"expected comma-separated integers, got {value!r}") from exc
+
+
+def _range_options(cls: type, name: str, tp: Any) -> dict[str, Any]:
+    """typer's ``min``/``max`` for a numeric field with a declared range (an open end is
+    checked as closed here; the dataclass refuses the end value itself)."""
+    if tp not in (int, float):
+        return {}
+    iv = interval(cls, name)
+    low = iv.ge if iv.ge is not None else iv.gt
+    high = iv.le if iv.le is not None else iv.lt
+    return {k: v for k, v in (("min", low), ("max", high)) if v is not None}
 
 
 def _cli_type(tp: Any) -> tuple[Any, dict[str, Any]]:
@@ -101,6 +96,7 @@ class OptionGroup:
         params = []
         for f in self._fields():
             annotation, extra = _cli_type(hints[f.name])
+            extra.update(_range_options(self.cls, f.name, _strip_optional(hints[f.name])))
             default = f.default if f.default is not dataclasses.MISSING else None
             shown = ",".join(map(str, default)) if isinstance(default, tuple) else default
             shown = self.default_from or shown

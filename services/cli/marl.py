@@ -55,14 +55,16 @@ def train_config_from(values: dict[str, Any], base: TrainConfig | None = None) -
     from services.marl.registry import BASELINES
 
     base = base or TrainConfig()
-    env = base.env.with_(**ENV_OPTIONS.changes(values))
-    safety = dataclasses.replace(base.safety, **SAFETY_OPTIONS.changes(values))
-    config = base.with_(env=env, safety=safety, **TRAIN_OPTIONS.changes(values))
-    if config.demo_controller not in BASELINES:
+    if values.get("demo_controller") not in (None, *BASELINES):
         raise typer.BadParameter(
-            f"{config.demo_controller!r} is not one of {', '.join(BASELINES)}", param_hint="--demo-controller"
+            f"{values['demo_controller']!r} is not one of {', '.join(BASELINES)}", param_hint="--demo-controller"
         )
-    return config
+    try:
+        env = base.env.with_(**ENV_OPTIONS.changes(values))
+        safety = dataclasses.replace(base.safety, **SAFETY_OPTIONS.changes(values))
+        return base.with_(env=env, safety=safety, **TRAIN_OPTIONS.changes(values))
+    except ValueError as exc:  # a range or a cross-field rule of the dataclasses
+        raise typer.BadParameter(str(exc)) from exc
 
 
 def _echo_json(data: dict[str, Any], as_json: bool) -> None:

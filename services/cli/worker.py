@@ -52,13 +52,4 @@ def register(app: typer.Typer) -> None:
         from services.jobs.celery_app import make_celery
         from services.jobs.reconciler import reconcile_once
 
-        report = reconcile_once(make_celery(get_settings(), results=False))
-        typer.echo(
-            json.dumps(
-                {
-                    "requeued_stale": report.requeued_stale,
-                    "failed_stale": report.failed_stale,
-                    "reenqueued_lost": report.reenqueued_lost,
-                }
-            )
-        )
+        typer.echo(json.dumps(reconcile_once(make_celery(get_settings(), results=False)).to_dict()))

@@ -103,7 +103,17 @@ class Settings(BaseSettings):
     job_max_timesteps: int = Field(default=5_000_000, ge=1)
     """Largest ``budget.timesteps`` a job may ask for; a larger one is a 422."""
     job_max_wall_clock_s: float = Field(default=24 * 3600, gt=0)
-    """Largest ``budget.wall_clock_s`` a job may ask for."""
+    """Largest ``budget.wall_clock_s`` a job may ask for; a job without one stops after this."""
+    job_max_replay_bytes: int = Field(default=4 * 1024**3, ge=1)
+    """Largest replay buffer a job may allocate (buffer_size times the transition size of its
+    configuration); a larger one is a 422."""
+    job_max_queued: int = Field(default=100, ge=1)
+    """Queued jobs at most; creating another answers 429 with Retry-After."""
+    job_queue_retry_after_s: int = Field(default=60, ge=1)
+    """Retry-After of that 429."""
+    artifact_max_bytes: int = Field(default=256 * 1024**2, ge=1024)
+    """Largest file (policy zip, metadata, curve) the artifact store takes or serves; a job
+    whose artifact is larger fails with that reason."""
     artifact_dir: Path | None = None
     """Policy artifact store (content addressed by sha256); default ``<var_dir>/artifacts``.
     Point every host's workers and API at one shared path to scale across machines."""

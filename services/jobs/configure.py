@@ -28,6 +28,7 @@ from services.graph.client import GraphClient
 from services.jobs import service as jobs
 from services.jobs.models import JobCreate
 from services.jobs.spec import ENV_FIELDS, Budget, TrainingOptions, TrainingSpec
+from services.ontology.violations import Violation, ViolationError
 from services.policies import service as policies
 from services.policies.store import ArtifactStore
 from services.sim.config import EnvConfig
@@ -95,28 +96,55 @@ async def configure_with_reuse(
     base["training_needed"] = True
     if not (body.train or body.force_train):
         return ConfigureAnswer(**base, reused=False)
-    job_id = await _queue_training(client, celery, result, body)
+    job_id = await _queue_training(client, celery, result, body, settings)
     return ConfigureAnswer(**base, reused=False, job_id=job_id)
 
 
-async def _queue_training(client: GraphClient, celery: Celery, result: ConfigureResult, body: ConfigureRequest) -> str:
+async def _queue_training(
+    client: GraphClient, celery: Celery, result: ConfigureResult, body: ConfigureRequest, settings: Settings
+) -> str:
+    """The job training ``result``'s spec: the one already active for its hash, or a new
+    one within the same limits as ``POST /v1/jobs`` (422 past a cap, 429 when the queue is full)."""
     active = await client.read_named("jobs/active_for_hash", config_hash=result.config_hash)
     if active:
         return str(active[0]["id"])
     spec = result.marl_spec
     context = result.decomposition.context
     job = JobCreate(
-        spec=TrainingSpec(
-            env=env_fields(spec),
-            train=body.training.train,
-            final_eval_episodes=body.training.final_eval_episodes,
+        spec=TrainingSpec.model_validate(
+            {
+                "env": env_fields(spec),
+                "train": body.training.train_overrides(),
+                "final_eval_episodes": body.training.final_eval_episodes,
+            }
         ),
         budget=body.budget or Budget(timesteps=spec.budget.total_timesteps),
         seed=spec.budget.seed,
         task_id=context[0].node.id if context else None,
         resource_ids=[spec.resource],
     )
-    created, _ = await jobs.create(
-        client, celery, body=job, config_hash=result.config_hash, marl_spec_json=spec.model_dump_json()
-    )
+    try:
+        created, _ = await jobs.create(
+            client,
+            celery,
+            body=job,
+            settings=settings,
+            config_hash=result.config_hash,
+            marl_spec_json=spec.model_dump_json(),
+        )
+    except ViolationError as exc:  # located in the job; here the request's fields carry it
+        raise ViolationError([_in_request(v, body) for v in exc.violations], title=exc.title) from exc
     return created.id
+
+
+def _in_request(violation: Violation, body: ConfigureRequest) -> Violation:
+    """A violation of the job this request would queue, at the request field it comes from:
+    ``training.train.*`` for hyper-parameters, ``budget`` for the budget (which, when the
+    request has none, is the marl_spec's ``budget.total_timesteps``)."""
+    loc = tuple(violation.loc)
+    if loc[:3] == ("body", "spec", "train"):
+        return Violation(("body", "training", "train", *loc[3:]), violation.message, violation.type)
+    if loc[:2] == ("body", "budget") and body.budget is None:
+        message = f"{violation.message}; the budget is the marl_spec's budget.total_timesteps, set budget.timesteps"
+        return Violation(("body", "budget"), message, violation.type)
+    return violation

@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import re
 import socket
 import threading
 import time
@@ -21,6 +22,8 @@ from typing import Any
 
 from services.core.settings import Settings
 from services.graph.sync_client import SyncGraph
+from services.jobs.bounds import stored_job_problems, wall_clock_limit
+from services.jobs.models import JOB_ID_PATTERN
 from services.jobs.spec import Budget, TrainingSpec
 from services.policies.packaging import (
     PolicyMetrics,
@@ -149,6 +152,38 @@ def _dead_claim(job: dict[str, Any]) -> str | None:
 
 
 OnPolicy = Callable[[dict[str, Any]], None]
+_JOB_ID = re.compile(JOB_ID_PATTERN)
+
+
+class InvalidJobId(ValueError):
+    """A job id outside ``JOB_ID_PATTERN``: it never becomes part of a path."""
+
+
+def job_run_dir(settings: Settings, job_id: str) -> Path:
+    """``<runs_dir>/job_<hex>``: built only from an id that matches ``JOB_ID_PATTERN`` (no
+    ``/``, no ``..``), and checked to stay inside the runs directory."""
+    if not _JOB_ID.fullmatch(job_id):
+        raise InvalidJobId(f"job id {job_id[:120]!r} does not match {JOB_ID_PATTERN}")
+    root = settings.job_runs_dir.resolve()
+    path = (root / job_id.replace(":", "_")).resolve()
+    if path.parent != root:
+        raise InvalidJobId(f"job id {job_id[:120]!r} leaves the runs directory")
+    return path
+
+
+def refusal(job_id: str, job: dict[str, Any], settings: Settings) -> str:
+    """Why this job may not start ('' if it may): an invalid id, an invalid record, a cap."""
+    if not _JOB_ID.fullmatch(job_id):
+        return f"refused: the job id does not match {JOB_ID_PATTERN}"
+    problems = stored_job_problems(job, settings)
+    return f"refused before training: {'; '.join(problems)}"[:MAX_ERROR_CHARS] if problems else ""
+
+
+def exhausted_error(settings: Settings) -> str:
+    return (
+        f"gave up: the job was started {settings.job_max_attempts} time(s) (IKG_JOB_MAX_ATTEMPTS) "
+        "and no attempt finished; each ended with its worker lost (killed, out of memory, host down)"
+    )
 
 
 def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnPolicy | None = None) -> dict[str, Any]:
@@ -161,7 +196,8 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
         return {"job_id": job_id, "outcome": "missing"}
     claim = uuid.uuid4().hex
     now = time.time()
-    attempt_dir = settings.job_runs_dir / job_id.replace(":", "_") / f"attempt-{claim[:8]}"
+    refused = refusal(job_id, rows[0]["job"], settings)
+    attempt_dir = Path() if refused else job_run_dir(settings, job_id) / f"attempt-{claim[:8]}"
     claimed = graph.write_named(
         "jobs/claim_job",
         id=job_id,
@@ -171,10 +207,15 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
         stale_before=now - settings.job_stale_after_s,
         takeover_claim=_dead_claim(rows[0]["job"]) or "",
         checkpoint_path=str(attempt_dir),
+        max_attempts=settings.job_max_attempts,
+        exhausted_error=exhausted_error(settings),
+        refusal=refused,
     )
     if not claimed:
         return {"job_id": job_id, "outcome": "duplicate", "state": rows[0]["job"].get("status")}
     job = claimed[0]["job"]
+    if claimed[0]["outcome"] != "running":  # cancelled, refused or out of attempts: no work
+        return {"job_id": job_id, "outcome": claimed[0]["outcome"], "error": job.get("error")}
     if job.get("kind") == "noop":
         graph.write_named("jobs/finish_job", id=job_id, claim=claim, status="succeeded", now=time.time(), props={})
         return {"job_id": job_id, "outcome": "succeeded"}
@@ -211,7 +252,7 @@ def _train(
     config = spec.train_config(
         out_dir=attempt_dir, seed=int(job.get("seed") or 0), budget=budget, torch_threads=settings.worker_torch_threads
     )
-    state.wall_clock_s = budget.wall_clock_s
+    state.wall_clock_s = wall_clock_limit(budget, settings)
     state.curve_every = max(1, config.total_timesteps // 100)
     t0 = time.perf_counter()
     callback = ProgressCallback(
@@ -251,7 +292,7 @@ def _evaluate_and_write_back(
     from services.sim.env import MultiUR5Env
 
     job_id = str(job["id"])
-    store = ArtifactStore(settings.artifact_store_dir)
+    store = ArtifactStore.from_settings(settings)
     zip_path, json_path = resolve_artifact(result.artifact_path)
     sha256 = store.put_file(zip_path, "zip")
     store.put_file(json_path, "json")

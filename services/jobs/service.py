@@ -19,11 +19,14 @@ from typing import Any
 
 from celery import Celery
 
+from services.core.settings import Settings
 from services.graph.client import GraphClient
 from services.graph.named import write_named
+from services.jobs.bounds import budget_violations
 from services.jobs.celery_app import RUN_JOB_TASK, TRAINING_QUEUE
 from services.jobs.models import JobCreate, JobOut, JobPage
 from services.jobs.queue import QueueUnavailable, enqueue
+from services.ontology.violations import Violation, ViolationError
 
 log = logging.getLogger(__name__)
 
@@ -44,6 +47,18 @@ class JobFinished(RuntimeError):
 
 class BadJobCursor(ValueError):
     pass
+
+
+class QueueFull(RuntimeError):
+    """``job_max_queued`` jobs are waiting already; the API answers 429 with Retry-After."""
+
+    def __init__(self, max_queued: int, retry_after_s: int) -> None:
+        super().__init__(f"{max_queued} jobs are queued already (IKG_JOB_MAX_QUEUED); retry later")
+        self.retry_after_s = retry_after_s
+
+
+class JobIdTaken(ValueError):
+    """The id names a node that is not a job."""
 
 
 def job_properties(
@@ -74,18 +89,30 @@ def job_properties(
     return props
 
 
+def check_bounds(body: JobCreate, settings: Settings) -> None:
+    """Raise a 422 (:class:`ViolationError`) for every cap the job exceeds, before any work."""
+    if body.kind != "training":
+        return
+    violations: list[Violation] = [v.under("body") for v in budget_violations(body.spec, body.budget, settings)]
+    if violations:
+        raise ViolationError(violations, title="Job exceeds the limits")
+
+
 async def create(
     client: GraphClient,
     celery: Celery,
     *,
     body: JobCreate,
+    settings: Settings,
     config_hash: str | None = None,
     marl_spec_json: str | None = None,
 ) -> tuple[JobOut, bool]:
-    """Record the job, then enqueue it; ``(job, created)`` (False: that id existed).
+    """Check the limits, record the job, then enqueue it; ``(job, created)`` (False: that id existed).
 
     ``config_hash`` and ``marl_spec_json`` come from ``/v1/configure``: the Policy the
-    worker writes carries that hash, so the reuse lookup of Algorithm 1 finds it."""
+    worker writes carries that hash, so the reuse lookup of Algorithm 1 finds it.
+    Raises :class:`ViolationError` (caps exceeded), :class:`QueueFull` or :class:`JobIdTaken`."""
+    check_bounds(body, settings)
     job_id = body.id or f"job:{uuid.uuid4().hex}"
     now = time.time()
     rows = await write_named(
@@ -95,7 +122,12 @@ async def create(
         props=job_properties(body, job_id, now, config_hash=config_hash, marl_spec_json=marl_spec_json),
         task_id=body.task_id or "",
         configuration_id=body.configuration_id or "",
+        max_queued=settings.job_max_queued,
     )
+    if not rows:
+        raise QueueFull(settings.job_max_queued, settings.job_queue_retry_after_s)
+    if not rows[0]["is_job"]:
+        raise JobIdTaken(f"{job_id!r} is the id of a node that is not a job")
     created = bool(rows[0]["created"])
     if created:
         try:

@@ -13,45 +13,37 @@ import hashlib
 import json
 from dataclasses import fields
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, field_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from services.core.dataclass_fields import request_model
 from services.marl.config import TrainConfig
 from services.sim.config import EnvConfig
 
-# EnvConfig fields a request may not set: the seed is the job's, `extra` is provenance.
-_ENV_EXCLUDED = frozenset({"seed", "extra"})
-ENV_FIELDS = frozenset(f.name for f in fields(EnvConfig)) - _ENV_EXCLUDED
-TRAIN_FIELDS = frozenset(
-    {
-        "learning_rate",
-        "buffer_size",
-        "batch_size",
-        "gamma",
-        "tau",
-        "train_freq",
-        "gradient_steps",
-        "learning_starts",
-        "net_arch",
-        "ent_coef",
-        "target_entropy",
-        "curriculum",
-        "curriculum_start_tolerance",
-        "curriculum_factor",
-        "curriculum_threshold",
-        "success_window",
-        "target_success_rate",
-        "eval_every",
-        "eval_episodes",
-        "eval_seed",
-        "max_collision_rate",
-        "checkpoint_every",
-        "report_every",
-    }
+ENV_NOT_SETTABLE = frozenset({"seed", "extra"})
+"""EnvConfig fields a request may not set: the seed is the job's, ``extra`` is provenance."""
+TRAIN_NOT_SETTABLE = frozenset(
+    {"env", "total_timesteps", "seed", "out_dir", "init_policy", "torch_threads", "device", "tensorboard"}
 )
-_ENV_ADAPTER: TypeAdapter[EnvConfig] = TypeAdapter(EnvConfig)
-_TRAIN_ADAPTER: TypeAdapter[TrainConfig] = TypeAdapter(TrainConfig)
+"""TrainConfig fields the worker sets: the environment and the budget have their own
+sections, the seed is the job's, and paths and process knobs are never a client's."""
+ENV_FIELDS = frozenset(f.name for f in fields(EnvConfig)) - ENV_NOT_SETTABLE
+TRAIN_FIELDS = frozenset(f.name for f in fields(TrainConfig)) - TRAIN_NOT_SETTABLE
+
+if TYPE_CHECKING:  # generated classes; mypy sees their base
+    EnvFields = BaseModel
+    TrainFields = BaseModel
+else:
+    EnvFields = request_model(EnvConfig, name="EnvFields", exclude=ENV_NOT_SETTABLE)
+    """EnvConfig's settable fields with its defaults, docs and ranges."""
+    TrainFields = request_model(TrainConfig, name="TrainFields", exclude=TRAIN_NOT_SETTABLE)
+    """TrainConfig's settable fields (Algorithm 2 hyper-parameters) with its defaults, docs and ranges."""
+
+
+def _given(model: BaseModel) -> dict[str, Any]:
+    """The fields a client set, as the validated objects (a layout stays a LayoutSpec)."""
+    return {name: getattr(model, name) for name in model.model_fields_set}
 
 
 class Budget(BaseModel):
@@ -64,62 +56,52 @@ class Budget(BaseModel):
     wall_clock_s: float | None = Field(default=None, gt=0, description="Seconds of training at most.")
 
 
-def _check_train_overrides(value: dict[str, Any]) -> dict[str, Any]:
-    unknown = sorted(set(value) - TRAIN_FIELDS)
-    if unknown:
-        raise ValueError(f"unknown or not settable training fields {unknown}")
-    _TRAIN_ADAPTER.validate_python(value)
-    return value
-
-
 class TrainingOptions(BaseModel):
     """How to train (not what): Algorithm 2 hyper-parameters and the final evaluation."""
 
     model_config = ConfigDict(extra="forbid")
 
-    train: dict[str, Any] = Field(
-        default_factory=dict,
-        description="Algorithm 2 hyper-parameters (learning_rate, batch_size, gamma, tau, eval_every, ...).",
+    train: TrainFields = Field(
+        default_factory=TrainFields,
+        description="Algorithm 2 hyper-parameters (TrainConfig fields: learning_rate, batch_size, gamma, tau, "
+        "eval_every, ...); omitted ones keep TrainConfig's defaults.",
         examples=[{"learning_starts": 200, "batch_size": 64}],
     )
     final_eval_episodes: int = Field(
         default=20, ge=1, le=1_000, description="Deterministic evaluation episodes behind the Policy's success_rate."
     )
 
-    @field_validator("train")
-    @classmethod
-    def _check_train(cls, value: dict[str, Any]) -> dict[str, Any]:
-        return _check_train_overrides(value)
+    def train_overrides(self) -> dict[str, Any]:
+        return _given(self.train)
 
 
 class TrainingSpec(TrainingOptions):
     """Environment (EnvConfig fields) plus the training options (TrainConfig overrides)."""
 
-    env: dict[str, Any] = Field(
-        default_factory=dict,
+    env: EnvFields = Field(
+        default_factory=EnvFields,
         description="EnvConfig fields (n_arms, action_mode, tolerance, obs_radius, reward weights, layout, ...); "
         "omitted ones keep the trained-and-measured defaults.",
         examples=[{"n_arms": 4, "action_mode": "task"}],
     )
 
-    @field_validator("env")
-    @classmethod
-    def _check_env(cls, value: dict[str, Any]) -> dict[str, Any]:
-        unknown = sorted(set(value) - ENV_FIELDS)
-        if unknown:
-            raise ValueError(f"unknown or not settable environment fields {unknown}")
-        env_config(value)  # types and ranges (raises ValidationError / ValueError)
-        return value
+    @model_validator(mode="after")
+    def _check_together(self) -> TrainingSpec:
+        """The rules between fields (target radii, layout size, ...) that EnvConfig and
+        TrainConfig check on construction."""
+        self.env_config()
+        TrainConfig(**self.train_overrides())
+        return self
 
     def env_config(self) -> EnvConfig:
-        return env_config(self.env)
+        return env_config(_given(self.env))
 
     def config_hash(self) -> str:
         return config_hash(self.env_config())
 
     def train_config(self, *, out_dir: Path, seed: int, budget: Budget, torch_threads: int) -> TrainConfig:
         """The full TrainConfig the worker runs; the budget caps total_timesteps."""
-        base = _TRAIN_ADAPTER.validate_python(self.train)
+        base = TrainConfig(**self.train_overrides())
         changes: dict[str, Any] = {
             "env": self.env_config(),
             "out_dir": out_dir,
@@ -135,11 +117,8 @@ class TrainingSpec(TrainingOptions):
 
 
 def env_config(values: dict[str, Any]) -> EnvConfig:
-    """EnvConfig from partial values over the EnvConfig defaults (the measured ones)."""
-    merged = {**EnvConfig().to_dict(), **values}
-    for name in _ENV_EXCLUDED:
-        merged.pop(name, None)
-    return _ENV_ADAPTER.validate_python(merged)
+    """EnvConfig from validated partial values over the EnvConfig defaults (the measured ones)."""
+    return EnvConfig(**{k: v for k, v in values.items() if k not in ENV_NOT_SETTABLE})
 
 
 def config_hash(env: EnvConfig) -> str:

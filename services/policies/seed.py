@@ -116,7 +116,7 @@ def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph
     sha256 = sha256_bytes(data)
     if sha256 != meta["sha256"]:
         raise SeedPolicyError(f"{committed.artifact_dir}: zip does not match the sha256 in its metadata")
-    store = ArtifactStore(settings.artifact_store_dir)
+    store = ArtifactStore.from_settings(settings)
     store.put_bytes(data, "zip")
     store.put_bytes(meta_bytes, "json")
     curve_sha = store.put_file(committed.curve_png, "png") if committed.curve_png.is_file() else None

@@ -1,29 +1,41 @@
 """Typed configuration of the multi-UR5 environment (filled from the graph later).
 
 The reward weights implement the paper's three-part reward (section 4, Step 2):
-an individual term, a group term and a penalty term.
+an individual term, a group term and a penalty term. Every field's range is part of its
+annotation (``services.core.dataclass_fields``): requests, the CLI and ``__post_init__``
+all read it there, so no configuration outside it is ever built.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field, replace
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
+from annotated_types import Interval
 
-from services.sim.scene import LayoutSpec
+from services.core.dataclass_fields import check_fields
+from services.sim.scene import MAX_ARMS, LayoutSpec
 from services.sim.targets import TargetRules
 
 ActionMode = Literal["joint", "task", "cylindrical"]
 TargetDistribution = Literal["spread", "contested"]
+Weight = Annotated[float, Interval(ge=0.0, le=1_000.0)]
+"""A reward or penalty weight."""
+Metres = Annotated[float, Interval(ge=0.0, le=2.0)]
+"""A distance inside the cell (the UR5 reaches 0.85 m)."""
+Spacing = Annotated[float, Interval(gt=0.1, le=5.0)]
+"""Distance between neighbouring bases (m)."""
+Seed = Annotated[int, Interval(ge=0, le=2**32 - 1)]
+"""What numpy and SB3 accept as a seed."""
 
 
 @dataclass(frozen=True)
 class EnvConfig:
     """Every knob of :class:`services.sim.env.MultiUR5Env`."""
 
-    n_arms: int = 4
+    n_arms: Annotated[int, Interval(ge=1, le=MAX_ARMS)] = 4
     """Number of UR5 agents ``ur5_0 .. ur5_{N-1}``."""
     layout: LayoutSpec | None = None
     """Base poses, table and obstacles; ``None`` means ``LayoutSpec.compact(n_arms)``."""
@@ -35,49 +47,49 @@ class EnvConfig:
     ``cylindrical``: the same, but the 3 flange velocities are radial, azimuthal (as a
     pan rate, +-1 = +-180 deg/s) and vertical in the base's cylindrical frame, so a
     straight command never drives the flange through the singular pan axis."""
-    control_hz: float = 25.0
+    control_hz: Annotated[float, Interval(ge=1.0, le=200.0)] = 25.0
     """Policy rate; physics runs ``round(1 / (control_hz * physics_dt))`` substeps."""
-    physics_dt: float = 0.01
+    physics_dt: Annotated[float, Interval(ge=0.001, le=0.05)] = 0.01
     """MuJoCo timestep (s), implicit-fast integrator."""
-    horizon: int = 75
+    horizon: Annotated[int, Interval(ge=1, le=10_000)] = 75
     """Control steps before truncation (75 at 25 Hz = 3 s)."""
-    tolerance: float = 0.02
+    tolerance: Annotated[float, Interval(gt=0.0, le=0.5)] = 0.02
     """An arm has *reached* when its flange is within this distance (m) of its target."""
-    hold_steps: int = 3
+    hold_steps: Annotated[int, Interval(ge=1, le=100)] = 3
     """All arms must stay within tolerance this many consecutive steps for success."""
-    w_progress: float = 20.0
+    w_progress: Weight = 20.0
     """Individual term: reward per metre of distance reduction in one step."""
-    w_reach: float = 0.5
+    w_reach: Weight = 0.5
     """Individual term: bonus per step while within tolerance."""
-    w_precision: float = 1.0
+    w_precision: Weight = 1.0
     """Individual term: extra bonus ``1 - d / tolerance`` while within tolerance, so
     converging on the target pays more than hovering at the edge of the tolerance."""
-    w_group: float = 1.0
+    w_group: Weight = 1.0
     """Group term: bonus to every agent per step while all arms are within tolerance."""
-    w_success: float = 5.0
+    w_success: Weight = 5.0
     """Group term: bonus to every agent on the step the team succeeds."""
-    w_collision: float = 10.0
+    w_collision: Weight = 10.0
     """Penalty term: per step an arm is in contact with another arm, the table or an
     obstacle."""
-    w_proximity: float = 1.0
+    w_proximity: Weight = 1.0
     """Penalty term: scaled by ``1 - d / proximity_radius`` when another arm's link
     points are closer than ``proximity_radius`` (keeps arms apart before contact)."""
-    proximity_radius: float = 0.2
+    proximity_radius: Annotated[float, Interval(ge=0.0, le=1.0)] = 0.2
     """Centre-line distance (m) under which the proximity penalty starts."""
-    w_action: float = 0.02
+    w_action: Weight = 0.02
     """Effort penalty times the mean squared normalised action."""
     collision_termination: bool = True
     """End the episode (terminated) on any collision."""
-    max_flange_speed: float = 0.6
+    max_flange_speed: Annotated[float, Interval(gt=0.0, le=5.0)] = 0.6
     """Task mode: flange speed (m/s) that a normalised action of 1 commands."""
-    dls_damping: float = 0.05
+    dls_damping: Annotated[float, Interval(gt=0.0, le=1.0)] = 0.05
     """Task mode: damping of the damped-least-squares Jacobian inverse."""
-    obs_radius: float = 0.85
+    obs_radius: Annotated[float, Interval(gt=0.0, le=5.0)] = 0.85
     """Other arms' link points within this distance of the shoulder are observed
     (the paper's 85 cm observation radius)."""
-    n_neighbour_points: int = 16
+    n_neighbour_points: Annotated[int, Interval(ge=0, le=64)] = 16
     """Fixed number of observed neighbour points (padded), so one policy fits any N."""
-    n_neighbour_arms: int = 0
+    n_neighbour_arms: Annotated[int, Interval(ge=0, le=MAX_ARMS - 1)] = 0
     """Slots for the arms with the nearest bases: their flange, target and flange
     velocity (``services.sim.observation.ARM_FIELDS``), zero padded. 0: off, the
     observation of the policies trained before it existed."""
@@ -92,44 +104,61 @@ class EnvConfig:
     ``contested_min_separation`` apart, ``crossing_rate`` of the episodes with crossing
     straight paths. ``spread``: uniform in each arm's shell, ``target_min_separation``
     apart (arm-arm conflicts are rare)."""
-    target_min_separation: float = 0.3
+    target_min_separation: Metres = 0.3
     """``spread``: minimum distance (m) between the targets of different arms."""
-    contested_min_separation: float = 0.12
+    contested_min_separation: Metres = 0.12
     """``contested``: minimum target distance (m), just above what two flanges need."""
-    crossing_rate: float = 0.5
+    crossing_rate: Annotated[float, Interval(ge=0.0, le=1.0)] = 0.5
     """``contested``: share of episodes in which two straight flange-to-target paths
     cross (the others have none), so one arm must wait or detour."""
-    crossing_distance: float = 0.1
+    crossing_distance: Annotated[float, Interval(ge=0.0, le=1.0)] = 0.1
     """Two straight flange-to-target paths *cross* when they pass closer than this (m);
     also grades episodes easy / medium / hard."""
-    target_min_radius: float = 0.3
+    target_min_radius: Metres = 0.3
     """Minimum target distance from the arm's shoulder (m)."""
-    target_max_radius: float = 0.75
+    target_max_radius: Annotated[float, Interval(gt=0.0, le=2.0)] = 0.75
     """Maximum target distance from the arm's shoulder (m), inside the 850 mm reach."""
-    target_min_height: float = 0.1
+    target_min_height: Metres = 0.1
     """Minimum target height above the table (m)."""
-    init_noise: float = 0.15
+    init_noise: Annotated[float, Interval(ge=0.0, le=math.pi)] = 0.15
     """Uniform noise (rad) on the initial joint angles (pan gets 3x this)."""
     layout_randomisation: bool = False
     """Draw a new layout at every reset (``LayoutSpec.randomised``): the compact polygon
     with a random neighbour spacing, each base moved and turned at random. The paper's
     flexibility when the layout changes; ignored when ``layout`` is given."""
-    min_arms: int | None = None
+    min_arms: Annotated[int, Interval(ge=1, le=MAX_ARMS)] | None = None
     """With ``layout_randomisation``: draw each episode's arm count uniformly from
     ``min_arms`` to ``n_arms`` (agents ``ur5_0`` up to the count play, the rest sit the
     episode out). ``None``: always ``n_arms``."""
-    layout_spacing_min: float = 0.8
+    layout_spacing_min: Spacing = 0.8
     """Smallest neighbour spacing (m) of a randomised layout."""
-    layout_spacing_max: float = 1.2
+    layout_spacing_max: Spacing = 1.2
     """Largest neighbour spacing (m) of a randomised layout."""
-    layout_jitter: float = 0.1
+    layout_jitter: Annotated[float, Interval(ge=0.0, le=1.0)] = 0.1
     """Largest base displacement (m, each horizontal axis) of a randomised layout."""
-    layout_yaw_jitter: float = math.pi
+    layout_yaw_jitter: Annotated[float, Interval(ge=0.0, le=math.pi)] = math.pi
     """Largest base rotation (rad) away from facing the cell centre (pi: any yaw)."""
-    seed: int | None = None
+    seed: Seed | None = None
     """Seed used by the first ``reset()`` without an explicit seed."""
     extra: dict[str, Any] = field(default_factory=dict)
     """Free-form provenance (e.g. the graph configuration id); not used by the env."""
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+        if self.target_min_radius >= self.target_max_radius:
+            raise ValueError(
+                f"target_min_radius ({self.target_min_radius}) must be below "
+                f"target_max_radius ({self.target_max_radius})"
+            )
+        if self.layout_spacing_min > self.layout_spacing_max:
+            raise ValueError(
+                f"layout_spacing_min ({self.layout_spacing_min}) must be at most layout_spacing_max "
+                f"({self.layout_spacing_max})"
+            )
+        if self.min_arms is not None and self.min_arms > self.n_arms:
+            raise ValueError(f"min_arms ({self.min_arms}) must be at most n_arms ({self.n_arms})")
+        if self.layout is not None and self.layout.n_arms != self.n_arms:
+            raise ValueError(f"layout has {self.layout.n_arms} arms, n_arms is {self.n_arms}")
 
     @property
     def substeps(self) -> int:

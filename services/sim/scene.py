@@ -11,25 +11,35 @@ import json
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
 import mujoco
 import numpy as np
+from annotated_types import Interval, MaxLen, MinLen
 
+from services.core.dataclass_fields import check_fields
 from services.sim.ur5 import ArmGeom, add_ur5
 
 ENV_BIT = 1 << 30
 """Collision bit of the table and obstacles; arm i uses bit i (so at most 30 arms)."""
 ALL_BITS = (1 << 31) - 1
 MAX_ARMS = 30
+MAX_OBSTACLES = 64
+Coordinate = Annotated[float, Interval(ge=-50.0, le=50.0)]
+"""A position in the cell (m, world frame): 30 bases 5 m apart stand on a 24 m circle."""
+Point = tuple[Coordinate, Coordinate, Coordinate]
+HalfSize = Annotated[float, Interval(gt=0.0, le=10.0)]
 
 
 @dataclass(frozen=True)
 class Obstacle:
     """A static box obstacle (centre and half sizes, metres, world frame)."""
 
-    pos: tuple[float, float, float]
-    half_size: tuple[float, float, float]
+    pos: Point
+    half_size: tuple[HalfSize, HalfSize, HalfSize]
+
+    def __post_init__(self) -> None:
+        check_fields(self)
 
 
 @dataclass(frozen=True)
@@ -39,18 +49,19 @@ class LayoutSpec:
     Targets are not part of the layout: the environment samples them every episode.
     """
 
-    base_positions: tuple[tuple[float, float, float], ...]
+    base_positions: Annotated[tuple[Point, ...], MinLen(1), MaxLen(MAX_ARMS)]
     """Base (DH frame 0) position of each arm, world frame, metres."""
-    base_yaws: tuple[float, ...]
+    base_yaws: Annotated[tuple[Annotated[float, Interval(ge=-2 * math.pi, le=2 * math.pi)], ...], MaxLen(MAX_ARMS)]
     """Rotation of each base about world z, radians."""
-    workspace_low: tuple[float, float, float] = (-1.5, -1.5, 0.0)
+    workspace_low: Point = (-1.5, -1.5, 0.0)
     """Lower corner of the box every target must lie in."""
-    workspace_high: tuple[float, float, float] = (1.5, 1.5, 1.0)
+    workspace_high: Point = (1.5, 1.5, 1.0)
     table: bool = True
     """A table top at z=0 the arms stand on (collisions with it are penalised)."""
-    obstacles: tuple[Obstacle, ...] = field(default_factory=tuple)
+    obstacles: Annotated[tuple[Obstacle, ...], MaxLen(MAX_OBSTACLES)] = field(default_factory=tuple)
 
     def __post_init__(self) -> None:
+        check_fields(self)
         if len(self.base_positions) != len(self.base_yaws):
             raise ValueError("base_positions and base_yaws must have the same length")
         if not 1 <= len(self.base_positions) <= MAX_ARMS:

@@ -11,56 +11,36 @@ from services.api.deps import CeleryDep, ClientDep, ReadScope, SettingsDep, Writ
 from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
 from services.api.problems import problem
-from services.core.settings import Settings
-from services.ingest.models import NODE_ID_PATTERN
 from services.jobs import service
-from services.jobs.models import JobCreate, JobOut, JobPage, JobState
+from services.jobs.models import JOB_ID_PATTERN, JobCreate, JobOut, JobPage, JobState
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], route_class=JsonSchemaRoute)
-JobId = Annotated[str, Path(pattern=NODE_ID_PATTERN, examples=["job:3f2a9c"])]
+JobId = Annotated[str, Path(pattern=JOB_ID_PATTERN, examples=["job:3f2a9c"])]
 _ERRORS: dict[int | str, dict[str, Any]] = {
     404: {"description": "No such job"},
     422: {"description": "Invalid request; `violations` lists every problem"},
 }
 
 
-def budget_violations(body: JobCreate, settings: Settings) -> list[dict[str, str]]:
-    """Limits checked before any work: the budget may not exceed the configured maxima."""
-    out = []
-    if body.budget.timesteps is not None and body.budget.timesteps > settings.job_max_timesteps:
-        out.append(
-            {
-                "path": "body.budget.timesteps",
-                "message": f"at most {settings.job_max_timesteps} timesteps",
-                "type": "less_than_equal",
-            }
-        )
-    if body.budget.wall_clock_s is not None and body.budget.wall_clock_s > settings.job_max_wall_clock_s:
-        out.append(
-            {
-                "path": "body.budget.wall_clock_s",
-                "message": f"at most {settings.job_max_wall_clock_s} s",
-                "type": "less_than_equal",
-            }
-        )
-    return out
 
 
 @router.post(
     "",
     response_model=JobOut,
     status_code=202,
-    responses={**_ERRORS, 200: {"model": JobOut, "description": "A job with this id already exists; it is returned"}},
+    responses={
+        **_ERRORS,
+        200: {"model": JobOut, "description": "A job with this id already exists; it is returned"},
+        409: {"description": "The id names a node that is not a job"},
+        429: {"description": "IKG_JOB_MAX_QUEUED jobs are queued already; see Retry-After"},
+    },
     dependencies=[WriteScope],
     summary="Queue a training job (Algorithm 2 on a worker)",
 )
 async def create_job(
     body: JobCreate, client: ClientDep, celery: CeleryDep, settings: SettingsDep, response: Response
 ) -> JobOut | JSONResponse:
-    violations = budget_violations(body, settings)
-    if violations:
-        return problem(422, "Invalid request", f"{len(violations)} violation(s)", violations=violations)
-    job, created = await service.create(client, celery, body=body)
+    job, created = await service.create(client, celery, body=body, settings=settings)
     response.status_code = 202 if created else 200
     response.headers["Location"] = f"/v1/jobs/{job.id}"
     return job

@@ -1,0 +1,134 @@
+"""A config dataclass is the one source of its fields: default, docstring and range.
+
+Ranges are written into the field's annotation with ``annotated_types``
+(``n_arms: Annotated[int, Interval(ge=1, le=30)] = 4``). Everything else reads them
+from there:
+
+* :func:`check_fields`, called by the dataclass's ``__post_init__``, so no instance
+  outside its ranges exists, however it was built (Python, CLI, a recorded JSON);
+* :func:`request_model`, the pydantic model of the fields a request may set, with the
+  same defaults, descriptions and ranges (and so the OpenAPI schema and every 422);
+* the CLI (``services.cli.dataclass_options``), which shows and enforces the range.
+"""
+
+from __future__ import annotations
+
+import ast
+import dataclasses
+import inspect
+import textwrap
+import types
+import typing
+from collections.abc import Iterable
+from functools import cache
+from typing import Any
+
+from annotated_types import BaseMetadata, GroupedMetadata, Interval
+from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, create_model
+
+
+class FieldRangeError(ValueError):
+    """Fields outside their declared ranges; ``violations`` has one ``(field, message)`` each."""
+
+    def __init__(self, cls: type, violations: list[tuple[str, str]]) -> None:
+        self.violations = violations
+        listed = "; ".join(f"{name}: {message}" for name, message in violations)
+        super().__init__(f"{cls.__name__}: {listed}")
+
+
+@cache
+def field_docs(cls: type) -> dict[str, str]:
+    """Field name -> the string literal written under it in the class body."""
+    tree = ast.parse(textwrap.dedent(inspect.getsource(cls)))
+    body = tree.body[0].body  # type: ignore[attr-defined]
+    docs: dict[str, str] = {}
+    for node, nxt in zip(body, body[1:], strict=False):
+        if (
+            isinstance(node, ast.AnnAssign)
+            and isinstance(node.target, ast.Name)
+            and isinstance(nxt, ast.Expr)
+            and isinstance(nxt.value, ast.Constant)
+            and isinstance(nxt.value.value, str)
+        ):
+            docs[node.target.id] = " ".join(nxt.value.value.split())
+    return docs
+
+
+@cache
+def field_annotations(cls: type) -> dict[str, Any]:
+    """Field name -> its annotation with the range metadata kept (``Annotated[...]``)."""
+    return typing.get_type_hints(cls, include_extras=True)
+
+
+@cache
+def _adapter(cls: type, name: str) -> TypeAdapter[Any]:
+    return TypeAdapter(field_annotations(cls)[name])
+
+
+def _constraints(annotation: Any) -> Iterable[Any]:
+    if typing.get_origin(annotation) in (typing.Union, types.UnionType):  # ``X | None``
+        for arg in typing.get_args(annotation):
+            yield from _constraints(arg)
+        return
+    for meta in getattr(annotation, "__metadata__", ()):
+        if isinstance(meta, GroupedMetadata):
+            yield from meta
+        elif isinstance(meta, BaseMetadata):
+            yield meta
+
+
+def interval(cls: type, name: str) -> Interval:
+    """The numeric range of a field (open ends are ``None``), e.g. for a CLI ``min``/``max``."""
+    out: dict[str, Any] = {}
+    for meta in _constraints(field_annotations(cls)[name]):
+        for bound in ("gt", "ge", "lt", "le"):
+            if getattr(meta, bound, None) is not None:
+                out[bound] = getattr(meta, bound)
+    return Interval(**out)
+
+
+def check_fields(instance: Any) -> None:
+    """Raise :class:`FieldRangeError` listing every field of ``instance`` outside its range.
+
+    The same pydantic validators as :func:`request_model` judge each value, so a request
+    and a direct construction accept exactly the same values."""
+    cls: type = type(instance)
+    violations: list[tuple[str, str]] = []
+    for f in dataclasses.fields(instance):
+        if not f.init:
+            continue
+        try:
+            _adapter(cls, f.name).validate_python(getattr(instance, f.name))
+        except ValidationError as exc:
+            for error in exc.errors():
+                where = ".".join(str(p) for p in (f.name, *error["loc"]))
+                violations.append((where, str(error["msg"])))
+    if violations:
+        raise FieldRangeError(cls, violations)
+
+
+def request_model(cls: type, *, name: str, exclude: Iterable[str] = ()) -> type[BaseModel]:
+    """A pydantic model of ``cls``'s fields minus ``exclude``: the dataclass's defaults,
+    docstrings (as descriptions) and ranges, unknown fields refused. Dump it with
+    ``exclude_unset=True`` to get only what a client set."""
+    skipped = set(exclude)
+    docs = field_docs(cls)
+    hints = field_annotations(cls)
+    fields: dict[str, Any] = {}
+    for f in dataclasses.fields(cls):
+        if f.name in skipped or not f.init:
+            continue
+        if f.default is not dataclasses.MISSING:
+            default: Any = Field(default=f.default, description=docs.get(f.name))
+        elif f.default_factory is not dataclasses.MISSING:
+            default = Field(default_factory=f.default_factory, description=docs.get(f.name))
+        else:
+            default = Field(description=docs.get(f.name))
+        fields[f.name] = (hints[f.name], default)
+    model: type[BaseModel] = create_model(  # type: ignore[call-overload]
+        name,
+        __config__=ConfigDict(extra="forbid", arbitrary_types_allowed=True),
+        __doc__=(cls.__doc__ or "").strip().splitlines()[0] if cls.__doc__ else None,
+        **fields,
+    )
+    return model
