@@ -24,7 +24,6 @@ from fastapi.testclient import TestClient
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.decomposition.models import PAPER_EXAMPLE
-from services.jobs.queue import job_ids_in_redis
 from services.jobs.reconciler import reconcile
 from services.jobs.runner import run_job
 from services.graph.sync_client import SyncGraph
@@ -59,6 +58,12 @@ def _wait_running(api: TestClient, job_id: str, *, after: str | None = None, tim
 
 def _pid(job: dict[str, Any]) -> int:
     return int(job["worker"].rsplit(":", 1)[1])
+
+
+def _waiting(settings: Settings, job_id: str) -> bool:
+    """A message for the job waits in the training queue (delivered ones are not counted)."""
+    client = redis.Redis.from_url(settings.redis_url)
+    return any(job_id.encode() in raw for raw in client.lrange(TRAINING_QUEUE, 0, -1))
 
 
 @contextmanager
@@ -163,8 +168,7 @@ def test_a_poison_job_ends_failed_after_max_attempts(
     time.sleep(3 * worker_settings.reconcile_every_s)
     again = jobs_api.get(f"/v1/jobs/{job_id}").json()
     assert (again["state"], again["attempts"]) == ("failed", worker_settings.job_max_attempts)
-    client = redis.Redis.from_url(worker_settings.redis_url)
-    assert job_id not in job_ids_in_redis(client, TRAINING_QUEUE), "not delivered again"
+    assert not _waiting(worker_settings, job_id), "not delivered again"
 
 
 def test_a_cancel_followed_by_a_lost_worker_ends_cancelled(
@@ -187,8 +191,7 @@ def test_a_cancel_followed_by_a_lost_worker_ends_cancelled(
     assert job["state"] == "cancelled" and job["policy_id"] is None, job
     time.sleep(3 * worker_settings.reconcile_every_s)
     assert jobs_api.get(f"/v1/jobs/{job_id}").json()["state"] == "cancelled", "and it stays cancelled"
-    client = redis.Redis.from_url(worker_settings.redis_url)
-    assert job_id not in job_ids_in_redis(client, TRAINING_QUEUE), "never re-enqueued"
+    assert not _waiting(worker_settings, job_id), "never re-enqueued (the lost delivery stays unacknowledged)"
 
 
 def test_job_ids_with_slash_or_dotdot_never_become_paths(
@@ -210,10 +213,12 @@ def test_job_ids_with_slash_or_dotdot_never_become_paths(
         outcome = run_job(evil, settings=settings, graph=graph)
     finally:
         graph.close()
-    assert outcome["outcome"] == "failed" and "does not match" in outcome["error"]
+    # A running worker's reconciler may have refused it first (the same check): then
+    # this delivery finds it finished.
+    assert outcome["outcome"] in ("failed", "duplicate"), outcome
     assert not any(tmp_path.rglob("*escaped*")) and not (tmp_path / "runs").exists()
-    records, _, _ = clean_graph.execute_query("MATCH (j:Job {id: $id}) RETURN j.status AS s", id=evil)
-    assert records[0]["s"] == "failed"
+    records, _, _ = clean_graph.execute_query("MATCH (j:Job {id: $id}) RETURN j.status AS s, j.error AS e", id=evil)
+    assert records[0]["s"] == "failed" and "does not match" in records[0]["e"]
 
 
 def test_queued_jobs_are_capped_with_429_and_retry_after(
