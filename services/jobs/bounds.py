@@ -17,19 +17,20 @@ from pydantic import ValidationError
 
 from services.core.settings import Settings
 from services.jobs.spec import Budget, TrainingSpec
+from services.marl.config import TrainConfig
 from services.ontology.violations import Violation, VType
 
 
 def budget_violations(spec: TrainingSpec, budget: Budget, settings: Settings) -> list[Violation]:
     """Every cap the job exceeds, located in the request (``budget.timesteps``, ...)."""
     out: list[Violation] = []
-    config = spec.train_config(out_dir=Path(), seed=0, budget=budget, torch_threads=1)
-    if config.total_timesteps > settings.job_max_timesteps:
+    timesteps = budget.timesteps if budget.timesteps is not None else TrainConfig().total_timesteps
+    if timesteps > settings.job_max_timesteps:
         where = ("budget", "timesteps") if budget.timesteps is not None else ("budget",)
         out.append(
             Violation(
                 where,
-                f"{config.total_timesteps} timesteps; at most {settings.job_max_timesteps} (IKG_JOB_MAX_TIMESTEPS)",
+                f"{timesteps} timesteps; at most {settings.job_max_timesteps} (IKG_JOB_MAX_TIMESTEPS)",
                 VType.OUT_OF_RANGE,
             )
         )
@@ -41,6 +42,9 @@ def budget_violations(spec: TrainingSpec, budget: Budget, settings: Settings) ->
                 VType.OUT_OF_RANGE,
             )
         )
+    # The replay buffer the run allocates (judged at the timesteps cap when past it).
+    within = budget if timesteps <= settings.job_max_timesteps else Budget(timesteps=settings.job_max_timesteps)
+    config = spec.train_config(out_dir=Path(), seed=0, budget=within, torch_threads=1)
     replay = config.replay_buffer_bytes()
     if replay > settings.job_max_replay_bytes:
         out.append(

@@ -9,10 +9,7 @@ from __future__ import annotations
 import asyncio
 import os
 import signal
-import socket
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -29,8 +26,8 @@ from services.jobs.runner import run_job
 from services.graph.sync_client import SyncGraph
 from services.seed.loader import seed_files
 from tests.conftest import WRITE_KEY
-from tests.workers.conftest import StartWorker, WorkerProcess, tiny_job, wait_for_job
-from services.jobs.celery_app import TRAINING_QUEUE, make_celery
+from services.jobs.celery_app import TRAINING_QUEUE
+from tests.workers.conftest import StartWorker, WorkerProcess, pool_paused, tiny_job, wait_for_job
 
 FINAL = {"succeeded", "failed", "cancelled"}
 
@@ -64,18 +61,6 @@ def _waiting(settings: Settings, job_id: str) -> bool:
     """A message for the job waits in the training queue (delivered ones are not counted)."""
     client = redis.Redis.from_url(settings.redis_url)
     return any(job_id.encode() in raw for raw in client.lrange(TRAINING_QUEUE, 0, -1))
-
-
-@contextmanager
-def _pool_paused(settings: Settings) -> Iterator[None]:
-    """The shared pool worker stops taking training jobs (its reconciler keeps running)."""
-    celery = make_celery(settings)
-    pool = [f"pool@{socket.gethostname()}"]
-    celery.control.cancel_consumer(TRAINING_QUEUE, destination=pool, reply=True, timeout=10)
-    try:
-        yield
-    finally:
-        celery.control.add_consumer(TRAINING_QUEUE, destination=pool, reply=True, timeout=10)
 
 
 @pytest.mark.parametrize("n_arms", [0, 31, 2_000_000, 100_000_000])
@@ -177,7 +162,7 @@ def test_a_cancel_followed_by_a_lost_worker_ends_cancelled(
     """The worker is frozen before it can read the cancel, then SIGKILLed with its pool
     child; the reconciler finds the stale job and ends it ``cancelled``."""
     lost = start_worker("lost")
-    with _pool_paused(worker_settings):
+    with pool_paused(worker_settings):
         job_id = jobs_api.post("/v1/jobs", json=tiny_job(budget={"timesteps": 200_000, "wall_clock_s": 120})).json()[
             "id"
         ]
@@ -242,7 +227,7 @@ def test_artifacts_are_size_capped(
     jobs_api: TestClient, worker_settings: Settings, pool_worker: WorkerProcess, start_worker: StartWorker
 ) -> None:
     small = start_worker("small-store", artifact_max_bytes=4096)
-    with _pool_paused(worker_settings):
+    with pool_paused(worker_settings):
         job_id = jobs_api.post("/v1/jobs", json=tiny_job()).json()["id"]
         job = wait_for_job(jobs_api, job_id, FINAL, timeout=240, worker=small)
     assert job["state"] == "failed" and job["policy_id"] is None, job

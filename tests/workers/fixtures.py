@@ -15,10 +15,12 @@ from __future__ import annotations
 import os
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -150,6 +152,7 @@ def settings_env(settings: Settings) -> dict[str, str]:
         "job_max_timesteps",
         "job_max_wall_clock_s",
         "artifact_max_bytes",
+        "training_soft_time_limit_s",
         *FAST,
     ):
         value = getattr(settings, name)
@@ -272,6 +275,21 @@ def queue_api(queue_only: tuple[Settings, redis.Redis], clean_graph: neo4j.Drive
 
     with TestClient(create_app(queue_only[0]), headers={"X-API-Key": WRITE_KEY}) as client:
         yield client
+
+
+@contextmanager
+def pool_paused(settings: Settings) -> Iterator[None]:
+    """The shared pool worker stops taking training jobs (its reconciler keeps running),
+    so a job goes to a worker a test started with settings of its own."""
+    from services.jobs.celery_app import TRAINING_QUEUE, make_celery
+
+    celery = make_celery(settings)
+    pool = [f"pool@{socket.gethostname()}"]
+    celery.control.cancel_consumer(TRAINING_QUEUE, destination=pool, reply=True, timeout=10)
+    try:
+        yield
+    finally:
+        celery.control.add_consumer(TRAINING_QUEUE, destination=pool, reply=True, timeout=10)
 
 
 def wait_for_job(

@@ -12,7 +12,7 @@ from services.core.settings import Settings
 from services.jobs.celery_app import RUN_JOB_TASK, TRAINING_QUEUE, make_celery
 from services.policies.loader import load_model
 from services.policies.store import ArtifactStore
-from tests.workers.conftest import WorkerProcess, tiny_job, wait_for_job
+from tests.workers.conftest import StartWorker, WorkerProcess, pool_paused, tiny_job, wait_for_job
 
 
 def _links(driver: neo4j.Driver, policy_id: str) -> set[tuple[str, str]]:
@@ -74,11 +74,16 @@ def test_job_trains_and_writes_back_a_policy(
     assert json.loads(json.dumps(again["progress"])) == job["progress"]
 
 
-def test_failed_training_is_recorded_and_shown(jobs_api: TestClient, pool_worker: WorkerProcess) -> None:
-    worker = pool_worker
-    body = tiny_job()
-    body["spec"]["train"]["ent_coef"] = "not-a-number"  # passes the type check, fails inside SB3
-    job_id = jobs_api.post("/v1/jobs", json=body).json()["id"]
-    job = wait_for_job(jobs_api, job_id, {"succeeded", "failed"}, worker=worker)
+def test_failed_training_is_recorded_and_shown(
+    jobs_api: TestClient, worker_settings: Settings, pool_worker: WorkerProcess, start_worker: StartWorker
+) -> None:
+    """A training that fails inside the worker (here: past its time limit) ends ``failed``
+    with the reason, and writes no policy."""
+    short = start_worker("short", training_soft_time_limit_s=2)
+    with pool_paused(worker_settings):
+        job_id = jobs_api.post("/v1/jobs", json=tiny_job(budget={"timesteps": 200_000, "wall_clock_s": 600})).json()[
+            "id"
+        ]
+        job = wait_for_job(jobs_api, job_id, {"succeeded", "failed"}, worker=short)
     assert job["state"] == "failed" and job["policy_id"] is None
-    assert "ValueError" in job["error"]
+    assert "SoftTimeLimitExceeded" in job["error"], job["error"]
