@@ -20,12 +20,21 @@ from services.jobs.reconciler import reconcile
 from services.jobs.runner import InvalidJobId, job_run_dir, run_job
 from services.jobs.sync_graph import SyncGraph
 
+STALE_AFTER_S = 1.0
+"""Here a heartbeat is stale after 1 s. The shared test worker's reconciler, which may be
+running on the same Neo4j, waits 10 s (``tests/workers/fixtures.FAST``), so the jobs of
+these tests, 3 s old, are this module's alone."""
+
 
 @pytest.fixture
 def graph(neo4j_settings: Settings, clean_graph: neo4j.Driver, tmp_path: Any) -> Iterator[SyncGraph]:
-    g = SyncGraph(neo4j_settings.model_copy(update={"runs_dir": tmp_path / "runs"}))
+    g = SyncGraph(neo4j_settings.model_copy(update={"runs_dir": tmp_path / "runs", "job_stale_after_s": STALE_AFTER_S}))
     yield g
     g.close()
+
+
+def _stale() -> float:
+    return time.time() - 3 * STALE_AFTER_S
 
 
 def _job(driver: neo4j.Driver, job_id: str, **props: Any) -> None:
@@ -48,7 +57,7 @@ def _state(driver: neo4j.Driver, job_id: str) -> dict[str, Any]:
 
 def test_out_of_attempts_is_failed_at_claim(graph: SyncGraph, clean_graph: neo4j.Driver) -> None:
     settings = graph.settings
-    stale = time.time() - 10 * settings.job_stale_after_s
+    stale = _stale()
     _job(clean_graph, "job:poison", status="running", attempts=settings.job_max_attempts, heartbeat_ts=stale)
     outcome = run_job("job:poison", settings=settings, graph=graph)
     state = _state(clean_graph, "job:poison")
@@ -58,7 +67,7 @@ def test_out_of_attempts_is_failed_at_claim(graph: SyncGraph, clean_graph: neo4j
 
 
 def test_a_pending_cancel_ends_cancelled_at_claim(graph: SyncGraph, clean_graph: neo4j.Driver) -> None:
-    stale = time.time() - 10 * graph.settings.job_stale_after_s
+    stale = _stale()
     _job(clean_graph, "job:cancelled", status="running", attempts=1, heartbeat_ts=stale, cancel_requested=True)
     assert run_job("job:cancelled", settings=graph.settings, graph=graph)["outcome"] == "cancelled"
     state = _state(clean_graph, "job:cancelled")
@@ -76,7 +85,7 @@ def test_the_reconciler_ends_a_lost_cancelled_job_cancelled(
     graph: SyncGraph, clean_graph: neo4j.Driver, tmp_path: Any
 ) -> None:
     settings = graph.settings
-    stale = time.time() - 10 * settings.job_stale_after_s
+    stale = _stale()
     _job(clean_graph, "job:lost", status="running", attempts=1, heartbeat_ts=stale, cancel_requested=True)
     _job(clean_graph, "job:retry", status="running", attempts=1, heartbeat_ts=stale)
     enqueued: list[str] = []

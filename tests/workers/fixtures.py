@@ -174,7 +174,7 @@ class WorkerProcess:
     def log_text(self) -> str:
         return self.log.read_text(errors="replace") if self.log.exists() else ""
 
-    def wait_ready(self, timeout: float = 120.0) -> None:
+    def wait_ready(self, timeout: float = 300.0) -> None:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if " ready." in self.log_text():
@@ -277,19 +277,43 @@ def queue_api(queue_only: tuple[Settings, redis.Redis], clean_graph: neo4j.Drive
         yield client
 
 
-@contextmanager
-def pool_paused(settings: Settings) -> Iterator[None]:
-    """The shared pool worker stops taking training jobs (its reconciler keeps running),
-    so a job goes to a worker a test started with settings of its own."""
+def _set_pool_consuming(settings: Settings, consuming: bool) -> None:
+    """Make the shared pool worker consume the training queue, or stop, and check it did.
+
+    A control broadcast is Redis pub/sub: one sent while the worker reconnects is lost,
+    and under load the reply may not arrive (the connection is dropped), so it is sent
+    again until the pool reports the queue state asked for."""
     from services.jobs.celery_app import TRAINING_QUEUE, make_celery
 
     celery = make_celery(settings)
-    pool = [f"pool@{socket.gethostname()}"]
-    celery.control.cancel_consumer(TRAINING_QUEUE, destination=pool, reply=True, timeout=10)
+    pool = f"pool@{socket.gethostname()}"
+    deadline = time.monotonic() + 90
+    while True:
+        try:
+            if consuming:
+                celery.control.add_consumer(TRAINING_QUEUE, destination=[pool], reply=True, timeout=10)
+            else:
+                celery.control.cancel_consumer(TRAINING_QUEUE, destination=[pool], reply=True, timeout=10)
+            queues = celery.control.inspect(destination=[pool], timeout=10).active_queues() or {}
+            if pool in queues and any(q.get("name") == TRAINING_QUEUE for q in queues[pool]) == consuming:
+                return
+        except (redis.RedisError, OSError):
+            pass
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"the pool did not {'resume' if consuming else 'stop'} consuming {TRAINING_QUEUE}")
+        time.sleep(1.0)
+
+
+@contextmanager
+def pool_paused(settings: Settings) -> Iterator[None]:
+    """The shared pool worker stops taking training jobs (its reconciler keeps running),
+    so a job goes to a worker a test started with settings of its own. It consumes again
+    afterwards, whatever happened, so the next test has its pool."""
     try:
+        _set_pool_consuming(settings, False)
         yield
     finally:
-        celery.control.add_consumer(TRAINING_QUEUE, destination=pool, reply=True, timeout=10)
+        _set_pool_consuming(settings, True)
 
 
 def wait_for_job(

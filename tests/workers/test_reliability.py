@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import os
 import signal
-import socket
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -16,8 +15,8 @@ import pytest
 from fastapi.testclient import TestClient
 
 from services.core.settings import Settings
-from services.jobs.celery_app import TRAINING_QUEUE, make_celery
-from tests.workers.conftest import RedisServer, WorkerProcess, launch_worker, tiny_job, wait_for_job
+from services.jobs.celery_app import TRAINING_QUEUE
+from tests.workers.conftest import RedisServer, WorkerProcess, launch_worker, pool_paused, tiny_job, wait_for_job
 
 FINAL = {"succeeded", "failed", "cancelled"}
 
@@ -82,15 +81,12 @@ def test_sigkilled_pool_child_is_taken_over_at_once(
 def test_sigkilled_worker_job_is_redelivered_and_finishes(
     jobs_api: TestClient, worker_settings: Settings, pool_worker: WorkerProcess, second_worker: WorkerProcess
 ) -> None:
-    celery = make_celery(worker_settings)
-    pool_name = f"pool@{socket.gethostname()}"
-    celery.control.cancel_consumer(TRAINING_QUEUE, destination=[pool_name], reply=True, timeout=10)
-    job_id = jobs_api.post("/v1/jobs", json=_long_job()).json()["id"]
-    running = _wait_running(jobs_api, job_id)
-    assert _runner(running, second_worker) is second_worker
-    second_worker.kill()  # main process and pool child, SIGKILL: no ack, no clean shutdown
-    assert jobs_api.get(f"/v1/jobs/{job_id}").json()["state"] == "running"
-    celery.control.add_consumer(TRAINING_QUEUE, destination=[pool_name], reply=True, timeout=10)
+    with pool_paused(worker_settings):  # resumed even if a step fails, so the next tests have a pool
+        job_id = jobs_api.post("/v1/jobs", json=_long_job()).json()["id"]
+        running = _wait_running(jobs_api, job_id)
+        assert _runner(running, second_worker) is second_worker
+        second_worker.kill()  # main process and pool child, SIGKILL: no ack, no clean shutdown
+        assert jobs_api.get(f"/v1/jobs/{job_id}").json()["state"] == "running"
     job = wait_for_job(jobs_api, job_id, FINAL, timeout=240, worker=pool_worker)
     assert job["state"] == "succeeded", job
     assert job["attempts"] == 2 and job["policy_id"]

@@ -53,7 +53,9 @@ def test_configure_trains_once_then_reuses(
     assert jobs_api.post("/v1/configure", json=TRAIN, headers={"X-API-Key": READ_KEY}).status_code == 403
 
     t0 = time.perf_counter()
-    first = jobs_api.post("/v1/configure", json=TRAIN).json()
+    response = jobs_api.post("/v1/configure", json=TRAIN)
+    first = response.json()
+    assert response.status_code == 200, first
     assert first["reused"] is False and first["job_id"] and first["training_needed"] is True
     assert first["policy_id"] is None
     again_while_queued = jobs_api.post("/v1/configure", json=TRAIN).json()
