@@ -32,8 +32,8 @@ def _ent_coef(value: str) -> str:
 
 
 def _baseline(name: str) -> str:
-    """A controller of ``services.marl.baselines`` (imported on use: it builds on the env)."""
-    from services.marl.baselines import BASELINES
+    """A controller of ``services.marl.registry`` (imported on use: it builds on the env)."""
+    from services.marl.registry import BASELINES
 
     if name not in BASELINES:
         raise ValueError(f"expected one of {', '.join(BASELINES)}")

@@ -16,9 +16,9 @@ import pytest
 import redis
 
 from services.core.settings import Settings
+from services.graph.sync_client import SyncGraph
 from services.jobs.reconciler import reconcile
 from services.jobs.runner import InvalidJobId, job_run_dir, run_job
-from services.jobs.sync_graph import SyncGraph
 
 STALE_AFTER_S = 1.0
 """Here a heartbeat is stale after 1 s. The shared test worker's reconciler, which may be

@@ -21,12 +21,12 @@ from fastapi.testclient import TestClient
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
 from services.decomposition.models import PAPER_EXAMPLE
+from services.graph.sync_client import SyncGraph
+from services.jobs.celery_app import TRAINING_QUEUE
 from services.jobs.reconciler import reconcile
 from services.jobs.runner import run_job
-from services.graph.sync_client import SyncGraph
 from services.seed.loader import seed_files
 from tests.conftest import WRITE_KEY
-from services.jobs.celery_app import TRAINING_QUEUE
 from tests.workers.conftest import StartWorker, WorkerProcess, pool_paused, tiny_job, wait_for_job
 
 FINAL = {"succeeded", "failed", "cancelled"}

@@ -22,8 +22,6 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
 }
 
 
-
-
 @router.post(
     "",
     response_model=JobOut,
