@@ -10,7 +10,6 @@ from fastapi.responses import JSONResponse
 from services.api.deps import CeleryDep, ClientDep, ReadScope, SettingsDep, WriteScope
 from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
-from services.api.problems import problem
 from services.jobs import service
 from services.jobs.models import JOB_ID_PATTERN, JobCreate, JobOut, JobPage, JobState
 
