@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -11,6 +10,7 @@ from annotated_types import Interval, MaxLen, MinLen
 from pydantic import AfterValidator
 
 from services.core.dataclass_fields import check_fields
+from services.core.patterns import linear
 from services.sim.config import EnvConfig, Seed
 from services.sim.observation import obs_size_for
 
@@ -21,7 +21,7 @@ Rate = Annotated[float, Interval(ge=0.0, le=1.0)]
 MAX_BUFFER_SIZE = 2_000_000
 """Replay capacity ceiling: SB3 allocates the buffer up front (observations twice, about
 0.8 KB per transition of a 4-arm task)."""
-_ENT_COEF = re.compile(r"^(auto(_[0-9]*\.?[0-9]+)?|[0-9]*\.?[0-9]+([eE]-?[0-9]+)?)$")
+_ENT_COEF = linear(r"^(auto(_[0-9]*\.?[0-9]+)?|[0-9]*\.?[0-9]+([eE]-?[0-9]+)?)$")
 
 
 def _ent_coef(value: str) -> str:

@@ -53,6 +53,7 @@ ALLOWED = {
 BUILT_AT_RUN_TIME = {
     ("spec_sheet.py", "NODE_ID_PATTERN"): "anchored, one bounded class run",
     ("prerequisites.py", "re.search(pattern"): "version probes of the local tools (make test), not client text",
+    ("runner.py", "re.compile(JOB_ID_PATTERN)"): "anchored, one bounded class run (jobs.models.JOB_ID_PATTERN)",
     ("service.py", "re.search(NOT_BLANK"): "one character class, found once (extraction.models.NOT_BLANK)",
 }
 """Where a pattern that is not a literal may reach ``re``: (file name, text of the line)."""
