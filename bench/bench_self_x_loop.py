@@ -47,8 +47,9 @@ def request_body(args: argparse.Namespace) -> dict[str, Any]:
         **PAPER_EXAMPLE,
         "train": True,
         "min_success_rate": 0.0,
+        "max_collision_rate": 1.0,
         "budget": {"timesteps": args.timesteps},
-        "training": {"train": {"eval_every": 0, "checkpoint_every": 0}, "final_eval_episodes": args.eval_episodes},
+        "training": {"train": {"eval_every": 0, "checkpoint_every": 0}, "evaluation": {"episodes": args.eval_episodes}},
     }
 
 

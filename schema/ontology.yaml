@@ -98,7 +98,7 @@ labels:
     properties:
       n_agents: {type: integer}
       layout: {type: string, description: "Named layout, e.g. square_1m."}
-      action_mode: {type: string, enum: [joint_velocity, task_space]}
+      action_mode: {type: string, enum: [joint_velocity, task_space, cylindrical], description: "joint_velocity, task_space or cylindrical: the simulator's joint, task and cylindrical action modes, in that order (services.decomposition.marl_spec.GRAPH_ACTION_MODES)."}
       observation_radius_m: {type: float}
       tolerance_m: {type: float}
       horizon: {type: integer}
@@ -137,6 +137,10 @@ labels:
       wall_time_s: {type: float, description: "Training wall-clock time in seconds."}
       seed: {type: integer, description: "Training seed."}
       eval_episodes: {type: integer, description: "Deterministic evaluation episodes behind success_rate."}
+      eval_seed: {type: integer, description: "First seed of the evaluation episodes (EvalConfig.seed)."}
+      eval_target_distribution: {type: string, enum: [spread, contested], description: "Target distribution of the evaluation episodes."}
+      eval_n_arms: {type: integer, description: "Arms in the evaluation episodes."}
+      task_id: {type: string, description: "The Task the policy was trained for (reuse answers only that task)."}
       train_success_rate: {type: float, description: "Rolling training success at the end of training."}
       action_mode: {type: string, description: "joint, task or cylindrical action space of the policy."}
       versions_json: {type: string, description: "Library versions the policy was trained with, as JSON."}

@@ -47,7 +47,8 @@ def register(app: typer.Typer) -> None:
                 f"edges {e.created} created, {e.updated} updated, {e.unchanged} unchanged"
             )
         for row in policies:
-            typer.echo(f"policy {row['id']}: registered (artifact in the store, SOLVED_BY links)")
+            links = "SOLVED_BY links" if row.get("solves") else "below the reuse thresholds: no SOLVED_BY links"
+            typer.echo(f"policy {row['id']}: registered (artifact in the store, {links})")
         if embed:
             from services.cli.embed import ensure_trained
 

@@ -227,10 +227,11 @@ class Settings(BaseSettings):
     """d of PageRank (Eq. 5) in Fusion."""
     decomposition_str_d_scale: float = Field(default=2.0, gt=0.0)
     """STR_D is the Dijkstra distance d mapped to [0, 1) as d / (d + scale)."""
-    decomposition_reuse_min_similarity: float = Field(default=0.95, ge=-1.0, le=1.0)
-    """A stored Policy is reused when its configuration is at least this similar ..."""
     decomposition_reuse_min_success: float = Field(default=0.8, ge=0.0, le=1.0)
-    """... and its recorded success rate is at least this."""
+    """A stored Policy with the same configuration hash is reused when its evaluated success
+    rate is at least this ... (below it, it is stored but not linked SOLVED_BY)"""
+    decomposition_reuse_max_collision: float = Field(default=0.02, ge=0.0, le=1.0)
+    """... and its evaluated collision rate at most this."""
     decomposition_cache_ttl_s: float = Field(default=60.0, ge=0.0)
     """Age after which the in-memory term lexicon of the graph is rebuilt (in the background)."""
     decomposition_page_size: int = Field(default=5_000, ge=1)

@@ -14,8 +14,8 @@ One module per named step, each a plain function:
 ``POST /v1/decompose`` and ``POST /v1/configure``; :mod:`services.decomposition.marl_spec`
 is the contract with the trainer (``MarlSpec``, ``build_env_config``, ``build_train_config``,
 ``config_hash``); :mod:`services.decomposition.reuse` decides whether a stored Policy can be
-reused: ``await find_reusable_policy(client, spec, index=..., config_id=..., min_similarity=...,
-min_success=...)`` returns a ``ReuseDecision`` (``policy`` is None when training is needed).
-A Policy written back with ``config_hash = config_hash(spec)`` (or ``TRAINED_WITH`` a
-Configuration whose ``spec_json`` is the spec) is found again by the next equivalent task.
+reused (``choose_policy`` returns a ``ReuseDecision``: ``policy`` is None when training is
+needed, ``rejected`` says why each other policy does not answer). A Policy written back
+with ``config_hash = config_hash(spec)`` and an evaluation above both reuse thresholds is
+found again by the next identical task.
 """

@@ -13,26 +13,38 @@ into the trainer's ``EnvConfig`` and ``TrainConfig``; ``ikg marl train --spec`` 
 
 from __future__ import annotations
 
-import hashlib
 import json
 import math
-from dataclasses import fields
+from dataclasses import MISSING, fields
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, ClassVar, Literal
+from typing import Any, ClassVar, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field
 
-if TYPE_CHECKING:
-    from services.marl.config import TrainConfig
-    from services.sim.config import EnvConfig
+from services.marl.config import TrainConfig
+from services.ontology.model import get_ontology
+from services.sim.config import ActionMode, EnvConfig
 
 SPEC_VERSION = 1
 MAX_AGENTS = 30
-ActionMode = Literal["joint", "task", "cylindrical"]
 Vec3 = tuple[float, float, float]
 
-# Graph vocabulary (Configuration.action_mode) -> simulator action modes.
-GRAPH_ACTION_MODES: dict[str, ActionMode] = {"joint_velocity": "joint", "task_space": "task"}
+
+def default_of(cls: type, name: str) -> Any:
+    """The default of a config dataclass field: a spec states none of its own."""
+    f = next(f for f in fields(cls) if f.name == name)
+    if f.default is MISSING:
+        raise TypeError(f"{cls.__name__}.{name} has no plain default")
+    return f.default
+
+
+# The graph's action modes (the ontology's Configuration.action_mode vocabulary), in the
+# order of the simulator's (``EnvConfig.action_mode``): one vocabulary, both directions.
+_GRAPH_TERMS: tuple[str, ...] = get_ontology().labels["Configuration"].properties["action_mode"].enum or ()
+GRAPH_ACTION_MODES: dict[str, ActionMode] = dict(zip(_GRAPH_TERMS, get_args(ActionMode), strict=True))
+"""Configuration.action_mode (graph) -> EnvConfig.action_mode (simulator)."""
+SIM_ACTION_MODES: dict[ActionMode, str] = {sim: graph for graph, sim in GRAPH_ACTION_MODES.items()}
+"""EnvConfig.action_mode (simulator) -> Configuration.action_mode (graph)."""
 
 
 class _Spec(BaseModel):
@@ -49,8 +61,8 @@ class ObservationSpec(_Spec):
 
 
 class ActionSpec(_Spec):
-    DEFAULT_MODE: ClassVar[ActionMode] = "task"
-    """The trainer's default action mode (the one that learned fastest)."""
+    DEFAULT_MODE: ClassVar[ActionMode] = default_of(EnvConfig, "action_mode")
+    """The trainer's default action mode (EnvConfig.action_mode)."""
 
     dof: int = Field(ge=1, le=12, description="Rotating joints driven by the policy (UR5: 6).")
     mode: ActionMode = Field(description="joint: joint speeds; task/cylindrical: flange velocities via the Jacobian.")
@@ -65,8 +77,8 @@ class ActionSpec(_Spec):
 class RewardSpec(_Spec):
     DEFAULT_GROUP: ClassVar[float] = 1.0
     DEFAULT_INDIVIDUAL: ClassVar[float] = 1.0
-    DEFAULT_PENALTY: ClassVar[float] = 10.0
-    """Equal to the trainer's per-step collision penalty (EnvConfig.w_collision)."""
+    DEFAULT_PENALTY: ClassVar[float] = default_of(EnvConfig, "w_collision")
+    """The trainer's per-step collision penalty (EnvConfig.w_collision)."""
 
     group: float = Field(ge=0.0, le=100.0, description="Weight of the reward paid when all agents reach their goals.")
     individual: float = Field(ge=0.0, le=100.0, description="Weight of the reward an agent gets for its own goal.")
@@ -83,25 +95,28 @@ class LayoutModel(_Spec):
 
 
 class TargetModel(_Spec):
-    distribution: Literal["spread", "contested", "fixed"] = "contested"
+    distribution: Literal["spread", "contested", "fixed"] = default_of(EnvConfig, "target_distribution")
     positions: list[Vec3] | None = Field(default=None, max_length=MAX_AGENTS)
-    min_radius_m: float = Field(default=0.3, ge=0.0, le=2.0)
-    max_radius_m: float = Field(default=0.75, gt=0.0, le=2.0)
-    min_height_m: float = Field(default=0.1, ge=0.0, le=2.0)
-    min_separation_m: float = Field(default=0.3, ge=0.0, le=2.0)
+    min_radius_m: float = Field(default=default_of(EnvConfig, "target_min_radius"), ge=0.0, le=2.0)
+    max_radius_m: float = Field(default=default_of(EnvConfig, "target_max_radius"), gt=0.0, le=2.0)
+    min_height_m: float = Field(default=default_of(EnvConfig, "target_min_height"), ge=0.0, le=2.0)
+    min_separation_m: float = Field(default=default_of(EnvConfig, "target_min_separation"), ge=0.0, le=2.0)
 
 
 class BudgetModel(_Spec):
-    total_timesteps: int = Field(default=400_000, ge=100, le=100_000_000, description="Agent transitions.")
-    seed: int = Field(default=0, ge=0)
+    total_timesteps: int = Field(
+        default=default_of(TrainConfig, "total_timesteps"), ge=100, le=100_000_000, description="Agent transitions."
+    )
+    seed: int = Field(default=default_of(TrainConfig, "seed"), ge=0, le=2**32 - 1)
 
 
 class MarlSpec(_Spec):
     """What ``ikg marl train --spec`` and the training worker accept."""
 
-    DEFAULT_HORIZON: ClassVar[int] = 75
-    """The trainer's horizon: 75 control steps at 25 Hz (EnvConfig.horizon)."""
-    DEFAULT_TOLERANCE_M: ClassVar[float] = 0.02
+    DEFAULT_HORIZON: ClassVar[int] = default_of(EnvConfig, "horizon")
+    """The trainer's horizon (EnvConfig.horizon)."""
+    DEFAULT_TOLERANCE_M: ClassVar[float] = default_of(EnvConfig, "tolerance")
+    """The trainer's reach tolerance (EnvConfig.tolerance)."""
 
     version: int = SPEC_VERSION
     resource: str = Field(description="Graph id of the agents' Resource, e.g. resource:ur5.")
@@ -120,10 +135,9 @@ class MarlSpec(_Spec):
 
 
 def config_hash(spec: MarlSpec) -> str:
-    """sha256 of the canonical spec without budget and provenance: equal hashes, equivalent tasks."""
-    data = spec.model_dump(mode="json", exclude={"budget", "provenance"})
-    text = json.dumps(data, sort_keys=True, separators=(",", ":"))
-    return hashlib.sha256(text.encode()).hexdigest()
+    """The configuration hash of a spec: :meth:`EnvConfig.config_hash` of the environment
+    it trains in, the same hash a job and the Policy it writes carry."""
+    return _env_config(spec).config_hash()
 
 
 def spec_vector(spec: MarlSpec) -> list[float]:
@@ -140,7 +154,7 @@ def spec_vector(spec: MarlSpec) -> list[float]:
         spec.layout.spacing_m,
         spec.tolerance_m * 50.0,
         spec.horizon / 100.0,
-        float(["joint", "task", "cylindrical"].index(spec.action.mode)),
+        float(get_args(ActionMode).index(spec.action.mode)),
     ]
 
 
@@ -168,9 +182,14 @@ def _reward_fields(spec: MarlSpec, base: Any) -> dict[str, float]:
 
 
 def build_env_config(spec: MarlSpec) -> EnvConfig:
-    """The simulator configuration of a spec (arms, layout, targets, rewards, limits)."""
-    from services.sim.config import EnvConfig
+    """The simulator configuration of a spec (arms, layout, targets, rewards, limits),
+    with the spec and its hash as provenance in ``extra``."""
+    env = _env_config(spec)
+    extra = {**env.extra, "marl_spec": spec.model_dump(mode="json"), "config_hash": env.config_hash()}
+    return env.with_(extra=extra)
 
+
+def _env_config(spec: MarlSpec) -> EnvConfig:
     base = EnvConfig()
     known = {f.name for f in fields(EnvConfig)}
     values: dict[str, Any] = {
@@ -188,7 +207,7 @@ def build_env_config(spec: MarlSpec) -> EnvConfig:
     }
     if spec.targets.distribution in ("spread", "contested"):
         values["target_distribution"] = spec.targets.distribution
-    extra: dict[str, Any] = {"marl_spec": spec.model_dump(mode="json"), "config_hash": config_hash(spec)}
+    extra: dict[str, Any] = {}
     if spec.targets.positions:
         values["fixed_targets"] = tuple(tuple(p) for p in spec.targets.positions)
     for name in [k for k in values if k not in known]:
@@ -198,8 +217,6 @@ def build_env_config(spec: MarlSpec) -> EnvConfig:
 
 def build_train_config(spec: MarlSpec, *, out_dir: Path, **overrides: Any) -> TrainConfig:
     """The trainer configuration of a spec: its env, budget and seed, other knobs default."""
-    from services.marl.config import TrainConfig
-
     return TrainConfig(
         env=build_env_config(spec),
         total_timesteps=spec.budget.total_timesteps,

@@ -75,8 +75,12 @@ class Thresholds(BaseModel):
     semantic_max_distance: StrictFloat | None = Field(default=None, ge=0.0, le=100.0, description="Eq. 2 cut-off.")
     rho: StrictFloat | None = Field(default=None, ge=-2.0, le=2.0, description="rho (Conflict, Eq. 4).")
     damping: StrictFloat | None = Field(default=None, gt=0.0, lt=1.0, description="d (PageRank, Eq. 5).")
-    reuse_min_similarity: StrictFloat | None = Field(default=None, ge=-1.0, le=1.0)
-    reuse_min_success: StrictFloat | None = Field(default=None, ge=0.0, le=1.0)
+    reuse_min_success: StrictFloat | None = Field(
+        default=None, ge=0.0, le=1.0, description="Least evaluated success rate of a reused policy."
+    )
+    reuse_max_collision: StrictFloat | None = Field(
+        default=None, ge=0.0, le=1.0, description="Most evaluated collision rate of a reused policy."
+    )
 
 
 class ResolvedThresholds(BaseModel):
@@ -85,8 +89,8 @@ class ResolvedThresholds(BaseModel):
     rho: float
     damping: float
     str_d_scale: float
-    reuse_min_similarity: float
     reuse_min_success: float
+    reuse_max_collision: float
 
     @classmethod
     def resolve(cls, settings: Settings, overrides: Thresholds | None) -> ResolvedThresholds:
@@ -97,8 +101,8 @@ class ResolvedThresholds(BaseModel):
             rho=settings.decomposition_rho,
             damping=settings.decomposition_damping,
             str_d_scale=settings.decomposition_str_d_scale,
-            reuse_min_similarity=settings.decomposition_reuse_min_similarity,
             reuse_min_success=settings.decomposition_reuse_min_success,
+            reuse_max_collision=settings.decomposition_reuse_max_collision,
         )
         if overrides is None:
             return base
@@ -230,12 +234,27 @@ class ConflictReport(BaseModel):
     reason: str
 
 
+class RejectedPolicy(BaseModel):
+    """A stored policy that does not answer the request, and why."""
+
+    id: str
+    reasons: list[str] = Field(description="Each rule of the reuse decision it fails, in words.")
+    similarity: float | None = Field(description="How close its configuration is (1.0: the same config_hash).")
+    similarity_method: str = Field(description="config_hash, embedding (Eq. 3) or spec_vector.")
+    success_rate: float | None = Field(description="Its evaluated success rate (None: no evaluation recorded).")
+    collision_rate: float | None = None
+
+
 class ReuseDecision(BaseModel):
-    policy: GraphRef | None
+    policy: GraphRef | None = Field(description="The stored policy reused, if one answers the request.")
     similarity: float | None
     success_rate: float | None
+    collision_rate: float | None = None
     method: str
-    candidates: int
+    candidates: int = Field(description="Stored policies considered.")
+    rejected: list[RejectedPolicy] = Field(
+        default_factory=list, description="The policies considered and not reused, most similar first, with why."
+    )
 
 
 class ConfigureResult(BaseModel):

@@ -1,30 +1,36 @@
 """Reuse of a stored Policy (the Self-X loop, section 3.3).
 
-A Policy solves the configuration at hand when its configuration is equivalent: at least
-``reuse_min_similarity`` similar and a recorded success rate of at least
-``reuse_min_success``. Similarity, best evidence first:
+A stored Policy answers the configuration at hand only when all of these hold:
 
-1. equal ``config_hash`` (the canonical marl_spec): 1.0;
-2. the cosine of the graph embeddings of the Policy's Configuration node and of the
-   configuration chosen here (Eq. 3), when both have embeddings;
-3. the cosine of the numeric summaries of the two specs (``spec_json`` on the node).
+1. the same ``config_hash`` (:meth:`EnvConfig.config_hash`, the one hash of the service):
+   it was trained for exactly this configuration, so for this arm count too;
+2. the Task it was trained for, if any, is one of this request's tasks (its context or
+   its sub-tasks): a painting task does not reuse a reaching policy;
+3. its recorded evaluation has ``success_rate >= reuse_min_success`` and
+   ``collision_rate <= reuse_max_collision``;
+4. its artifact is in this service's store (checked by the caller, who has the store).
 
-:func:`find_reusable_policy` is the service function the training side calls too.
+Every other stored policy is listed with the reasons it was rejected, most similar
+first. Similarity is reported for them, best evidence first: the cosine of the graph
+embeddings of the two Configuration nodes (Eq. 3) when both have one, else the cosine
+of the numeric summaries of the two specs (``spec_json`` on the node).
 """
 
 from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable, Collection
 
 from pydantic import ValidationError
 
 from services.decomposition.marl_spec import MarlSpec, config_hash, spec_vector
-from services.decomposition.models import GraphRef, ReuseDecision
+from services.decomposition.models import GraphRef, RejectedPolicy, ResolvedThresholds, ReuseDecision
 from services.decomposition.semantic import SemanticIndex
 from services.graph.client import GraphClient
 
 MAX_POLICIES = 200
+MAX_REJECTED = 20
 
 
 def cosine(a: list[float], b: list[float]) -> float:
@@ -33,23 +39,38 @@ def cosine(a: list[float], b: list[float]) -> float:
     return 0.0 if na == 0 or nb == 0 else dot / (na * nb)
 
 
-async def find_reusable_policy(
-    client: GraphClient,
-    spec: MarlSpec,
+async def stored_policies(client: GraphClient) -> list[dict[str, object]]:
+    """Every stored policy (fused-away ones excepted) with its evaluation and configuration."""
+    return await client.read_named("decomposition/reusable_policies", limit=MAX_POLICIES)
+
+
+def rejection_reasons(
+    row: dict[str, object],
     *,
-    index: SemanticIndex,
-    config_id: str | None,
-    min_similarity: float,
-    min_success: float,
-) -> ReuseDecision:
-    """The best stored Policy that solves an equivalent configuration, or none."""
-    rows = await stored_policies(client, min_success=min_success)
-    return await choose_policy(rows, spec, index=index, config_id=config_id, min_similarity=min_similarity)
-
-
-async def stored_policies(client: GraphClient, *, min_success: float) -> list[dict[str, object]]:
-    """Policies with a recorded success rate of at least ``min_success``, best first."""
-    return await client.read_named("decomposition/reusable_policies", min_success=min_success, limit=MAX_POLICIES)
+    wanted_hash: str,
+    n_agents: int,
+    task_ids: Collection[str],
+    thresholds: ResolvedThresholds,
+) -> list[str]:
+    """Why ``row`` does not answer this request (empty: it does), each reason in words."""
+    reasons: list[str] = []
+    if row.get("config_hash") != wanted_hash:
+        reasons.append("trained for another configuration (config_hash differs)")
+    trained_arms = row.get("n_agents")
+    if trained_arms is not None and trained_arms != n_agents:
+        reasons.append(f"trained for {trained_arms} arms, the task has {n_agents}")
+    task = row.get("task_id")
+    if task and task not in task_ids:
+        reasons.append(f"trained for {task}, which is not a task of this request")
+    success, collision = row.get("success_rate"), row.get("collision_rate")
+    if not isinstance(success, int | float) or not isinstance(collision, int | float):
+        reasons.append("no recorded evaluation")
+        return reasons
+    if success < thresholds.reuse_min_success:
+        reasons.append(f"success_rate {success:.3g} < {thresholds.reuse_min_success:.3g} (min_success_rate)")
+    if collision > thresholds.reuse_max_collision:
+        reasons.append(f"collision_rate {collision:.3g} > {thresholds.reuse_max_collision:.3g} (max_collision_rate)")
+    return reasons
 
 
 async def choose_policy(
@@ -58,33 +79,62 @@ async def choose_policy(
     *,
     index: SemanticIndex,
     config_id: str | None,
-    min_similarity: float,
+    task_ids: Collection[str],
+    thresholds: ResolvedThresholds,
+    available: Callable[[object], bool] = lambda _sha256: True,
 ) -> ReuseDecision:
-    """The most similar of the stored policies, if at least ``min_similarity``."""
+    """The best stored policy that answers ``spec`` (highest success, then fewest
+    collisions), and every other one with the reasons it does not."""
     wanted = config_hash(spec)
-    best: tuple[float, str, dict[str, object]] | None = None
+    accepted: list[dict[str, object]] = []
+    rejected: list[RejectedPolicy] = []
     for row in rows:
-        similarity, method = await _similarity(row, spec, wanted, index, config_id)
-        if similarity is None:
+        reasons = rejection_reasons(
+            row, wanted_hash=wanted, n_agents=spec.n_agents, task_ids=task_ids, thresholds=thresholds
+        )
+        if not reasons and not available(row.get("sha256")):
+            reasons.append("its artifact is not in this service's store")
+        if not reasons:
+            accepted.append(row)
             continue
-        if best is None or similarity > best[0]:
-            best = (similarity, method, row)
-    if best is None or best[0] < min_similarity:
+        similarity, method = await _similarity(row, spec, wanted, index, config_id)
+        rejected.append(
+            RejectedPolicy(
+                id=str(row["id"]),
+                reasons=reasons,
+                similarity=None if similarity is None else round(similarity, 4),
+                similarity_method=method,
+                success_rate=_rate(row.get("success_rate")),
+                collision_rate=_rate(row.get("collision_rate")),
+            )
+        )
+    rejected.sort(key=lambda r: (-(r.similarity if r.similarity is not None else -2.0), r.id))
+    if not accepted:
         return ReuseDecision(
             policy=None,
-            similarity=None if best is None else round(best[0], 4),
+            similarity=None,
             success_rate=None,
-            method="none" if best is None else f"best {best[1]} below threshold",
+            collision_rate=None,
+            method="none",
             candidates=len(rows),
+            rejected=rejected[:MAX_REJECTED],
         )
-    similarity, method, row = best
-    return ReuseDecision(
-        policy=GraphRef(id=str(row["id"]), label="Policy", name=str(row.get("name") or row["id"])),
-        similarity=round(similarity, 4),
-        success_rate=float(row["success_rate"]),  # type: ignore[arg-type]
-        method=method,
-        candidates=len(rows),
+    best = min(
+        accepted, key=lambda r: (-(_rate(r["success_rate"]) or 0.0), _rate(r["collision_rate"]) or 0.0, str(r["id"]))
     )
+    return ReuseDecision(
+        policy=GraphRef(id=str(best["id"]), label="Policy", name=str(best.get("name") or best["id"])),
+        similarity=1.0,
+        success_rate=_rate(best["success_rate"]),
+        collision_rate=_rate(best["collision_rate"]),
+        method="config_hash",
+        candidates=len(rows),
+        rejected=rejected[:MAX_REJECTED],
+    )
+
+
+def _rate(value: object) -> float | None:
+    return float(value) if isinstance(value, int | float) else None
 
 
 async def _similarity(

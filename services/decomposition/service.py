@@ -156,9 +156,15 @@ async def _neighbourhood(client: GraphClient, ids: list[str]) -> EdgeList:
 
 
 async def configure(
-    client: GraphClient, task: TaskRequest, settings: Settings, index: SemanticIndex
+    client: GraphClient,
+    task: TaskRequest,
+    settings: Settings,
+    index: SemanticIndex,
+    *,
+    available: Callable[[object], bool] = lambda _sha256: True,
 ) -> ConfigureResult:
-    """POST /v1/configure: Algorithm 1 lines 26-41, the marl_spec and the reuse decision."""
+    """POST /v1/configure: Algorithm 1 lines 26-41, the marl_spec and the reuse decision
+    (``available``: whether the artifact of that sha256 is in the service's store)."""
     result, division = await decompose_division(client, task, settings, index)
     th = result.thresholds
     resource, n_agents = division.agents()
@@ -169,7 +175,7 @@ async def configure(
     rows, path, policies = await asyncio.gather(
         candidate_configurations(client, task_ids, division.context_ids),
         pathway(client, path_ids),
-        stored_policies(client, min_success=th.reuse_min_success),
+        stored_policies(client),
     )
     named = named_subtasks(result)
     found = configurations_for(
@@ -195,7 +201,9 @@ async def configure(
         spec,
         index=index,
         config_id=base.node.id if base else None,
-        min_similarity=th.reuse_min_similarity,
+        task_ids=frozenset(path_ids),
+        thresholds=th,
+        available=available,
     )
     return ConfigureResult(
         decomposition=result,

@@ -2,9 +2,10 @@
 
 Algorithm 1 finds the configuration and its ``marl_spec``; then exactly one of:
 
-* a stored Policy solves an equivalent configuration, its recorded success is at least
-  ``min_success_rate`` and its artifact is in this service's store: the answer is
-  ``reused: true`` with its ``policy_id``, no job;
+* a stored Policy was trained for the same configuration (equal ``config_hash``) and
+  task, its evaluation meets ``min_success_rate`` and ``max_collision_rate``, and its
+  artifact is in this service's store: the answer is ``reused: true`` with its
+  ``policy_id``, no job (``services.decomposition.reuse``);
 * otherwise, with ``train: true`` (or ``force_train: true``, which skips the reuse), a
   training job is queued for the spec (or the job already queued or running for the
   same configuration is returned): ``reused: false`` with its ``job_id``. The worker
@@ -13,25 +14,19 @@ Algorithm 1 finds the configuration and its ``marl_spec``; then exactly one of:
 
 from __future__ import annotations
 
-from dataclasses import fields
-from typing import Any
-
 from celery import Celery
 from pydantic import Field, StrictBool, StrictFloat
 
 from services.core.settings import Settings
-from services.decomposition.marl_spec import MarlSpec, build_env_config
 from services.decomposition.models import ConfigureResult, TaskRequest, Thresholds
 from services.decomposition.semantic import SemanticIndex
 from services.decomposition.service import configure
 from services.graph.client import GraphClient
 from services.jobs import service as jobs
 from services.jobs.models import JobCreate
-from services.jobs.spec import ENV_FIELDS, Budget, TrainingOptions, TrainingSpec
+from services.jobs.spec import Budget, TrainingOptions
 from services.ontology.violations import Violation, ViolationError
-from services.policies import service as policies
 from services.policies.store import ArtifactStore
-from services.sim.config import EnvConfig
 
 
 class ConfigureRequest(TaskRequest):
@@ -43,7 +38,13 @@ class ConfigureRequest(TaskRequest):
         default=None,
         ge=0.0,
         le=1.0,
-        description="Lowest recorded success that counts as reusable; default IKG_DECOMPOSITION_REUSE_MIN_SUCCESS.",
+        description="Least evaluated success rate of a reused policy; default IKG_DECOMPOSITION_REUSE_MIN_SUCCESS.",
+    )
+    max_collision_rate: float | None = Field(
+        default=None,
+        ge=0.0,
+        le=1.0,
+        description="Most evaluated collision rate of a reused policy; default IKG_DECOMPOSITION_REUSE_MAX_COLLISION.",
     )
     budget: Budget | None = Field(
         default=None, description="Bounds on the training (timesteps, wall_clock_s); default the spec's budget."
@@ -59,19 +60,22 @@ class ConfigureAnswer(ConfigureResult):
     job_id: str | None = Field(default=None, description="The training job queued (or already running) for it.")
 
 
-def env_fields(spec: MarlSpec) -> dict[str, Any]:
-    """The EnvConfig fields of a spec that a training job accepts (no seed, no provenance)."""
-    env: EnvConfig = build_env_config(spec)
-    data = env.to_dict()
-    known = {f.name for f in fields(EnvConfig)}
-    return {k: v for k, v in data.items() if k in ENV_FIELDS and k in known}
+_OWN_FIELDS = frozenset({"train", "force_train", "min_success_rate", "max_collision_rate", "budget", "training"})
 
 
 def _task_request(body: ConfigureRequest) -> TaskRequest:
-    data = body.model_dump(exclude={"train", "force_train", "min_success_rate", "budget", "training"})
-    if body.min_success_rate is not None:
+    data = body.model_dump(exclude=set(_OWN_FIELDS))
+    overrides = {
+        name: value
+        for name, value in (
+            ("reuse_min_success", body.min_success_rate),
+            ("reuse_max_collision", body.max_collision_rate),
+        )
+        if value is not None
+    }
+    if overrides:
         thresholds = body.thresholds or Thresholds()
-        data["thresholds"] = thresholds.model_copy(update={"reuse_min_success": body.min_success_rate}).model_dump()
+        data["thresholds"] = thresholds.model_copy(update=overrides).model_dump()
     return TaskRequest.model_validate(data)
 
 
@@ -84,11 +88,14 @@ async def configure_with_reuse(
     celery: Celery,
     store: ArtifactStore,
 ) -> ConfigureAnswer:
-    result = await configure(client, _task_request(body), settings, index)
-    policy_id: str | None = None
-    if result.reuse.policy is not None:
-        found = await policies.get(client, store, policy_id=result.reuse.policy.id)
-        policy_id = found.id if found.artifact_available else None
+    result = await configure(
+        client,
+        _task_request(body),
+        settings,
+        index,
+        available=lambda sha256: isinstance(sha256, str) and store.has(sha256, "zip"),
+    )
+    policy_id = None if result.reuse.policy is None else result.reuse.policy.id
     base = result.model_dump()
     if policy_id is not None and not body.force_train:
         base["training_needed"] = False
@@ -108,30 +115,17 @@ async def _queue_training(
     active = await client.read_named("jobs/active_for_hash", config_hash=result.config_hash)
     if active:
         return str(active[0]["id"])
-    spec = result.marl_spec
     context = result.decomposition.context
-    job = JobCreate(
-        spec=TrainingSpec.model_validate(
-            {
-                "env": env_fields(spec),
-                "train": body.training.train_overrides(),
-                "final_eval_episodes": body.training.final_eval_episodes,
-            }
-        ),
-        budget=body.budget or Budget(timesteps=spec.budget.total_timesteps),
-        seed=spec.budget.seed,
-        task_id=context[0].node.id if context else None,
-        resource_ids=[spec.resource],
+    job = JobCreate.model_validate(
+        {
+            "marl_spec": result.marl_spec,
+            "spec": body.training.model_dump(exclude_unset=True),
+            **({"budget": body.budget} if body.budget is not None else {}),
+            "task_id": context[0].node.id if context else None,
+        }
     )
     try:
-        created, _ = await jobs.create(
-            client,
-            celery,
-            body=job,
-            settings=settings,
-            config_hash=result.config_hash,
-            marl_spec_json=spec.model_dump_json(),
-        )
+        created, _ = await jobs.create(client, celery, body=job, settings=settings)
     except ViolationError as exc:  # located in the job; here the request's fields carry it
         raise ViolationError([_in_request(v, body) for v in exc.violations], title=exc.title) from exc
     return created.id

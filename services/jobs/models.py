@@ -5,10 +5,11 @@ from __future__ import annotations
 import json
 from typing import Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, model_validator
 
+from services.decomposition.marl_spec import MarlSpec
 from services.ingest.models import NODE_ID_PATTERN
-from services.jobs.spec import Budget, TrainingSpec
+from services.jobs.spec import Budget, TrainingSpec, env_fields
 
 JobState = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 JobKind = Literal["training", "noop"]
@@ -39,7 +40,7 @@ class JobCreate(BaseModel):
     kind: JobKind = "training"
     spec: TrainingSpec = Field(default_factory=TrainingSpec)
     budget: Budget = Field(default_factory=Budget)
-    seed: StrictInt = Field(default=0, ge=0, le=2**31 - 1)
+    seed: StrictInt = Field(default=0, ge=0, le=2**32 - 1)
     task_id: StrictStr | None = Field(default=None, pattern=NODE_ID_PATTERN, description="Task the policy will solve.")
     configuration_id: StrictStr | None = Field(
         default=None, pattern=NODE_ID_PATTERN, description="Configuration (from /v1/configure) the job trains."
@@ -49,6 +50,34 @@ class JobCreate(BaseModel):
         max_length=MAX_RESOURCES,
         description="Resources (agents) the policy is linked to.",
     )
+    marl_spec: MarlSpec | None = Field(
+        default=None,
+        description="A marl_spec exactly as /v1/configure returned it. It sets the environment (then "
+        "`spec.env` stays empty), and, unless given here, the budget's timesteps, the seed and the resource; "
+        "the job carries the same config_hash as that answer, so the next identical configure finds its policy.",
+    )
+
+    @model_validator(mode="after")
+    def _from_marl_spec(self) -> JobCreate:
+        spec = self.marl_spec
+        if spec is None:
+            return self
+        if self.spec.env.model_fields_set:
+            raise ValueError("the environment is given twice: set spec.env or marl_spec, not both")
+        self.spec = TrainingSpec.model_validate(
+            {
+                "env": env_fields(spec),
+                "train": self.spec.train_overrides(),
+                "evaluation": self.spec.evaluation.model_dump(exclude_unset=True),
+            }
+        )
+        if "budget" not in self.model_fields_set:
+            self.budget = Budget(timesteps=spec.budget.total_timesteps)
+        if "seed" not in self.model_fields_set:
+            self.seed = spec.budget.seed
+        if not self.resource_ids:
+            self.resource_ids = [spec.resource]
+        return self
 
 
 class JobProgress(BaseModel):

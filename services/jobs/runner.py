@@ -26,6 +26,7 @@ from services.jobs.bounds import stored_job_problems, wall_clock_limit
 from services.jobs.models import JOB_ID_PATTERN
 from services.jobs.spec import Budget, TrainingSpec
 from services.policies.packaging import (
+    PolicyEvaluation,
     PolicyMetrics,
     configuration_id_for,
     configuration_properties,
@@ -283,7 +284,6 @@ def _evaluate_and_write_back(
     graph: SyncGraph,
 ) -> dict[str, Any]:
     from services.marl.artifact import resolve_artifact, versions
-    from services.marl.config import EvalConfig
     from services.marl.evaluate import LastEpisodeGif, PolicyController, run_episodes, use_eval_threads
     from services.marl.plots import plot_learning_curves
     from services.marl.safety import deployed_safety, install_safety_layer
@@ -303,12 +303,13 @@ def _evaluate_and_write_back(
     model = load_model(store, sha256)
     env = MultiUR5Env(env_cfg.with_(seed=None))
     install_safety_layer(env, deployed_safety(json.loads(json_path.read_text())))  # as it is deployed
-    episode = LastEpisodeGif(spec.final_eval_episodes, Path(result.artifact_path).parent / EPISODE_FILE)
+    evaluation = spec.eval_config()
+    episode = LastEpisodeGif(evaluation.episodes, Path(result.artifact_path).parent / EPISODE_FILE)
     report = run_episodes(
         env,
         PolicyController(model, env.possible_agents),
-        episodes=spec.final_eval_episodes,
-        seed=EvalConfig().seed,
+        episodes=evaluation.episodes,
+        seed=evaluation.seed,
         on_step=episode.on_step,
         on_episode_end=episode.on_episode_end,
     )
@@ -324,9 +325,14 @@ def _evaluate_and_write_back(
     media = store_media(store, model=model, episode_gif=episode.written, work_dir=Path(result.artifact_path).parent)
     config_hash = str(job.get("config_hash") or spec.config_hash())
     metrics = PolicyMetrics(
-        success_rate=report.success_rate,
-        collision_rate=report.collision_rate,
-        eval_episodes=report.episodes,
+        evaluation=PolicyEvaluation(
+            target_distribution=env_cfg.target_distribution,
+            n_arms=env_cfg.n_arms,
+            episodes=report.episodes,
+            seed=evaluation.seed,
+            success_rate=report.success_rate,
+            collision_rate=report.collision_rate,
+        ),
         train_success_rate=result.success_rate,
         trained_steps=result.timesteps,
         wall_time_s=result.wall_time_s,
@@ -350,9 +356,14 @@ def _evaluate_and_write_back(
             curve=state.curve,
             curve_sha256=curve_sha,
             job_id=job_id,
+            task_id=job.get("task_id"),
             source=source,
         )
         | media,
+        solves=metrics.evaluation.meets(
+            min_success=settings.decomposition_reuse_min_success,
+            max_collision=settings.decomposition_reuse_max_collision,
+        ),
         configuration_id=configuration_id,
         configuration=configuration_properties(
             env_cfg, config_hash, source=source, spec_json=job.get("marl_spec_json")

@@ -61,9 +61,7 @@ class JobIdTaken(ValueError):
     """The id names a node that is not a job."""
 
 
-def job_properties(
-    body: JobCreate, job_id: str, now: float, *, config_hash: str | None = None, marl_spec_json: str | None = None
-) -> dict[str, Any]:
+def job_properties(body: JobCreate, job_id: str, now: float) -> dict[str, Any]:
     props: dict[str, Any] = {
         "name": f"{body.kind} job {job_id}",
         "kind": body.kind,
@@ -71,7 +69,7 @@ def job_properties(
         "spec_json": body.spec.model_dump_json(),
         "budget_json": body.budget.model_dump_json(exclude_none=True),
         "seed": body.seed,
-        "config_hash": config_hash or body.spec.config_hash(),
+        "config_hash": body.spec.config_hash(),
         "resource_ids": list(body.resource_ids),
         "created_ts": now,
         "enqueued_ts": now,
@@ -80,8 +78,8 @@ def job_properties(
         "attempts": 0,
         "source": "api",
     }
-    if marl_spec_json is not None:
-        props["marl_spec_json"] = marl_spec_json
+    if body.marl_spec is not None:
+        props["marl_spec_json"] = body.marl_spec.model_dump_json()
     if body.task_id:
         props["task_id"] = body.task_id
     if body.configuration_id:
@@ -104,13 +102,12 @@ async def create(
     *,
     body: JobCreate,
     settings: Settings,
-    config_hash: str | None = None,
-    marl_spec_json: str | None = None,
 ) -> tuple[JobOut, bool]:
     """Check the limits, record the job, then enqueue it; ``(job, created)`` (False: that id existed).
 
-    ``config_hash`` and ``marl_spec_json`` come from ``/v1/configure``: the Policy the
-    worker writes carries that hash, so the reuse lookup of Algorithm 1 finds it.
+    The job carries its configuration hash (the one ``/v1/configure`` gives the same
+    marl_spec): the Policy the worker writes carries it, so the reuse lookup of
+    Algorithm 1 finds it.
     Raises :class:`ViolationError` (caps exceeded), :class:`QueueFull` or :class:`JobIdTaken`."""
     check_bounds(body, settings)
     job_id = body.id or f"job:{uuid.uuid4().hex}"
@@ -119,7 +116,7 @@ async def create(
         client,
         "jobs/create_job",
         id=job_id,
-        props=job_properties(body, job_id, now, config_hash=config_hash, marl_spec_json=marl_spec_json),
+        props=job_properties(body, job_id, now),
         task_id=body.task_id or "",
         configuration_id=body.configuration_id or "",
         max_queued=settings.job_max_queued,

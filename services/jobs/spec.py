@@ -9,8 +9,6 @@ sets them, so no request can make a worker read or write a file of its choosing.
 
 from __future__ import annotations
 
-import hashlib
-import json
 from dataclasses import fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -18,7 +16,8 @@ from typing import TYPE_CHECKING, Any
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from services.core.dataclass_fields import request_model
-from services.marl.config import TrainConfig
+from services.decomposition.marl_spec import MarlSpec, build_env_config
+from services.marl.config import EvalConfig, TrainConfig
 from services.sim.config import EnvConfig
 
 ENV_NOT_SETTABLE = frozenset({"seed", "extra"})
@@ -28,17 +27,24 @@ TRAIN_NOT_SETTABLE = frozenset(
 )
 """TrainConfig fields the worker sets: the environment and the budget have their own
 sections, the seed is the job's, and paths and process knobs are never a client's."""
+EVAL_NOT_SETTABLE = frozenset({"holdout_episodes", "holdout_seed", "torch_threads"})
+"""EvalConfig fields a job does not take: the benchmarks' held-out range (a job
+evaluates once) and the threads (the worker's)."""
 ENV_FIELDS = frozenset(f.name for f in fields(EnvConfig)) - ENV_NOT_SETTABLE
 TRAIN_FIELDS = frozenset(f.name for f in fields(TrainConfig)) - TRAIN_NOT_SETTABLE
+EVAL_FIELDS = frozenset(f.name for f in fields(EvalConfig)) - EVAL_NOT_SETTABLE
 
 if TYPE_CHECKING:  # generated classes; mypy sees their base
     EnvFields = BaseModel
     TrainFields = BaseModel
+    EvalFields = BaseModel
 else:
     EnvFields = request_model(EnvConfig, name="EnvFields", exclude=ENV_NOT_SETTABLE)
     """EnvConfig's settable fields with its defaults, docs and ranges."""
     TrainFields = request_model(TrainConfig, name="TrainFields", exclude=TRAIN_NOT_SETTABLE)
     """TrainConfig's settable fields (Algorithm 2 hyper-parameters) with its defaults, docs and ranges."""
+    EvalFields = request_model(EvalConfig, name="EvalFields", exclude=EVAL_NOT_SETTABLE)
+    """EvalConfig's fields for the final evaluation behind a Policy's success and collision rates."""
 
 
 def _given(model: BaseModel) -> dict[str, Any]:
@@ -67,12 +73,17 @@ class TrainingOptions(BaseModel):
         "eval_every, ...); omitted ones keep TrainConfig's defaults.",
         examples=[{"learning_starts": 200, "batch_size": 64}],
     )
-    final_eval_episodes: int = Field(
-        default=20, ge=1, le=1_000, description="Deterministic evaluation episodes behind the Policy's success_rate."
+    evaluation: EvalFields = Field(
+        default_factory=EvalFields,
+        description="The deterministic final evaluation behind the Policy's success and collision rates "
+        "(EvalConfig fields: episodes, seed); omitted ones keep EvalConfig's defaults.",
     )
 
     def train_overrides(self) -> dict[str, Any]:
         return _given(self.train)
+
+    def eval_config(self) -> EvalConfig:
+        return EvalConfig(**_given(self.evaluation))
 
 
 class TrainingSpec(TrainingOptions):
@@ -97,7 +108,7 @@ class TrainingSpec(TrainingOptions):
         return env_config(_given(self.env))
 
     def config_hash(self) -> str:
-        return config_hash(self.env_config())
+        return self.env_config().config_hash()
 
     def train_config(self, *, out_dir: Path, seed: int, budget: Budget, torch_threads: int) -> TrainConfig:
         """The full TrainConfig the worker runs; the budget caps total_timesteps."""
@@ -121,13 +132,7 @@ def env_config(values: dict[str, Any]) -> EnvConfig:
     return EnvConfig(**{k: v for k, v in values.items() if k not in ENV_NOT_SETTABLE})
 
 
-def config_hash(env: EnvConfig) -> str:
-    """sha256 of the canonical environment configuration: equal hashes are equivalent tasks.
-
-    The seed and free-form provenance are left out and the layout is resolved (``None``
-    is the compact layout), so the same task trained with another seed, or found
-    through another path in the graph, hashes the same.
-    """
-    data = env.with_(seed=None, extra={}, layout=env.resolved_layout()).to_dict()
-    text = json.dumps(data, sort_keys=True, separators=(",", ":"), default=str)
-    return hashlib.sha256(text.encode()).hexdigest()
+def env_fields(spec: MarlSpec) -> dict[str, Any]:
+    """The environment of a marl_spec as a job's ``spec.env`` (no seed, no provenance):
+    ``TrainingSpec(env=env_fields(s)).config_hash() == config_hash(s)``."""
+    return {k: v for k, v in build_env_config(spec).to_dict().items() if k in ENV_FIELDS}

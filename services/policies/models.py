@@ -18,6 +18,31 @@ class PolicyMetricsOut(BaseModel):
     seed: int | None = None
 
 
+class PolicyEvaluationOut(BaseModel):
+    """The deterministic evaluation behind reuse: ``EvalConfig`` episodes and seed on the
+    configuration the policy answers."""
+
+    target_distribution: str | None
+    n_arms: int | None
+    episodes: int
+    seed: int | None
+    success_rate: float
+    collision_rate: float
+
+    @classmethod
+    def from_props(cls, p: dict[str, Any]) -> PolicyEvaluationOut | None:
+        if p.get("success_rate") is None or p.get("collision_rate") is None or p.get("eval_episodes") is None:
+            return None
+        return cls(
+            target_distribution=p.get("eval_target_distribution"),
+            n_arms=p.get("eval_n_arms"),
+            episodes=p["eval_episodes"],
+            seed=p.get("eval_seed"),
+            success_rate=p["success_rate"],
+            collision_rate=p["collision_rate"],
+        )
+
+
 class PolicyOut(BaseModel):
     id: str
     name: str | None = None
@@ -27,6 +52,10 @@ class PolicyOut(BaseModel):
     config_hash: str | None = None
     sha256: str | None = Field(default=None, description="sha256 of the SB3 zip, checked before every load.")
     metrics: PolicyMetricsOut
+    evaluation: PolicyEvaluationOut | None = Field(
+        description="What reuse is judged on (null: no evaluation recorded, never reused)."
+    )
+    task_id: str | None = Field(default=None, description="The Task it was trained for.")
     versions: dict[str, str] = Field(default_factory=dict)
     job_id: str | None = None
     configurations: list[str] = Field(default_factory=list, description="Configurations it was trained with.")
@@ -65,6 +94,8 @@ class PolicyOut(BaseModel):
             config_hash=p.get("config_hash"),
             sha256=p.get("sha256"),
             metrics=PolicyMetricsOut(**{k: p.get(k) for k in PolicyMetricsOut.model_fields}),
+            evaluation=PolicyEvaluationOut.from_props(p),
+            task_id=p.get("task_id"),
             versions={str(k): str(v) for k, v in versions.items()} if isinstance(versions, dict) else {},
             job_id=p.get("job_id"),
             configurations=row.get("configurations") or [],

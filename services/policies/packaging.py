@@ -9,23 +9,41 @@ transaction (``cypher/policies/write_back.cypher``).
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from datetime import UTC, datetime
 from typing import Any
 
+from services.decomposition.marl_spec import SIM_ACTION_MODES
 from services.sim.config import EnvConfig
 
 ALGORITHM = "SAC (stable-baselines3), parameters shared by all agents"
-_ACTION_MODES = {"joint": "joint_velocity", "task": "task_space", "cylindrical": "task_space"}
 MAX_CURVE_POINTS = 200
 
 
 @dataclass(frozen=True)
-class PolicyMetrics:
+class PolicyEvaluation:
+    """The deterministic evaluation behind reuse (``EvalConfig`` episodes and seed, on the
+    configuration the policy answers, deployed as it is deployed)."""
+
+    target_distribution: str
+    n_arms: int
+    episodes: int
+    seed: int
     success_rate: float
-    """Deterministic evaluation success (every arm within tolerance and held)."""
+    """Episodes in which every arm reached its target within tolerance and held it."""
     collision_rate: float
-    eval_episodes: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    def meets(self, *, min_success: float, max_collision: float) -> bool:
+        """Good enough to be reused, and so to be linked SOLVED_BY."""
+        return self.success_rate >= min_success and self.collision_rate <= max_collision
+
+
+@dataclass(frozen=True)
+class PolicyMetrics:
+    evaluation: PolicyEvaluation
     train_success_rate: float
     trained_steps: int
     wall_time_s: float
@@ -60,21 +78,27 @@ def policy_properties(
     curve: list[dict[str, float]],
     curve_sha256: str | None,
     job_id: str | None,
+    task_id: str | None,
     source: str,
 ) -> dict[str, Any]:
+    ev = metrics.evaluation
     props: dict[str, Any] = {
         "name": name,
         "description": (
             f"Shared SAC policy for {env.n_arms} UR5 arms ({env.action_mode} actions, "
-            f"{100 * env.tolerance:.0f} cm tolerance): {100 * metrics.success_rate:.0f}% success, "
-            f"{100 * metrics.collision_rate:.0f}% collisions over {metrics.eval_episodes} evaluation episodes."
+            f"{100 * env.tolerance:.0f} cm tolerance): {100 * ev.success_rate:.0f}% success, "
+            f"{100 * ev.collision_rate:.0f}% collisions over {ev.episodes} evaluation episodes "
+            f"({ev.target_distribution} targets)."
         ),
         "algorithm": ALGORITHM,
         "artifact_uri": f"sha256:{sha256}",
         "sha256": sha256,
-        "success_rate": metrics.success_rate,
-        "collision_rate": metrics.collision_rate,
-        "eval_episodes": metrics.eval_episodes,
+        "success_rate": ev.success_rate,
+        "collision_rate": ev.collision_rate,
+        "eval_episodes": ev.episodes,
+        "eval_seed": ev.seed,
+        "eval_target_distribution": ev.target_distribution,
+        "eval_n_arms": ev.n_arms,
         "train_success_rate": metrics.train_success_rate,
         "trained_steps": metrics.trained_steps,
         "wall_time_s": metrics.wall_time_s,
@@ -91,6 +115,8 @@ def policy_properties(
         props["curve_sha256"] = curve_sha256
     if job_id is not None:
         props["job_id"] = job_id
+    if task_id:
+        props["task_id"] = task_id
     return props
 
 
@@ -108,7 +134,7 @@ def configuration_properties(
         "name": f"{env.n_arms} UR5 reaching, {env.action_mode} actions, {100 * env.tolerance:.0f} cm tolerance",
         "description": "MARL configuration a policy was trained with (section 3.3 knowledge complement).",
         "n_agents": env.n_arms,
-        "action_mode": _ACTION_MODES[env.action_mode],
+        "action_mode": SIM_ACTION_MODES[env.action_mode],
         "observation_radius_m": env.obs_radius,
         "tolerance_m": env.tolerance,
         "horizon": env.horizon,

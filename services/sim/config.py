@@ -8,6 +8,8 @@ all read it there, so no configuration outside it is ever built.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
 from dataclasses import asdict, dataclass, field, replace
 from typing import Annotated, Any, Literal
@@ -29,6 +31,11 @@ Spacing = Annotated[float, Interval(gt=0.1, le=5.0)]
 """Distance between neighbouring bases (m)."""
 Seed = Annotated[int, Interval(ge=0, le=2**32 - 1)]
 """What numpy and SB3 accept as a seed."""
+
+RECORDED_BEFORE: dict[str, Any] = {"target_distribution": "spread"}
+"""Fields whose default changed after policies were recorded, with the value a record
+without the field was trained with (``from_dict`` fills it in): the first committed
+policies were trained on ``spread`` targets, before ``target_distribution`` existed."""
 
 
 @dataclass(frozen=True)
@@ -204,9 +211,23 @@ class EnvConfig:
         data["layout"] = None if self.layout is None else self.layout.to_dict()
         return data
 
+    def config_hash(self) -> str:
+        """sha256 of the configuration that changes behaviour: equal hashes are equivalent tasks.
+
+        The one configuration hash of the service (the marl_spec's, the job's and the
+        stored Policy's). The seed and free-form provenance (``extra``) are left out and
+        the layout is resolved (``None`` is the compact layout), so the same task trained
+        with another seed, or found through another path in the graph, hashes the same.
+        """
+        data = self.with_(seed=None, extra={}, layout=self.resolved_layout()).to_dict()
+        text = json.dumps(data, sort_keys=True, separators=(",", ":"), default=str)
+        return hashlib.sha256(text.encode()).hexdigest()
+
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> EnvConfig:
-        data = dict(data)
+        """A recorded configuration (a policy's ``env_config``); fields it predates take
+        the value it was trained with (:data:`RECORDED_BEFORE`), unknown ones are dropped."""
+        data = {**RECORDED_BEFORE, **data}
         layout = data.pop("layout", None)
         known = {f for f in cls.__dataclass_fields__}
         kwargs = {k: v for k, v in data.items() if k in known}

@@ -50,6 +50,71 @@ def test_hash_ignores_budget_and_provenance() -> None:
     assert config_hash(a) == config_hash(b) != config_hash(c)
 
 
+def test_one_hash_the_spec_the_job_and_the_environment_share() -> None:
+    """The marl_spec's hash is the hash of the environment it trains in, and a job made
+    from that spec (``POST /v1/jobs`` with ``marl_spec``) carries the same one."""
+    from services.jobs.models import JobCreate
+    from services.jobs.spec import TrainingSpec, env_fields
+
+    for update in (
+        {},
+        {"n_agents": 1},
+        {"targets": {"distribution": "spread"}},
+        {"action": {**SPEC["action"], "mode": "cylindrical"}},
+    ):
+        spec = MarlSpec.model_validate({**SPEC, **update})
+        assert config_hash(spec) == build_env_config(spec).config_hash()
+        assert TrainingSpec(env=env_fields(spec)).config_hash() == config_hash(spec)
+        job = JobCreate.model_validate({"marl_spec": spec.model_dump(mode="json")})
+        assert job.spec.config_hash() == config_hash(spec)
+        assert (job.budget.timesteps, job.seed, job.resource_ids) == (1000, 3, ["resource:ur5"])
+
+
+def test_a_job_takes_the_environment_once() -> None:
+    from pydantic import ValidationError
+
+    from services.jobs.models import JobCreate
+
+    with pytest.raises(ValidationError, match="given twice"):
+        JobCreate.model_validate({"marl_spec": SPEC, "spec": {"env": {"n_arms": 2}}})
+    job = JobCreate.model_validate({"marl_spec": SPEC, "budget": {"timesteps": 50}, "seed": 1})
+    assert (job.budget.timesteps, job.seed) == (50, 1)
+
+
+def test_spec_defaults_are_the_trainers() -> None:
+    """A spec states no default of its own: each is EnvConfig's or TrainConfig's."""
+    from services.decomposition.marl_spec import ActionSpec, BudgetModel, RewardSpec, TargetModel
+    from services.marl.config import TrainConfig
+    from services.sim.config import EnvConfig
+
+    env, train = EnvConfig(), TrainConfig()
+    assert (MarlSpec.DEFAULT_HORIZON, MarlSpec.DEFAULT_TOLERANCE_M) == (env.horizon, env.tolerance)
+    assert (ActionSpec.DEFAULT_MODE, RewardSpec.DEFAULT_PENALTY) == (env.action_mode, env.w_collision)
+    t = TargetModel()
+    assert (t.distribution, t.min_radius_m, t.max_radius_m, t.min_height_m, t.min_separation_m) == (
+        env.target_distribution,
+        env.target_min_radius,
+        env.target_max_radius,
+        env.target_min_height,
+        env.target_min_separation,
+    )
+    assert (BudgetModel().total_timesteps, BudgetModel().seed) == (train.total_timesteps, train.seed)
+
+
+def test_one_action_mode_vocabulary_from_the_ontology() -> None:
+    """Graph -> simulator -> graph is the identity, over exactly the ontology's terms."""
+    from typing import get_args
+
+    from services.decomposition.marl_spec import GRAPH_ACTION_MODES, SIM_ACTION_MODES
+    from services.ontology.model import get_ontology
+    from services.sim.config import ActionMode
+
+    terms = get_ontology().labels["Configuration"].properties["action_mode"].enum
+    assert set(GRAPH_ACTION_MODES) == set(terms or ()) and set(SIM_ACTION_MODES) == set(get_args(ActionMode))
+    assert all(GRAPH_ACTION_MODES[SIM_ACTION_MODES[mode]] == mode for mode in SIM_ACTION_MODES)
+    assert SIM_ACTION_MODES["cylindrical"] == "cylindrical" and SIM_ACTION_MODES["task"] == "task_space"
+
+
 @pytest.mark.slow
 def test_round_trip_post_a_task_and_train_from_its_spec(dec_api: TestClient, tmp_path: Path) -> None:
     """POST /v1/configure, take marl_spec, train a tiny budget with `ikg marl train --spec`."""

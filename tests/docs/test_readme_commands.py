@@ -98,6 +98,7 @@ def test_every_readme_command_works_as_written(stack: int, tmp_path: Path) -> No
     assert len(statuses) >= 10
     unexpected = [(code, path) for code, path in statuses if not code.startswith("2")]
     assert set(unexpected) == EXPECTED_ERRORS, done.stderr
-    # the first request is answered by reuse of the committed policy, as the README says
-    assert '"reused": true' in done.stdout and '"policy_id": "policy:ur5x4"' in done.stdout
+    # the first request needs training and says why each committed policy was rejected, as the README says
+    assert '"reused": false' in done.stdout and '"training_needed": true' in done.stdout
+    assert '"policy:ur5x4_contested"' in done.stdout and "0.41 < 0.8" in done.stdout
     assert curve.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

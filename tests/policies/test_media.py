@@ -76,8 +76,13 @@ def test_store_media_exports_an_onnx_actor_that_acts_like_the_model(tmp_path: Pa
 
 
 def test_the_committed_policies_carry_their_episode_and_onnx(tmp_path: Path) -> None:
+    """Every committed policy that has its media committed (ur5x4_contested, the seed-0
+    policy under the safety layer, has none rendered yet)."""
     store = ArtifactStore(tmp_path)
-    for committed in COMMITTED:
+    with_media = [c for c in COMMITTED if (c.artifact_dir / EPISODE_FILE).is_file()]
+    assert [c.policy_id for c in with_media] == ["policy:ur5x4"]
+    assert committed_media(store, COMMITTED[1].artifact_dir) == {}
+    for committed in with_media:
         props = committed_media(store, committed.artifact_dir)
         assert set(props) == {"episode_sha256", "onnx_sha256"}, committed.artifact_dir
         gif = (committed.artifact_dir / EPISODE_FILE).read_bytes()

@@ -344,7 +344,7 @@ def tiny_job(n_arms: int = 2, timesteps: int = 200, **extra: Any) -> dict[str, A
                 "report_every": 50,
                 "net_arch": [32, 32],
             },
-            "final_eval_episodes": 1,
+            "evaluation": {"episodes": 1},
         },
         "budget": {"timesteps": timesteps},
     }

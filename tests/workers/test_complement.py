@@ -42,6 +42,7 @@ def register_old_policy(settings: Settings) -> None:
             "policies/register_policy",
             policy_id="policy:old4",
             policy=OLD_POLICY,
+            solves=False,
             configuration_id="configuration:old4",
             configuration={},
             task_id=None,
@@ -83,7 +84,8 @@ def test_similar_configurations_are_fused_into_the_better_policy(
     none = asyncio.run(run(1.01))  # nothing reaches a cosine above 1
     assert none["compared"] >= 1 and none["fused"] == [] and none["skipped"] is None
     fused = asyncio.run(run(-1.0))  # everything is similar enough: fuse
-    assert fused["fused"][0]["kept"] == "policy:ur5x4" and fused["fused"][0]["fused"] == "policy:old4"
+    kept_for = {f["fused"]: f["kept"] for f in fused["fused"]}
+    assert kept_for["policy:old4"] == "policy:ur5x4", fused
     assert jobs_api.get("/v1/policies/policy:old4").json()["fused_into"] == "policy:ur5x4"
     records, _, _ = clean_graph.execute_query(
         "MATCH (:Configuration {id: 'configuration:old4'})-[s:SIMILAR_TO {fused: true}]->(c) RETURN c.id AS c"
@@ -92,4 +94,5 @@ def test_similar_configurations_are_fused_into_the_better_policy(
     from services.decomposition.models import PAPER_EXAMPLE
 
     answer = jobs_api.post("/v1/configure", json={**PAPER_EXAMPLE, "min_success_rate": 0.0}).json()
-    assert answer["policy_id"] == "policy:ur5x4"
+    rejected = {r["id"] for r in answer["reuse"]["rejected"]}
+    assert "policy:ur5x4" in rejected and "policy:old4" not in rejected  # the fused-away one is no candidate

@@ -3,9 +3,10 @@
 1. ``POST /v1/configure`` with the paper's 4-UR5 task, ``train: true`` and a tiny budget
    queues a job (``reused: false`` + ``job_id``);
 2. a real worker trains it through real Redis; the Policy lands in the graph with its
-   metrics, artifact and SOLVED_BY links;
-3. the identical request is answered by reuse (``reused: true`` + the same ``policy_id``),
-   with no new job.
+   evaluation and artifact (below the service's reuse thresholds: no SOLVED_BY links);
+3. the identical request, accepting any evaluation, is answered by reuse (``reused:
+   true`` + the same ``policy_id``), with no new job;
+4. ``POST /v1/jobs`` takes the answer's ``marl_spec`` as it is and carries its hash.
 """
 
 from __future__ import annotations
@@ -26,7 +27,8 @@ from tests.workers.conftest import WorkerProcess, wait_for_job
 TRAIN = {
     **PAPER_EXAMPLE,
     "train": True,
-    "min_success_rate": 0.0,  # a tiny budget learns little; any recorded success counts here
+    "min_success_rate": 0.0,  # a tiny budget learns little; any evaluation counts here
+    "max_collision_rate": 1.0,
     "budget": {"timesteps": 400},
     "training": {
         "train": {
@@ -36,7 +38,7 @@ TRAIN = {
             "eval_every": 0,
             "checkpoint_every": 0,
         },
-        "final_eval_episodes": 1,
+        "evaluation": {"episodes": 1},
     },
 }
 
@@ -67,9 +69,11 @@ def test_configure_trains_once_then_reuses(
     assert job["config_hash"] == first["config_hash"]
     policy = jobs_api.get(f"/v1/policies/{job['policy_id']}").json()
     assert policy["artifact_available"] and policy["metrics"]["trained_steps"] >= 400
-    assert policy["n_agents"] == 4 and policy["metrics"]["eval_episodes"] == 1
-    assert {"task:multi_robot_reaching", "resource:ur5"} <= set(policy["solved_for"])
-    assert policy["configurations"] and policy["configurations"][0] in policy["solved_for"]
+    assert policy["n_agents"] == 4 and policy["evaluation"]["episodes"] == 1
+    assert policy["evaluation"]["target_distribution"] == first["marl_spec"]["targets"]["distribution"]
+    assert policy["evaluation"]["seed"] == 10_000 and policy["task_id"] == "task:multi_robot_reaching"
+    assert policy["evaluation"]["success_rate"] < 0.8, "a 400-step policy is below the default threshold"
+    assert policy["solved_for"] == [] and policy["configurations"], "stored and TRAINED_WITH, solving nothing"
 
     t1 = time.perf_counter()
     second = jobs_api.post("/v1/configure", json=TRAIN).json()
@@ -84,6 +88,16 @@ def test_configure_trains_once_then_reuses(
         time.sleep(0.5)
     complement = jobs_api.get(f"/v1/jobs/{job['id']}").json()["complement"]
     assert complement is not None and (complement["skipped"] or complement["refreshed"] > 0), complement
+
+    default = jobs_api.post("/v1/configure", json=PAPER_EXAMPLE).json()  # the service's thresholds
+    assert default["reused"] is False
+    why = {r["id"]: " | ".join(r["reasons"]) for r in default["reuse"]["rejected"]}
+    assert "(min_success_rate)" in why[job["policy_id"]] and "config_hash" not in why[job["policy_id"]]
+
+    from_spec = jobs_api.post("/v1/jobs", json={"marl_spec": first["marl_spec"], "budget": {"timesteps": 400}})
+    assert from_spec.status_code == 202, from_spec.text
+    assert from_spec.json()["config_hash"] == first["config_hash"]
+    assert jobs_api.delete(f"/v1/jobs/{from_spec.json()['id']}").status_code == 200
 
     forced = jobs_api.post("/v1/configure", json={**TRAIN, "force_train": True}).json()
     assert forced["reused"] is False and forced["job_id"] not in (None, first["job_id"])

@@ -46,14 +46,18 @@ def test_job_trains_and_writes_back_a_policy(
     policy_id = job["policy_id"]
     policy = jobs_api.get(f"/v1/policies/{policy_id}").json()
     assert policy["artifact_available"] and policy["job_id"] == job_id
-    assert policy["metrics"]["eval_episodes"] == 1 and policy["metrics"]["trained_steps"] >= 200
-    assert 0.0 <= policy["metrics"]["success_rate"] <= 1.0
+    evaluation = policy["evaluation"]
+    assert evaluation["episodes"] == 1 and evaluation["seed"] == 10_000 and evaluation["n_arms"] == 2
+    assert evaluation["target_distribution"] == "contested" and 0.0 <= evaluation["success_rate"] <= 1.0
+    assert policy["metrics"]["trained_steps"] >= 200 and policy["task_id"] == "task:reach2"
     assert policy["n_agents"] == 2 and policy["config_hash"] == job["config_hash"]
     assert policy["versions"]["stable_baselines3"]
     links = _links(clean_graph, policy_id)
     config_id = policy["configurations"][0]
-    assert {("SOLVED_BY", "task:reach2"), ("SOLVED_BY", "resource:ur5"), ("SOLVED_BY", config_id)} <= links
     assert ("TRAINED_WITH", config_id) in links and ("PRODUCED", job_id) in links
+    solves = evaluation["success_rate"] >= 0.8 and evaluation["collision_rate"] <= 0.02  # the settings' thresholds
+    solved_by = {("SOLVED_BY", "task:reach2"), ("SOLVED_BY", "resource:ur5"), ("SOLVED_BY", config_id)}
+    assert (solved_by <= links) if solves else not any(t == "SOLVED_BY" for t, _ in links), (evaluation, links)
 
     artifact = jobs_api.get(f"/v1/policies/{policy_id}/artifact")
     assert artifact.status_code == 200 and artifact.headers["content-type"] == "application/zip"
