@@ -8,6 +8,7 @@ after retries) gives 503, and only a query past its timeout gives 504.
 from __future__ import annotations
 
 import logging
+from collections.abc import Awaitable, Callable
 from typing import Any
 
 from fastapi import FastAPI, Request
@@ -85,46 +86,9 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
         detail = "The task names no resource that the IKG knows and the simulator can model."
         return problem(422, "Nothing to simulate", detail, violations=[v.as_dict() for v in exc.violations])
 
-    @app.exception_handler(JobNotFound)
-    async def _no_job(_: Request, exc: JobNotFound) -> JSONResponse:
-        return problem(404, "Job not found", str(exc))
-
-    @app.exception_handler(JobFinished)
-    async def _job_finished(_: Request, exc: JobFinished) -> JSONResponse:
-        return problem(409, "Job already finished", str(exc))
-
-    @app.exception_handler(BatchTooLarge)
-    async def _too_large(_: Request, exc: BatchTooLarge) -> JSONResponse:
-        return problem(413, "Batch too large", str(exc))
-
-    @app.exception_handler(TooManyRows)
-    async def _too_many_rows(_: Request, exc: TooManyRows) -> JSONResponse:
-        return problem(413, "Batch too large", str(exc))
-
     @app.exception_handler(QueueFull)
     async def _queue_full(_: Request, exc: QueueFull) -> JSONResponse:
         return problem(429, "Too many queued jobs", str(exc), headers={"Retry-After": str(exc.retry_after_s)})
-
-    @app.exception_handler(JobIdTaken)
-    async def _id_taken(_: Request, exc: JobIdTaken) -> JSONResponse:
-        return problem(409, "Id taken", str(exc))
-
-    @app.exception_handler(NodeNotFound)
-    async def _not_found(_: Request, exc: NodeNotFound) -> JSONResponse:
-        return problem(404, "Node not found", str(exc))
-
-    @app.exception_handler(PolicyNotFound)
-    async def _no_policy(_: Request, exc: PolicyNotFound) -> JSONResponse:
-        return problem(404, "Policy not found", str(exc))
-
-    @app.exception_handler(ArtifactUnavailable)
-    @app.exception_handler(ArtifactMissing)
-    async def _no_artifact(_: Request, exc: Exception) -> JSONResponse:
-        return problem(404, "Artifact not in the store", str(exc))
-
-    @app.exception_handler(ArtifactCorrupt)
-    async def _corrupt_artifact(_: Request, exc: ArtifactCorrupt) -> JSONResponse:
-        return problem(404, "Artifact failed its sha256 check", str(exc))
 
     @app.exception_handler(GraphUnavailable)
     async def _unavailable(_: Request, exc: GraphUnavailable) -> JSONResponse:
@@ -152,6 +116,9 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
     async def _work_failed(_: Request, exc: WorkFailed) -> JSONResponse:
         return problem(500, "Internal error", "The error was logged; no details are exposed.")
 
+    for error, (status, title) in PLAIN_PROBLEMS.items():
+        app.add_exception_handler(error, _plain_problem(status, title))
+
     @app.exception_handler(ConstraintError)
     async def _conflict(_: Request, exc: ConstraintError) -> JSONResponse:
         # Only after the writer's own retries: another request kept creating the same ids.
@@ -169,6 +136,28 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
     async def _unexpected(_: Request, exc: Exception) -> JSONResponse:
         log.exception("unhandled error")
         return problem(500, "Internal error", "The error was logged; no details are exposed.")
+
+
+PLAIN_PROBLEMS: dict[type[Exception], tuple[int, str]] = {
+    JobNotFound: (404, "Job not found"),
+    JobFinished: (409, "Job already finished"),
+    JobIdTaken: (409, "Id taken"),
+    BatchTooLarge: (413, "Batch too large"),
+    TooManyRows: (413, "Batch too large"),
+    NodeNotFound: (404, "Node not found"),
+    PolicyNotFound: (404, "Policy not found"),
+    ArtifactUnavailable: (404, "Artifact not in the store"),
+    ArtifactMissing: (404, "Artifact not in the store"),
+    ArtifactCorrupt: (404, "Artifact failed its sha256 check"),
+}
+"""Errors whose message is the whole detail: exception type -> (status, title)."""
+
+
+def _plain_problem(status: int, title: str) -> Callable[[Request, Exception], Awaitable[JSONResponse]]:
+    async def handle(_: Request, exc: Exception) -> JSONResponse:
+        return problem(status, title, str(exc))
+
+    return handle
 
 
 def allowed_methods(request: Request) -> list[str]:
