@@ -24,7 +24,7 @@ import pytest
 from services.core.settings import REPO_ROOT, Settings
 from tests.api.conftest import free_port
 from tests.conftest import WRITE_KEY
-from tests.workers.conftest import IKG, redis_server, settings_env, worker_settings  # noqa: F401
+from tests.workers.fixtures import IKG, settings_env
 
 README = REPO_ROOT / "README.md"
 PRELUDE = """
@@ -45,7 +45,7 @@ def runnable_blocks(text: str) -> list[str]:
 
 
 @pytest.fixture
-def stack(worker_settings: Settings, clean_graph: neo4j.Driver, tmp_path: Path) -> Iterator[int]:  # noqa: F811
+def stack(worker_settings: Settings, clean_graph: neo4j.Driver, tmp_path: Path) -> Iterator[int]:
     """`ikg seed` then `ikg serve` over the test Neo4j and Redis; yields the API port."""
     env = settings_env(worker_settings) | {"IKG_API_KEYS": f"{WRITE_KEY}:write"}
     seeded = subprocess.run([IKG, "seed"], env=env, cwd=REPO_ROOT, capture_output=True, text=True, timeout=600)
