@@ -36,8 +36,14 @@ def render(results_dir: Path) -> str:
         + f"\nTarget first paint ≤ {data['first_paint_target_ms']:.0f} ms: "
         f"{_verdict(data['first_paint_met'])} ({console['median_first_contentful_paint_ms']:.0f} ms).\n\n"
         + table(
-            ["Graph browser, one hub", "drawn in (median)", "longest task (median)", "longest task (max)",
-             "longest frame gap", "frames while drawing"],
+            [
+                "Graph browser, one hub",
+                "drawn in (median)",
+                "longest task (median)",
+                "longest task (max)",
+                "longest frame gap",
+                "frames while drawing",
+            ],
             draws,
         )  # fmt: skip
         + f"\nTarget for 1,000 neighbours, no main-thread task over {data['longest_task_target_ms']:.0f} ms "
