@@ -267,6 +267,21 @@ class GraphClient:
         finally:
             slots.release()
 
+    async def read(self, work: Callable[[AsyncManagedTransaction], Awaitable[T]]) -> T:
+        """Run ``work`` (several statements, each depending on the rows of the one before) in
+        one read transaction, within the read timeout; transient errors retry all of it."""
+        timeout = self.settings.neo4j_read_timeout_s
+        bounded = neo4j.unit_of_work(timeout=timeout)(work)
+
+        async def run() -> T:
+            await self.ensure_schema()
+            async with self.driver.session(
+                database=self.settings.neo4j_database, default_access_mode=neo4j.READ_ACCESS
+            ) as session:
+                return await session.execute_read(bounded)
+
+        return await self._guard(run, timeout)
+
     async def _read(self, statement: str, params: dict[str, Any], timeout: float | None = None) -> list[dict[str, Any]]:
         timeout = timeout or self.settings.neo4j_read_timeout_s
 

@@ -59,6 +59,7 @@ class Neighborhood(BaseModel):
                             "distance": 1,
                         }
                     ],
+                    "neighbors_truncated": False,
                     "edges": [
                         {
                             "source": "resource:ur5",
@@ -67,12 +68,16 @@ class Neighborhood(BaseModel):
                             "properties": {"weight": 1.0},
                         }
                     ],
+                    "edges_truncated": False,
                 }
             ]
         }
     }
 
     node: NodeOut
-    neighbors: list[Neighbor]
+    neighbors: list[Neighbor] = Field(description="The nearest nodes first (by distance, then id), at most `limit`.")
+    neighbors_truncated: bool = Field(
+        default=False, description="More nodes than `limit` lie within `depth` hops; the nearest are returned."
+    )
     edges: list[EdgeOut] = Field(description="Edges among the node and its neighbours, at most `edge_limit`.")
     edges_truncated: bool = Field(default=False, description="More edges than `edge_limit` connect them.")

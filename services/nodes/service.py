@@ -6,10 +6,12 @@ import base64
 import binascii
 import json
 import re
-from typing import Literal
+from typing import Any, Literal
+
+from neo4j import AsyncManagedTransaction
 
 from services.graph.client import GraphClient
-from services.graph.queries import named
+from services.graph.queries import MAX_DEPTH, named
 from services.nodes.models import EdgeOut, Neighbor, Neighborhood, NodeHit, NodeOut, NodePage
 
 Direction = Literal["out", "in", "both"]
@@ -17,7 +19,7 @@ _TERM = re.compile(r"\w+", re.UNICODE)
 GET_NODE = named("nodes/get_node")
 SEARCH_NODES = named("nodes/search_nodes")
 LIST_NODES = named("nodes/list_nodes")
-NEIGHBORS = named("nodes/neighbors")
+NEIGHBOR_LEVEL = named("nodes/neighbor_level")
 NEIGHBOR_EDGES = named("nodes/neighbor_edges")
 MAX_SKIP = 10_000
 """Deepest relevance page a cursor may ask for (full-text hits are ranked, not keyed)."""
@@ -109,15 +111,60 @@ async def neighbors(
     limit: int,
     edge_limit: int,
 ) -> Neighborhood:
-    node = await get(client, node_id=node_id)
-    statement = client.queries.render(NEIGHBORS, rel_types=types, depth=depth, direction=direction)
-    rows = await client.read_cypher(statement, id=node_id, limit=limit)
-    ids = [node_id] + [row["id"] for row in rows]
-    edge_types = types or sorted(client.queries.ontology.relationships)
-    edge_rows = await client.read_named(NEIGHBOR_EDGES, ids=ids, types=edge_types, limit=edge_limit + 1)
-    return Neighborhood(
-        node=node,
-        neighbors=[Neighbor(**row) for row in rows],
-        edges=[EdgeOut(**row) for row in edge_rows[:edge_limit]],
-        edges_truncated=len(edge_rows) > edge_limit,
-    )
+    """The ``limit`` nearest nodes within ``depth`` hops (breadth-first, ties by id) and the
+    edges among them, all read in one transaction. Each level is one statement over the
+    frontier the level before found, so the work is linear in the relationships the levels
+    touch, and no level starts once ``limit`` nodes are known (one row more tells whether
+    the limit cut the answer)."""
+    if not 1 <= depth <= MAX_DEPTH:
+        raise ValueError(f"depth must be an integer in 1..{MAX_DEPTH}")
+    queries = client.queries
+    node_statement = queries.get(GET_NODE)
+    level_statement = queries.render(NEIGHBOR_LEVEL, rel_types=types, direction=direction)
+    edge_statement = queries.get(NEIGHBOR_EDGES)
+    edge_types = types or sorted(queries.ontology.relationships)
+
+    async def work(tx: AsyncManagedTransaction) -> Neighborhood | None:
+        nodes = await _rows(tx, node_statement, id=node_id)
+        if not nodes:
+            return None
+        found, truncated = await _breadth_first(tx, level_statement, start=node_id, depth=depth, limit=limit)
+        ids = [node_id] + [n.id for n in found]
+        edge_rows = await _rows(tx, edge_statement, ids=ids, types=edge_types, limit=edge_limit + 1)
+        return Neighborhood(
+            node=NodeOut(**nodes[0]),
+            neighbors=found,
+            neighbors_truncated=truncated,
+            edges=[EdgeOut(**row) for row in edge_rows[:edge_limit]],
+            edges_truncated=len(edge_rows) > edge_limit,
+        )
+
+    hood = await client.read(work)
+    if hood is None:
+        raise NodeNotFound(node_id)
+    return hood
+
+
+async def _breadth_first(
+    tx: AsyncManagedTransaction, level_statement: str, *, start: str, depth: int, limit: int
+) -> tuple[list[Neighbor], bool]:
+    """The nearest ``limit`` nodes, level by level, and whether more lie within ``depth``.
+    A node a level returns was not reached by any level before, so its distance is exact."""
+    found: list[Neighbor] = []
+    visited, frontier = [start], [start]
+    for distance in range(1, depth + 1):
+        budget = limit - len(found)
+        rows = await _rows(tx, level_statement, frontier=frontier, visited=visited, limit=budget + 1)
+        found += [Neighbor(**row, distance=distance) for row in rows[:budget]]
+        if len(rows) > budget:
+            return found, True
+        if not rows:
+            break
+        frontier = [row["id"] for row in rows]
+        visited += frontier
+    return found, False
+
+
+async def _rows(tx: AsyncManagedTransaction, statement: str, **params: Any) -> list[dict[str, Any]]:
+    result = await tx.run(statement, params)
+    return [record.data() async for record in result]

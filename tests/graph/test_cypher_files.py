@@ -128,7 +128,7 @@ def test_every_statement_names_only_declared_tokens(sync_driver: neo4j.Driver, n
 )
 def test_placeholders_refuse_anything_off_the_allow_list(kwargs: dict[str, object]) -> None:
     with pytest.raises(ValueError):
-        QUERIES.render("nodes/neighbors" if "label" not in kwargs else "ingest/merge_nodes", **kwargs)  # type: ignore[arg-type]
+        QUERIES.render("nodes/neighbor_level" if "label" not in kwargs else "ingest/merge_nodes", **kwargs)  # type: ignore[arg-type]
 
 
 def test_get_refuses_templates_and_bad_names() -> None:

@@ -1,10 +1,13 @@
 """The node service: the cursor codec and the Lucene helper (pure), and neighbourhoods
-bounded in work as well as rows (a 25k-edge hub at depth 3, against the real Neo4j)."""
+against the real Neo4j: exact breadth-first distances on a random graph, and an answer
+bounded in rows and edges from a 25k-edge hub at depth 3."""
 
 from __future__ import annotations
 
 import base64
 import json
+import random
+from collections import defaultdict
 
 import neo4j
 import pytest
@@ -69,7 +72,54 @@ def test_a_25k_edge_hub_answer_is_bounded_at_depth_3(api: TestClient, clean_grap
     assert response.status_code == 200, response.text
     body = response.json()
     assert len(body["neighbors"]) == 1000 and all(n["distance"] == 1 for n in body["neighbors"])
+    assert [n["id"] for n in body["neighbors"]] == sorted(f"task:{i}" for i in range(leaves))[:1000]
+    assert body["neighbors_truncated"] is True
     assert len(body["edges"]) == 500 and body["edges_truncated"] is True
     # From a leaf, depth 3 reaches the hub (1) and every other leaf (2).
     leaf = api.get("/v1/nodes/task:7/neighbors", params=params).json()
-    assert leaf["neighbors"][0]["id"] == "task:hub" and len(leaf["neighbors"]) == 1000
+    assert leaf["neighbors"][0] == {**leaf["neighbors"][0], "id": "task:hub", "distance": 1}
+    assert len(leaf["neighbors"]) == 1000 and leaf["neighbors_truncated"] is True
+    assert {n["distance"] for n in leaf["neighbors"][1:]} == {2}
+    assert "task:7" not in {n["id"] for n in leaf["neighbors"]}
+
+
+def reference_bfs(
+    edges: list[tuple[str, str, str]], start: str, types: set[str], direction: str
+) -> list[tuple[str, int]]:
+    """Every node within 3 hops with its distance, by a plain breadth-first search."""
+    adjacent: dict[str, set[str]] = defaultdict(set)
+    for source, kind, target in edges:
+        if kind in types:
+            if direction in ("out", "both"):
+                adjacent[source].add(target)
+            if direction in ("in", "both"):
+                adjacent[target].add(source)
+    distance = {start: 0}
+    frontier = [start]
+    for level in (1, 2, 3):
+        frontier = sorted({m for f in frontier for m in adjacent[f] if m not in distance})
+        distance.update((m, level) for m in frontier)
+    return sorted(((n, d) for n, d in distance.items() if d), key=lambda nd: (nd[1], nd[0]))
+
+
+def test_distances_are_exact_on_a_graph_with_cycles_and_parallel_paths(api: TestClient) -> None:
+    rng = random.Random(17)
+    ids = [f"task:r{i:02d}" for i in range(40)]
+    kinds = ("HAS_SUBTASK", "PRECEDES", "SIMILAR_TO")
+    edges = sorted({(rng.choice(ids), rng.choice(kinds), rng.choice(ids)) for _ in range(90)})
+    edges = [(s, k, t) for s, k, t in edges if s != t] + [(ids[0], "PRECEDES", ids[0])]  # and a self-loop
+    nodes = [{"id": i, "label": "Task", "properties": {"name": i}} for i in ids]
+    body = {"nodes": nodes, "edges": [{"source": s, "target": t, "type": k} for s, k, t in edges]}
+    assert api.post("/v1/ingest", json=body).status_code == 200
+    checked = 0
+    for start in ids[:6]:
+        for direction in ("out", "in", "both"):
+            for types in (kinds, ("HAS_SUBTASK", "PRECEDES")):
+                expected = reference_bfs(edges, start, set(types), direction)
+                for limit in (1000, max(len(expected) - 1, 1), 3):
+                    params = {"depth": 3, "direction": direction, "types": ",".join(types), "limit": limit}
+                    got = api.get(f"/v1/nodes/{start}/neighbors", params=params).json()
+                    assert [(n["id"], n["distance"]) for n in got["neighbors"]] == expected[:limit]
+                    assert got["neighbors_truncated"] is (len(expected) > limit)
+                    checked += len(expected) > limit
+    assert checked > 20  # the limit cut inside a level and at a level's end, not only never
