@@ -179,6 +179,7 @@ labels:
       cancel_requested: {type: boolean}
       timesteps: {type: integer}
       total_timesteps: {type: integer}
+      resumed_from_timesteps: {type: integer, description: "Transitions of the checkpoint the latest attempt resumed from (0: it started from scratch)."}
       success_rate: {type: float}
       collision_rate: {type: float}
       eta_s: {type: float}

@@ -83,6 +83,10 @@ class JobCreate(BaseModel):
 class JobProgress(BaseModel):
     timesteps: int = 0
     total_timesteps: int | None = None
+    resumed_from_timesteps: int = Field(
+        default=0,
+        description="Transitions of the checkpoint the latest attempt resumed from (0: it started from scratch).",
+    )
     fraction: float = 0.0
     success_rate: float | None = None
     collision_rate: float | None = None
@@ -136,6 +140,7 @@ class JobOut(BaseModel):
             progress=JobProgress(
                 timesteps=int(props.get("timesteps") or 0),
                 total_timesteps=props.get("total_timesteps"),
+                resumed_from_timesteps=int(props.get("resumed_from_timesteps") or 0),
                 fraction=float(props.get("progress") or 0.0),
                 success_rate=props.get("success_rate"),
                 collision_rate=props.get("collision_rate"),

@@ -24,6 +24,7 @@ from services.core.settings import Settings
 from services.graph.sync_client import SyncGraph
 from services.jobs.bounds import stored_job_problems, wall_clock_limit
 from services.jobs.models import JOB_ID_PATTERN
+from services.jobs.resume import ATTEMPT_PREFIX, discard_checkpoints, resume_point
 from services.jobs.spec import Budget, TrainingSpec
 from services.policies.packaging import (
     PolicyEvaluation,
@@ -198,7 +199,7 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
     claim = uuid.uuid4().hex
     now = time.time()
     refused = refusal(job_id, rows[0]["job"], settings)
-    attempt_dir = Path() if refused else job_run_dir(settings, job_id) / f"attempt-{claim[:8]}"
+    attempt_dir = Path() if refused else job_run_dir(settings, job_id) / f"{ATTEMPT_PREFIX}{claim[:8]}"
     claimed = graph.write_named(
         "jobs/claim_job",
         id=job_id,
@@ -245,6 +246,7 @@ def _train(
     job: dict[str, Any], *, claim: str, state: AttemptState, attempt_dir: Path, settings: Settings, graph: SyncGraph
 ) -> dict[str, Any]:
     from services.marl.callbacks import ProgressCallback
+    from services.marl.checkpoint import config_digest
     from services.marl.train import train
 
     job_id = str(job["id"])
@@ -259,7 +261,15 @@ def _train(
     callback = ProgressCallback(
         state.report, total_timesteps=config.total_timesteps, every=max(1, 5 * config.env.n_arms)
     )
-    result = train(config, callback=callback)
+    resume = resume_point(attempt_dir.parent, digest=config_digest(config.to_dict()))
+    graph.write_named(
+        "jobs/heartbeat",
+        id=job_id,
+        claim=claim,
+        now=time.time(),
+        progress={"resumed_from_timesteps": 0 if resume is None else resume.timesteps},
+    )
+    result = train(config, callback=callback, resume=resume)
     train_s = time.perf_counter() - t0
     if state.stop_reason == "lost_claim":
         return {"job_id": job_id, "outcome": "lost_claim"}
@@ -377,6 +387,7 @@ def _evaluate_and_write_back(
     )
     if not rows:
         return {"job_id": job_id, "outcome": "lost_claim"}
+    discard_checkpoints(job_run_dir(settings, job_id))
     linked = [n for n in (job.get("task_id"), *(job.get("resource_ids") or [])) if n]
     return {
         "job_id": job_id,

@@ -300,6 +300,7 @@ class ProgressCallback(BaseCallback):
         self.evaluator: TeamEvalCallback | None = None
         self._t0 = time.perf_counter()
         self._last = 0
+        self._start = 0
 
     def read_from(self, monitor: TeamEpisodeMonitor | None, evaluator: TeamEvalCallback | None) -> None:
         """Where the statistics come from (``train()`` passes its callbacks)."""
@@ -308,6 +309,7 @@ class ProgressCallback(BaseCallback):
 
     def _on_training_start(self) -> None:
         self._t0 = time.perf_counter()
+        self._last = self._start = self.num_timesteps  # a resumed run starts past 0
         if self.total is None:
             self.total = int(self.locals.get("total_timesteps", 0)) or None
 
@@ -315,7 +317,8 @@ class ProgressCallback(BaseCallback):
         elapsed = time.perf_counter() - self._t0
         total = self.total or max(self.num_timesteps, 1)
         frac = min(1.0, self.num_timesteps / total)
-        eta = elapsed / frac * (1.0 - frac) if frac > 0 else float("inf")
+        ran = self.num_timesteps - self._start
+        eta = elapsed / ran * max(0, total - self.num_timesteps) if ran > 0 else float("inf")
         mon = self.monitor
         last = self.evaluator.last_report if self.evaluator is not None else None
         return {

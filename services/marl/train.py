@@ -18,12 +18,7 @@ from typing import Any
 
 import torch
 from stable_baselines3 import SAC
-from stable_baselines3.common.callbacks import (
-    BaseCallback,
-    CallbackList,
-    CheckpointCallback,
-    EveryNTimesteps,
-)
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList, EveryNTimesteps
 from stable_baselines3.common.utils import set_random_seed
 
 from services.marl.artifact import load_policy_artifact, save_policy_artifact
@@ -36,6 +31,7 @@ from services.marl.callbacks import (
     ToleranceCurriculum,
     UpdateCounter,
 )
+from services.marl.checkpoint import CHECKPOINT_DIR, Checkpoint, ResumableCheckpoints, config_digest, restore
 from services.marl.config import TrainConfig
 from services.marl.demonstrations import add_demonstrations
 from services.marl.plots import plot_learning_curves
@@ -73,6 +69,8 @@ class TrainResult:
     stored_transitions: int | None = None
     """Transitions in the replay buffer at the end (demonstrations included, at most its
     capacity): below ``timesteps`` when some agents sat episodes out (``min_arms``)."""
+    resumed_from: int | None = None
+    """Transitions of the checkpoint this run continued from (None: from scratch)."""
 
     def to_dict(self) -> dict[str, Any]:
         data = asdict(self)
@@ -128,13 +126,21 @@ def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
     )
 
 
-def build(config: TrainConfig) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | None]:
-    """Training env, model (optionally fine-tuned from an artifact), demonstrations."""
+def build(
+    config: TrainConfig, resume: Checkpoint | None = None
+) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | None]:
+    """Training env, model (optionally fine-tuned from an artifact, or restored from a
+    checkpoint of an earlier attempt), demonstrations."""
     torch.set_num_threads(config.torch_threads)
-    set_random_seed(config.seed)
+    # A resumed run draws fresh episodes: the seed moves on by the transitions done.
+    seed = config.seed if resume is None else config.seed + resume.timesteps
+    set_random_seed(seed)
     Path(config.out_dir).mkdir(parents=True, exist_ok=True)
-    venv = AgentSlotVecEnv(deployed_env(config.env.with_(seed=config.seed), config), seed=config.seed)
+    venv = AgentSlotVecEnv(deployed_env(config.env.with_(seed=seed), config), seed=seed)
     model = make_model(config, venv)
+    if resume is not None:  # its buffer already holds any demonstrations
+        restore(model, resume, digest=config_digest(config.to_dict()))
+        return venv, model, None
     if config.init_policy is not None:
         init, _ = load_policy_artifact(config.init_policy, device=config.device)
         model.policy.load_state_dict(init.policy.state_dict())
@@ -181,13 +187,15 @@ def keep_evaluation(model: SAC, config: TrainConfig, rows: list[dict[str, float]
         )
 
 
-def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | None) -> RunCallbacks:
+def build_callbacks(
+    config: TrainConfig, user: BaseCallback | None, resume: Checkpoint | None = None
+) -> RunCallbacks:
     """Monitor -> curriculum, EveryNTimesteps -> evaluation -> early stop, checkpoints."""
     final_tol = config.env.tolerance
     curriculum = None
     if config.curriculum:
         curriculum = ToleranceCurriculum(
-            start=config.curriculum_start_tolerance,
+            start=config.curriculum_start_tolerance if resume is None else resume.tolerance,
             final=final_tol,
             factor=config.curriculum_factor,
             threshold=config.curriculum_threshold,
@@ -213,10 +221,11 @@ def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | Non
         run.all.append(EveryNTimesteps(config.eval_every, run.evaluator))
     if config.checkpoint_every > 0:
         run.all.append(
-            CheckpointCallback(
-                save_freq=max(1, config.checkpoint_every // n_agents),
-                save_path=str(Path(config.out_dir) / "checkpoints"),
-                name_prefix="sac",
+            ResumableCheckpoints(
+                Path(config.out_dir) / CHECKPOINT_DIR,
+                every=config.checkpoint_every,
+                digest=config_digest(config.to_dict()),
+                episodes=0 if resume is None else resume.episodes,
             )
         )
     if isinstance(user, ProgressCallback):
@@ -227,12 +236,15 @@ def build_callbacks(config: TrainConfig, n_agents: int, user: BaseCallback | Non
 
 
 def learn(model: SAC, config: TrainConfig, callbacks: RunCallbacks) -> float:
-    """Algorithm 2's loop; returns the wall-clock seconds it took."""
+    """Algorithm 2's loop up to ``total_timesteps`` (counting a resumed run's earlier
+    transitions); returns the wall-clock seconds it took."""
     t0 = time.perf_counter()
+    done = int(model.num_timesteps)
     model.learn(
-        total_timesteps=config.total_timesteps,
+        total_timesteps=max(0, config.total_timesteps - done),
         callback=CallbackList(callbacks.all),
         tb_log_name="sac",
+        reset_num_timesteps=done == 0,
         progress_bar=False,
     )
     return time.perf_counter() - t0
@@ -245,11 +257,14 @@ def summarise(
     wall: float,
     user: BaseCallback | None,
     demos: dict[str, Any] | None,
+    resumed_from: int | None = None,
 ) -> TrainResult:
-    """The run's figures, read from the callbacks that measured them."""
+    """The run's figures, read from the callbacks that measured them (rates per second
+    over this run's own transitions)."""
     last = run.evaluator.last_report if run.evaluator is not None else None
     reached_at = run.stopper.reached_at if run.stopper is not None else None
     steps = int(model.num_timesteps)
+    ran = steps - (resumed_from or 0)
     buffer = model.replay_buffer
     return TrainResult(
         artifact_path=Path(),
@@ -261,7 +276,7 @@ def summarise(
         success_rate=run.monitor.success_rate,
         collision_rate=run.monitor.collision_rate,
         updates_per_s=run.updates.updates / wall if wall > 0 else 0.0,
-        transitions_per_s=steps / wall if wall > 0 else 0.0,
+        transitions_per_s=ran / wall if wall > 0 else 0.0,
         target_reached_at=reached_at,
         eval_success_rate=None if last is None else last.success_rate,
         eval_collision_rate=None if last is None else last.collision_rate,
@@ -269,6 +284,7 @@ def summarise(
         eval_curve=run.evaluator.rows if run.evaluator is not None else [],
         demonstrations=demos,
         stored_transitions=None if buffer is None else buffer.size() * buffer.n_envs,
+        resumed_from=resumed_from,
     )
 
 
@@ -296,13 +312,19 @@ def package(model: SAC, config: TrainConfig, result: TrainResult) -> TrainResult
     return result
 
 
-def train(config: TrainConfig, *, callback: BaseCallback | None = None) -> TrainResult:
-    """Train one shared policy for ``config.env.n_arms`` agents; write the artifact."""
-    venv, model, demos = build(config)
-    run = build_callbacks(config, venv.num_envs, callback)
+def train(
+    config: TrainConfig, *, callback: BaseCallback | None = None, resume: Checkpoint | None = None
+) -> TrainResult:
+    """Train one shared policy for ``config.env.n_arms`` agents; write the artifact.
+
+    With ``resume`` (a checkpoint an earlier run of this configuration wrote) training
+    continues from its state and transition count up to ``total_timesteps``."""
+    venv, model, demos = build(config, resume)
+    run = build_callbacks(config, callback, resume)
     try:
         wall = learn(model, config, run)
-        result = summarise(model, run, wall=wall, user=callback, demos=demos)
+        resumed_from = None if resume is None else resume.timesteps
+        result = summarise(model, run, wall=wall, user=callback, demos=demos, resumed_from=resumed_from)
         return package(model, config, result)
     finally:
         if run.evaluator is not None:
