@@ -107,7 +107,7 @@ def save_checkpoint(model: SAC, directory: Path, *, tolerance: float, digest: st
     torch.save({"parameters": model.get_parameters(), "log_ent_coef": _log_ent_coef(model)}, tensors_path)
     arrays = _buffer_arrays(buffer)
     with replay_path.open("wb") as fh:
-        np.savez(fh, **arrays)
+        np.savez(fh, allow_pickle=False, **arrays)
     checkpoint = Checkpoint(
         directory=directory,
         timesteps=steps,
@@ -168,7 +168,8 @@ def verify(checkpoint: Checkpoint, *, digest: str) -> None:
     checkpoint was written for this configuration."""
     if checkpoint.config_digest != digest:
         raise CheckpointError("the checkpoint was written for another training configuration")
-    for path, expected in ((checkpoint.tensors_path, checkpoint.tensors_sha256), (checkpoint.replay_path, checkpoint.replay_sha256)):
+    files = ((checkpoint.tensors_path, checkpoint.tensors_sha256), (checkpoint.replay_path, checkpoint.replay_sha256))
+    for path, expected in files:
         if not path.is_file() or sha256_file(path) != expected:
             raise CheckpointError(f"{path.name} is missing or does not match its sha256")
 
@@ -178,9 +179,10 @@ def restore(model: SAC, checkpoint: Checkpoint, *, digest: str) -> None:
     verify(checkpoint, digest=digest)
     tensors = torch.load(checkpoint.tensors_path, map_location=model.device, weights_only=True)
     model.set_parameters(tensors["parameters"], exact_match=True, device=model.device)
-    if tensors["log_ent_coef"] is not None:
+    log_ent_coef = getattr(model, "log_ent_coef", None)
+    if log_ent_coef is not None and tensors["log_ent_coef"] is not None:
         with torch.no_grad():  # in place: the temperature optimiser holds this tensor
-            model.log_ent_coef.copy_(tensors["log_ent_coef"])
+            log_ent_coef.copy_(tensors["log_ent_coef"])
     buffer = _buffer(model)
     with np.load(checkpoint.replay_path, allow_pickle=False) as arrays:
         for name in arrays.files:
@@ -214,4 +216,5 @@ class ResumableCheckpoints(BaseCallback):
         if self.num_timesteps - self._last >= self.every:
             self._last = self.num_timesteps
             tolerance = float(self.training_env.get_attr("tolerance", [0])[0])
+            assert isinstance(self.model, SAC)
             save_checkpoint(self.model, self.directory, tolerance=tolerance, digest=self.digest, episodes=self.episodes)

@@ -126,9 +126,7 @@ def make_model(config: TrainConfig, venv: AgentSlotVecEnv) -> SAC:
     )
 
 
-def build(
-    config: TrainConfig, resume: Checkpoint | None = None
-) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | None]:
+def build(config: TrainConfig, resume: Checkpoint | None = None) -> tuple[AgentSlotVecEnv, SAC, dict[str, Any] | None]:
     """Training env, model (optionally fine-tuned from an artifact, or restored from a
     checkpoint of an earlier attempt), demonstrations."""
     torch.set_num_threads(config.torch_threads)
@@ -187,9 +185,7 @@ def keep_evaluation(model: SAC, config: TrainConfig, rows: list[dict[str, float]
         )
 
 
-def build_callbacks(
-    config: TrainConfig, user: BaseCallback | None, resume: Checkpoint | None = None
-) -> RunCallbacks:
+def build_callbacks(config: TrainConfig, user: BaseCallback | None, resume: Checkpoint | None = None) -> RunCallbacks:
     """Monitor -> curriculum, EveryNTimesteps -> evaluation -> early stop, checkpoints."""
     final_tol = config.env.tolerance
     curriculum = None
