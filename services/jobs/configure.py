@@ -14,6 +14,8 @@ Algorithm 1 finds the configuration and its ``marl_spec``; then exactly one of:
 
 from __future__ import annotations
 
+from functools import partial
+
 from celery import Celery
 from pydantic import Field, StrictBool, StrictFloat
 
@@ -26,6 +28,7 @@ from services.jobs import service as jobs
 from services.jobs.models import JobCreate
 from services.jobs.spec import Budget, TrainingOptions
 from services.ontology.violations import Violation, ViolationError
+from services.policies.service import artifact_available
 from services.policies.store import ArtifactStore
 
 
@@ -93,7 +96,7 @@ async def configure_with_reuse(
         _task_request(body),
         settings,
         index,
-        available=lambda sha256: isinstance(sha256, str) and store.has(sha256, "zip"),
+        available=partial(artifact_available, store),
     )
     policy_id = None if result.reuse.policy is None else result.reuse.policy.id
     base = result.model_dump()

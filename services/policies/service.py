@@ -1,5 +1,5 @@
-"""Policy verbs: ``get``, ``artifact_bytes``, ``curve_png``, ``episode_gif``, ``onnx_bytes``,
-``find_reusable`` (the reuse half of Self-X)."""
+"""Policy verbs: ``get``, ``artifact_bytes``, ``curve_png``, ``episode_gif``, ``onnx_bytes``;
+``artifact_available`` is what reuse (``services.decomposition.reuse``) asks of a candidate."""
 
 from __future__ import annotations
 
@@ -19,7 +19,9 @@ class ArtifactUnavailable(LookupError):
     """The policy has no artifact in this service's store (e.g. an ingested Policy node)."""
 
 
-def _available(store: ArtifactStore, sha256: object, kind: ArtifactKind = "zip") -> bool:
+def artifact_available(store: ArtifactStore, sha256: object, kind: ArtifactKind = "zip") -> bool:
+    """Whether this service's store holds the file a Policy names (a Policy without its
+    artifact, e.g. one planted in the database, could not be loaded and is never reused)."""
     return isinstance(sha256, str) and store.has(sha256, kind)
 
 
@@ -30,9 +32,9 @@ async def get(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> P
     p = rows[0]["policy"]
     return PolicyOut.from_row(
         rows[0],
-        artifact_available=_available(store, p.get("sha256")),
-        episode_available=_available(store, p.get("episode_sha256"), "gif"),
-        onnx_available=_available(store, p.get("onnx_sha256"), "onnx"),
+        artifact_available=artifact_available(store, p.get("sha256")),
+        episode_available=artifact_available(store, p.get("episode_sha256"), "gif"),
+        onnx_available=artifact_available(store, p.get("onnx_sha256"), "onnx"),
     )
 
 
@@ -67,21 +69,3 @@ async def episode_gif(client: GraphClient, store: ArtifactStore, *, policy_id: s
 
 async def onnx_bytes(client: GraphClient, store: ArtifactStore, *, policy_id: str) -> tuple[str, bytes]:
     return await _stored_bytes(client, store, policy_id=policy_id, digest_key="onnx_sha256", kind="onnx")
-
-
-async def find_reusable(
-    client: GraphClient, store: ArtifactStore, *, config_hash: str, min_success_rate: float
-) -> PolicyOut | None:
-    """The best stored policy for an equivalent configuration whose artifact this store holds.
-
-    Equivalent means the same canonical configuration hash (:func:`services.jobs.spec.config_hash`).
-    A Policy node without its artifact in the store (for example one a client ingested)
-    is never an answer: it could not be loaded.
-    """
-    rows = await client.read_named(
-        "policies/find_reusable", config_hash=config_hash, min_success_rate=min_success_rate, limit=20
-    )
-    for row in rows:
-        if _available(store, row["policy"].get("sha256")):
-            return await get(client, store, policy_id=row["policy"]["id"])
-    return None

@@ -17,12 +17,11 @@ from fastapi.testclient import TestClient
 
 from services.cli.graph_commands import default_seed_files
 from services.core.settings import Settings
+from services.decomposition.reuse import stored_policies
 from services.graph.client import GraphClient
 from services.graph.sync_client import SyncGraph
 from services.ontology import get_ontology
-from services.policies import service
 from services.policies.seed import register_committed
-from services.policies.store import ArtifactStore
 from services.seed.loader import SeedError, seed_files
 from tests.conftest import count_graph
 
@@ -64,15 +63,14 @@ def test_a_forged_policy_is_refused_and_never_reused(
     assert count_graph(clean_graph) == before
     assert store_api.get("/v1/nodes/policy:forged").status_code == 404
 
-    async def lookup() -> object:
+    async def candidates() -> list[dict[str, object]]:  # what reuse (/v1/configure) considers
         client = GraphClient(store_settings)
         try:
-            store = ArtifactStore(store_settings.artifact_store_dir)
-            return await service.find_reusable(client, store, config_hash=FORGED_HASH, min_success_rate=0.0)
+            return await stored_policies(client)
         finally:
             await client.close()
 
-    assert asyncio.run(lookup()) is None
+    assert FORGED_HASH not in {row["config_hash"] for row in asyncio.run(candidates())}
     # Reads still return what the service wrote.
     node = store_api.get("/v1/nodes/policy:ur5x4").json()
     assert node["label"] == "Policy" and node["properties"]["sha256"] == committed["sha256"]

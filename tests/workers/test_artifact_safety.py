@@ -14,6 +14,7 @@ import hashlib
 import io
 import pickle
 import zipfile
+from functools import partial
 from pathlib import Path
 
 import neo4j
@@ -21,10 +22,15 @@ import pytest
 from fastapi.testclient import TestClient
 
 from services.core.settings import Settings
+from services.decomposition import marl_spec
+from services.decomposition.models import ResolvedThresholds, ReuseDecision
+from services.decomposition.reuse import choose_policy, stored_policies
+from services.decomposition.semantic import NoEmbeddings
 from services.graph.client import GraphClient
-from services.policies import service
 from services.policies.loader import load_model
+from services.policies.service import artifact_available
 from services.policies.store import ArtifactCorrupt, ArtifactMissing, ArtifactStore
+from tests.decomposition.test_reuse import SPEC
 
 
 class _Boom:
@@ -57,7 +63,7 @@ def test_forged_artifact_uri_is_never_loaded(
     marker = tmp_path / "pwned"
     evil = tmp_path / "evil.zip"
     digest = _evil_zip(evil, marker)
-    config_hash = "f" * 64
+    config_hash = marl_spec.config_hash(SPEC)
     batch = {
         "nodes": [
             {
@@ -68,6 +74,8 @@ def test_forged_artifact_uri_is_never_loaded(
                     "artifact_uri": str(evil),
                     "sha256": digest,
                     "success_rate": 1.0,
+                    "collision_rate": 0.0,
+                    "n_agents": SPEC.n_agents,
                     "config_hash": config_hash,
                 },
             },
@@ -93,14 +101,25 @@ def test_forged_artifact_uri_is_never_loaded(
 
     store = ArtifactStore(worker_settings.artifact_store_dir)
 
-    async def lookup() -> object:
+    async def reuse() -> ReuseDecision:  # what /v1/configure decides, on the planted nodes
         client = GraphClient(worker_settings)
         try:
-            return await service.find_reusable(client, store, config_hash=config_hash, min_success_rate=0.0)
+            return await choose_policy(
+                await stored_policies(client),
+                SPEC,
+                index=NoEmbeddings(),
+                config_id=None,
+                task_ids=set(),
+                thresholds=ResolvedThresholds.resolve(worker_settings, None),
+                available=partial(artifact_available, store),
+            )
         finally:
             await client.close()
 
-    assert asyncio.run(lookup()) is None, "a policy whose artifact is not in the store is never reused"
+    decision = asyncio.run(reuse())
+    assert decision.policy is None, "a policy whose artifact is not in the store is never reused"
+    why = {r.id: r.reasons for r in decision.rejected}
+    assert why["policy:forged"] == ["its artifact is not in this service's store"], why
     with pytest.raises(ArtifactMissing):
         load_model(store, digest)
     # Even a file planted in the store under someone else's digest fails the hash check unread by SB3.
