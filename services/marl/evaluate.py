@@ -171,8 +171,19 @@ class PolicyController:
     def __call__(self, obs: Obs) -> Actions:
         live = [a for a in self.agents if a in obs]
         batch = np.stack([obs[a] for a in live])
-        actions, _ = self.model.predict(batch, deterministic=self.deterministic)
+        actions = self._act(batch) if self.deterministic else self.model.predict(batch)[0]
         return {a: np.asarray(actions[i], dtype=np.float64) for i, a in enumerate(live)}
+
+    def _act(self, batch: NDArray[np.float64]) -> NDArray[np.float32]:
+        """The deterministic action, as ``model.predict`` gives it (the squashed actor mean,
+        rescaled to the action space), without its per-call checks and conversions: a
+        third of a decision's CPU time (docs/marl.md, decision time)."""
+        import torch
+
+        policy = self.model.policy
+        with torch.inference_mode():
+            mean = policy.actor(torch.as_tensor(batch, dtype=torch.float32), deterministic=True)
+        return np.asarray(policy.unscale_action(mean.numpy()))
 
 
 def eval_env_config(

@@ -19,6 +19,7 @@ The policy artifact records the layer it is deployed with (``deployment.safety_l
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -77,26 +78,32 @@ class SafetyLayer:
             self._build()
         return self.checker.pairs(qpos)
 
-    def _anything_near(self) -> bool:
-        """Two arms within ``screen_distance``, or (with ``table``) an arm within half of it
-        of the table."""
+    def _near_pairs(self) -> dict[tuple[int, int], float]:
+        """Every pair within ``screen_distance`` now, with its distance."""
         if id(self.env.model) != self._model_id:
             self._build()
-        near = self.screen.pairs(self.env.data.qpos)
+        return self.screen.pairs(self.env.data.qpos)
+
+    def _anything_near(self, near: dict[tuple[int, int], float]) -> bool:
+        """Two arms within ``screen_distance``, or (with ``table``) an arm within half of it
+        of the table."""
         half = self.config.screen_distance / 2  # one arm alone closes on the table
         return any(b >= 0 or (self.config.table and d < half) for (_, b), d in near.items())
 
-    def _predict(self, act: FloatArray) -> dict[tuple[int, int], float]:
-        """Closest distance of each close pair over the look-ahead with ``act`` held."""
-        if self.config.prediction == "kinematic":
-            return self._predict_kinematic(act)
-        return self._predict_rollout(act)
+    def _predictor(self) -> Callable[[FloatArray], dict[tuple[int, int], float]]:
+        """``act -> `` the closest distance of each close pair over the look-ahead with
+        ``act`` held, in the current configuration."""
+        if self.config.prediction == "rollout":
+            return self._predict_rollout
+        # The commanded joint velocities are linear in the Jacobians of this configuration:
+        # take them once for every command the layer tries in this step.
+        velocities = self.env.joint_velocity_map()
+        return lambda act: self._predict_kinematic(velocities(act))
 
-    def _predict_kinematic(self, act: FloatArray) -> dict[tuple[int, int], float]:
+    def _predict_kinematic(self, qdot: FloatArray) -> dict[tuple[int, int], float]:
         """The same from the commanded joint velocities: ``q(t) = q + t qdot`` at the end of
         each control step of the look-ahead (forward kinematics and a clearance check only)."""
         env = self.env
-        qdot = env.joint_velocities(act)
         dt = env.config.substeps * env.config.physics_dt
         base = env.data.qpos.copy()
         worst: dict[tuple[int, int], float] = {}
@@ -148,15 +155,22 @@ class SafetyLayer:
         """The actions to execute instead of ``act`` (arms x action size)."""
         env = self.env
         self.stats.steps += 1
-        if not self._anything_near():
+        near = self._near_pairs()
+        if not self._anything_near(near):
             return act
         levels = np.zeros(env.n, dtype=np.int64)  # index into (1.0, *scales)
         factors = np.array((1.0, *self.config.scales))
-        now = self._pairs(env.data.qpos)
-        scaled = act
+        # The screen's distances are the clearance checker's (the margin only decides which
+        # pairs are reported), so the pairs inside the clearance now need no second check.
+        now = (
+            {pair: dist for pair, dist in near.items() if dist < self.config.clearance}
+            if self.config.screen_distance >= self.config.clearance
+            else self._pairs(env.data.qpos)
+        )
+        predict = self._predictor()
         for _ in range(env.n * len(factors)):
             scaled = act * factors[levels][:, None]
-            bad = self._violations(self._predict(scaled), now)
+            bad = self._violations(predict(scaled), now)
             if not bad:
                 break
             changed = False

@@ -377,37 +377,49 @@ class MultiUR5Env(ParallelEnv[str, FloatArray, FloatArray]):  # type: ignore[mis
     def joint_velocities(self, act: FloatArray) -> FloatArray:
         """The joint velocities (rad/s, arms x 6) that ``act`` commands in the current
         configuration: the velocity actuators' set points (a look-ahead's kinematics)."""
-        d = self.data
+        return self.joint_velocity_map()(act)
+
+    def joint_velocity_map(self) -> Callable[[FloatArray], FloatArray]:
+        """``act -> joint_velocities(act)`` at the current configuration. The Jacobians and
+        the damped least-squares solve are taken once, so a caller that tries several
+        commands in one configuration (the safety layer) pays for them once."""
         if self.config.action_mode == "joint":
-            qdot = act * MAX_JOINT_SPEED
-        else:
-            vmax = self.config.max_flange_speed
-            if self.config.action_mode == "cylindrical":
-                flange = d.site_xpos[self.flange_ids]
-                rel = np.einsum("nji,nj->ni", self.base_rot, flange - self.base_pos)
-                rad = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-3)
-                cos, sin = rel[:, 0] / rad, rel[:, 1] / rad
-                tang = act[:, 1] * MAX_JOINT_SPEED * rad  # pan rate times radius
-                radial = act[:, 0] * vmax
-                v_local = np.stack(
-                    [radial * cos - tang * sin, radial * sin + tang * cos, act[:, 2] * vmax],
-                    axis=1,
-                )
-            else:
-                v_local = act * vmax
-            v = np.einsum("nij,nj->ni", self.base_rot, v_local)
-            jac = self._jac
-            jacs = np.empty((self.n, 3, 6))
-            for i in range(self.n):
-                mujoco.mj_jacSite(self.model, d, jac, None, int(self.flange_ids[i]))
-                jacs[i] = jac[:, self.dadr[i]]
+            return lambda act: np.asarray(act * MAX_JOINT_SPEED)
+        to_local = self._flange_velocity_local()
+        d = self.data
+        jacs = np.empty((self.n, 3, 6))
+        for i in range(self.n):
+            mujoco.mj_jacSite(self.model, d, self._jac, None, int(self.flange_ids[i]))
+            jacs[i] = self._jac[:, self.dadr[i]]
+        jjt = jacs @ jacs.transpose(0, 2, 1) + self._lam2_eye
+        base_rot = self.base_rot
+
+        def qdot_of(act: FloatArray) -> FloatArray:
+            v = np.einsum("nij,nj->ni", base_rot, to_local(act))
             # Damped least squares: qdot = J^T (J J^T + lambda^2 I)^-1 v, batched over arms.
-            jjt = jacs @ jacs.transpose(0, 2, 1) + self._lam2_eye
             qdot = np.einsum("nji,nj->ni", jacs, np.linalg.solve(jjt, v[:, :, None])[:, :, 0])
             peak = np.max(np.abs(qdot), axis=1, keepdims=True)
             # keep the direction, respect 180 deg/s
-            qdot = qdot * np.minimum(1.0, MAX_JOINT_SPEED / np.maximum(peak, 1e-12))
-        return np.asarray(qdot)
+            return np.asarray(qdot * np.minimum(1.0, MAX_JOINT_SPEED / np.maximum(peak, 1e-12)))
+
+        return qdot_of
+
+    def _flange_velocity_local(self) -> Callable[[FloatArray], FloatArray]:
+        """``act -> `` the flange velocity each arm's base frame is asked for (m/s)."""
+        vmax = self.config.max_flange_speed
+        if self.config.action_mode != "cylindrical":
+            return lambda act: np.asarray(act * vmax)
+        flange = self.data.site_xpos[self.flange_ids]
+        rel = np.einsum("nji,nj->ni", self.base_rot, flange - self.base_pos)
+        rad = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-3)
+        cos, sin = rel[:, 0] / rad, rel[:, 1] / rad
+
+        def local(act: FloatArray) -> FloatArray:
+            tang = act[:, 1] * MAX_JOINT_SPEED * rad  # pan rate times radius
+            radial = act[:, 0] * vmax
+            return np.stack([radial * cos - tang * sin, radial * sin + tang * cos, act[:, 2] * vmax], axis=1)
+
+        return local
 
     # ------------------------------------------------------------ measurements
     def _distances(self) -> FloatArray:

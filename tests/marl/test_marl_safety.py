@@ -14,7 +14,7 @@ from services.marl.evaluate import run_episodes
 from services.marl.motion.clearance import ClearanceChecker
 from services.marl.safety import SafetyLayer, deployed_safety, install_safety_layer
 from services.sim.config import EnvConfig
-from services.sim.env import _READY_FLANGE_ANGLE, MultiUR5Env
+from services.sim.env import _READY_FLANGE_ANGLE, MultiUR5Env, action_size
 from services.sim.scene import LayoutSpec
 
 
@@ -122,8 +122,8 @@ def test_the_kinematic_prediction_follows_the_rollout_as_the_arms_close() -> Non
     rolled, kin = [], []
     while env.agents:
         act = np.stack([ctrl(env.observe())[a] for a in env.possible_agents])
-        rolled.append(rollout._predict(act).get((0, 1), np.inf))
-        kin.append(kinematic._predict(act).get((0, 1), np.inf))
+        rolled.append(rollout._predictor()(act).get((0, 1), np.inf))
+        kin.append(kinematic._predictor()(act).get((0, 1), np.inf))
         _, _, term, _, _ = env.step({a: act[i] for i, a in enumerate(env.possible_agents)})
         if any(term.values()):
             break
@@ -134,3 +134,40 @@ def test_the_kinematic_prediction_follows_the_rollout_as_the_arms_close() -> Non
     assert np.abs(r - k)[separated].max() < 0.002, (r, k)
     assert np.all(k[np.isfinite(r)] <= r[np.isfinite(r)] + 0.002), (r, k)
     assert kinematic.stats.predictions == rollout.stats.predictions
+
+
+def test_the_screen_reports_the_clearance_checkers_distances() -> None:
+    """The layer takes the pairs inside the clearance from the wider screen's contacts
+    instead of a second check: the margin decides which pairs are reported, not their
+    distance. Checked on every step of the head-on approach."""
+    env = _head_on()
+    env.reset(seed=0)
+    for i in range(2):
+        env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
+    mujoco.mj_forward(env.model, env.data)
+    env.targets[:] = np.array([0.0, 0.0, 0.35])
+    env.model.site_pos[env.target_ids] = env.targets
+    ctrl = CylindricalPController(env)
+    clearance, screen = ClearanceChecker(env, 0.05), ClearanceChecker(env, 0.3)
+    close_steps = 0
+    while env.agents:
+        exact = clearance.pairs(env.data.qpos)
+        screened = {p: d for p, d in screen.pairs(env.data.qpos).items() if d < 0.05}
+        assert screened.keys() == exact.keys()
+        assert all(abs(screened[p] - exact[p]) < 1e-9 for p in exact)
+        close_steps += bool(exact)
+        env.step(ctrl(env.observe()))
+    assert close_steps >= 3
+
+
+def test_one_velocity_map_serves_every_command_of_a_configuration() -> None:
+    """``joint_velocity_map`` taken once gives, for each command the layer tries, the joint
+    velocities a step would command (in every action mode)."""
+    rng = np.random.default_rng(0)
+    for mode in ("cylindrical", "task", "joint"):
+        env = MultiUR5Env(EnvConfig(n_arms=2, action_mode=mode))
+        env.reset(seed=1)
+        velocities = env.joint_velocity_map()
+        for _ in range(3):
+            act = rng.uniform(-1, 1, size=(2, action_size(mode)))
+            np.testing.assert_array_equal(velocities(act), env.joint_velocities(act))

@@ -75,10 +75,15 @@ class ClearanceChecker:
         mujoco.mj_collision(self.model, d)
         self.checks += 1
         out: dict[tuple[int, int], float] = {}
-        owners = self.geom_arm[d.contact.geom[: d.ncon]]
-        for (a, b), dist in zip(owners, d.contact.dist[: d.ncon], strict=True):
-            if a == b or dist >= self.margin:
+        n = d.ncon
+        if n == 0:
+            return out
+        owners = self.geom_arm[d.contact.geom[:n]].tolist()
+        # Plain Python over the few contacts: numpy's per-call cost exceeds the work here.
+        for (a, b), gap in zip(owners, d.contact.dist[:n].tolist(), strict=True):
+            if a == b or gap >= self.margin:
                 continue
-            key = (int(max(a, b)), -1) if min(a, b) < 0 else (int(min(a, b)), int(max(a, b)))
-            out[key] = min(float(dist), out.get(key, np.inf))
+            key = (b, -1) if a < 0 else (a, -1) if b < 0 else (a, b) if a < b else (b, a)
+            if gap < out.get(key, np.inf):
+                out[key] = gap
         return out
