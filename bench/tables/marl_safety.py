@@ -178,12 +178,13 @@ def _targets(headline: dict[str, Any] | None, runs: list[dict[str, Any]], ompl: 
         )
     timing = headline.get("decision_time")
     if timing is not None:
-        p = timing["policy_ms"]
+        p, layer, both = timing["policy_ms"], timing["safety_layer_ms"], timing["decision_ms"]
         lines.append(
-            f"* a decision for all {timing['arms']} arms in at most 2 ms: {p['cpu_p50']:.2f} ms p50, "
-            f"{p['cpu_p95']:.2f} ms p95 of thread CPU time ({p['wall_p50']:.2f} / {p['wall_p95']:.2f} ms wall on the "
-            f"shared machine), plus the safety layer's check {timing['safety_layer_ms']['cpu_p50']:.2f} / "
-            f"{timing['safety_layer_ms']['cpu_p95']:.2f} ms: {_mark(p['cpu_p95'] <= 2.0)}"
+            f"* a decision for all {timing['arms']} arms in at most 2 ms, as deployed (policy plus its "
+            f"{timing.get('prediction', 'rollout')} safety layer): {both['cpu_p50']:.2f} ms p50, "
+            f"{both['cpu_p95']:.2f} ms p95 of thread CPU time ({both['wall_p50']:.2f} / {both['wall_p95']:.2f} ms "
+            f"wall on the shared machine); the policy alone {p['cpu_p50']:.2f} / {p['cpu_p95']:.2f} ms, the layer's "
+            f"check {layer['cpu_p50']:.2f} / {layer['cpu_p95']:.2f} ms: {_mark(both['cpu_p95'] <= 2.0)}"
             + (
                 ""
                 if ompl is None
