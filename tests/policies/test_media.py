@@ -76,19 +76,19 @@ def test_store_media_exports_an_onnx_actor_that_acts_like_the_model(tmp_path: Pa
 
 
 def test_the_committed_policies_carry_their_episode_and_onnx(tmp_path: Path) -> None:
-    """Every committed policy that has its media committed (ur5x4_contested, the seed-0
-    policy under the safety layer, has none rendered yet)."""
+    """Every committed policy has its rendered episode and its ONNX actor beside the zip,
+    and the ONNX acts like the zip's model."""
     store = ArtifactStore(tmp_path)
-    with_media = [c for c in COMMITTED if (c.artifact_dir / EPISODE_FILE).is_file()]
-    assert [c.policy_id for c in with_media] == ["policy:ur5x4"]
-    assert committed_media(store, COMMITTED[1].artifact_dir) == {}
-    for committed in with_media:
+    for committed in COMMITTED:
         props = committed_media(store, committed.artifact_dir)
         assert set(props) == {"episode_sha256", "onnx_sha256"}, committed.artifact_dir
         gif = (committed.artifact_dir / EPISODE_FILE).read_bytes()
         assert props["episode_sha256"] == hashlib.sha256(gif).hexdigest() and gif.startswith(b"GIF89a")
         assert store.has(props["onnx_sha256"], "onnx")
-        assert (committed.artifact_dir / ONNX_FILE).is_file()
+        model, _ = load_policy_artifact(committed.artifact_dir)
+        obs = np.random.default_rng(1).uniform(-1, 1, (5, *model.observation_space.shape)).astype(np.float32)
+        expected, _ = model.predict(obs, deterministic=True)
+        assert np.allclose(onnx_actions(committed.artifact_dir / ONNX_FILE, obs), expected, atol=1e-5)
 
 
 def test_the_api_serves_the_episode_and_the_onnx_it_stored(
