@@ -5,12 +5,14 @@
    served by the same process).
 2. A 1,000-node neighbourhood in the graph browser (one Resource with 1,000 Components):
    drawing time, the longest main-thread task and the longest gap between animation
-   frames while it draws; baseline in the same run: a 10-node neighbourhood.
+   frames from the start of the drawing until SETTLE_MS after it; baseline in the same run:
+   a 10-node neighbourhood.
 
 Targets (issue: web console): first paint <= 1 s; the 1,000-node view draws without
-freezing the page, read here as: no main-thread task while it draws is longer than 200 ms,
-the bound web.dev gives for a "good" Interaction to Next Paint (so input is answered within
-it). Wall-clock figures depend on the machine's load, which is recorded.
+freezing the page, read here as: in no run is a main-thread task in that window longer
+than 200 ms (console_browser.NO_FREEZE_MS), the bound web.dev gives for a "good"
+Interaction to Next Paint (so input is answered within it). Wall-clock figures depend on
+the machine's load, which is recorded.
 
     .venv/bin/python bench/bench_console.py --repeats 5
 """
@@ -36,7 +38,7 @@ for _p in (REPO_ROOT, REPO_ROOT / "bench"):
         sys.path.insert(0, str(_p))
 
 from bench_ingest_throughput import BENCH_VAR, bench_neo4j  # noqa: E402
-from console_browser import chromium, first_paint, hub_batch, neighbourhood_render  # noqa: E402
+from console_browser import NO_FREEZE_MS, SETTLE_MS, chromium, first_paint, hub_batch, neighbourhood_render  # noqa: E402
 from worker_stack import API_KEY, api_server  # noqa: E402
 
 from services.cli.graph_commands import default_seed_files  # noqa: E402
@@ -45,7 +47,6 @@ from services.seed.loader import seed_files  # noqa: E402
 
 OUT = REPO_ROOT / "bench" / "results" / "console.json"
 FIRST_PAINT_TARGET_MS = 1000.0
-LONGEST_TASK_TARGET_MS = 200.0
 HUBS = {"resource:console_hub_1000": 1000, "resource:console_hub_10": 10}
 
 
@@ -102,8 +103,10 @@ def main(argv: list[str] | None = None) -> int:
         "first_paint_met": first["console"]["median_first_contentful_paint_ms"] <= FIRST_PAINT_TARGET_MS,
         "neighbourhood": hoods,
         "draw_ratio_1000_to_10": hoods["1000"]["median_render_ms"] / hoods["10"]["median_render_ms"],
-        "longest_task_target_ms": LONGEST_TASK_TARGET_MS,
-        "no_freeze_met": hoods["1000"]["median_longest_task_ms"] <= LONGEST_TASK_TARGET_MS,
+        "longest_task_target_ms": NO_FREEZE_MS,
+        "settle_ms": SETTLE_MS,
+        # Not freezing holds in every run, not in a typical one.
+        "no_freeze_met": hoods["1000"]["max_longest_task_ms"] <= NO_FREEZE_MS,
         "measured_at": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
     args.json.parent.mkdir(parents=True, exist_ok=True)

@@ -32,6 +32,11 @@ FLAGS = (
 AIR_GAPPED = "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1"
 """Every host name except the server's fails to resolve."""
 VIEWPORT = {"width": 1280, "height": 900}
+NO_FREEZE_MS = 200.0
+"""The longest main-thread task allowed while the graph draws: web.dev's bound for a "good"
+Interaction to Next Paint, so input that arrives meanwhile is answered within it."""
+SETTLE_MS = 500
+"""How long after the draw the page is still watched, so a late stall counts too."""
 KEY_ITEM, SCOPE_ITEM = "ikg.apiKey", "ikg.scope"
 """The console's sessionStorage items (services/console/static/js/api.js)."""
 
@@ -116,18 +121,19 @@ def neighbourhood_render(
     context: BrowserContext, console_url: str, node_id: str, *, key: str, limit: int, scope: str = "read"
 ) -> dict[str, Any]:
     """Open the graph browser on ``node_id`` with ``limit`` neighbours; how long drawing took
-    and how responsive the page stayed (longest task, longest gap between frames)."""
+    and how responsive the page stayed while it drew and for SETTLE_MS after (longest task,
+    longest gap between frames)."""
     page = with_key(context.new_page(), key, scope)
     page.add_init_script(MONITOR)
     page.goto(f"{console_url}#/graph/{node_id.replace(':', '%3A')}?limit={limit}")
     canvas = page.wait_for_selector("#graph-canvas[data-render-ms]", timeout=120_000)
     assert canvas is not None
-    page.wait_for_timeout(500)  # frames after the draw, so a late stall is counted too
+    page.wait_for_timeout(SETTLE_MS)
     perf: dict[str, Any] = page.evaluate(
         """() => {
-          // Only what overlaps the drawing (first mark to last), not loading the page.
+          // What overlaps the drawing and the settling time after it, not loading the page.
           const start = performance.getEntriesByName("ikg:draw-start")[0].startTime;
-          const end = performance.getEntriesByName("ikg:draw-end").at(-1).startTime;
+          const end = performance.now();
           const overlaps = (x) => x.start + x.duration >= start && x.start <= end;
           const during = (xs) => xs.filter(overlaps).map((x) => x.duration);
           return { tasks: during(window.__ikgPerf.longTasks), gaps: during(window.__ikgPerf.frameGaps) };
@@ -137,7 +143,6 @@ def neighbourhood_render(
     result = {
         "nodes_drawn": int(canvas.get_attribute("data-nodes") or 0),
         "render_ms": float(canvas.get_attribute("data-render-ms") or "nan"),
-        "slices": int(canvas.get_attribute("data-slices") or 0),
         "longest_task_ms": max(tasks, default=0.0),
         "blocking_ms": sum(max(0.0, t - 50.0) for t in tasks),
         "long_tasks": len(tasks),

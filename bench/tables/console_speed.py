@@ -42,12 +42,13 @@ def render(results_dir: Path) -> str:
                 "longest task (median)",
                 "longest task (max)",
                 "longest frame gap",
-                "frames while drawing",
+                f"frames (drawing + {data['settle_ms']} ms)",
             ],
             draws,
         )  # fmt: skip
         + f"\nTarget for 1,000 neighbours, no main-thread task over {data['longest_task_target_ms']:.0f} ms "
-        f"while drawing: {_verdict(data['no_freeze_met'])} "
+        f"in any run, from the start of the drawing until {data['settle_ms']} ms after it: "
+        f"{_verdict(data['no_freeze_met'])} "
         f"(drawing 1,000 takes {data['draw_ratio_1000_to_10']:.1f}× the time of 10). "
         f"{data['repeats']} runs each in headless Chromium on {data['machine']['cpus']} cores at a load average "
         f"of {load_avg[0]:.1f} to {load_avg[1]:.1f}, measured {data['measured_at'][:10]}. "

@@ -22,7 +22,7 @@ CONTENT_SECURITY_POLICY = "; ".join(
     (
         "default-src 'self'",
         "script-src 'self'",
-        # Cytoscape and uPlot size their elements through inline style attributes.
+        # uPlot sizes its elements, and a label chip takes its colour, through inline style attributes.
         "style-src 'self' 'unsafe-inline'",
         # Episodes, curves and downloads are fetched with the key, then shown from blob: URLs.
         "img-src 'self' blob: data:",

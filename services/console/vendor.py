@@ -39,10 +39,7 @@ class Library:
         return f"{self.name}-{self.version}"
 
 
-LIBRARIES = (
-    Library("cytoscape", "3.35.0", ("dist/cytoscape.esm.min.mjs",), used_for="node-link views (graph browser)"),
-    Library("uplot", "1.6.32", ("dist/uPlot.esm.js", "dist/uPlot.min.css"), used_for="learning curves"),
-)
+LIBRARIES = (Library("uplot", "1.6.32", ("dist/uPlot.esm.js", "dist/uPlot.min.css"), used_for="learning curves"),)
 
 
 def sha256_file(path: Path) -> str:

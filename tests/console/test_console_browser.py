@@ -89,10 +89,10 @@ def test_the_key_is_entered_with_the_keyboard_and_every_view_is_labelled(
     expect(page).to_have_url(re.compile(r"#/task$"))  # the hash stays the view's
     skip.focus()
     reached = []
-    for _ in range(6):
+    for _ in range(7):
         page.keyboard.press("Tab")
         reached.append(page.evaluate("document.activeElement.textContent"))
-    assert reached[:4] == ["Task", "Jobs", "Graph", "Quality"], reached
+    assert reached[:5] == ["Task", "Jobs", "Policies", "Graph", "Quality"], reached
     for _ in range(len(reached) - 1 - reached.index("Graph")):
         page.keyboard.press("Shift+Tab")
     assert page.evaluate("document.activeElement.textContent") == "Graph"
@@ -100,7 +100,8 @@ def test_the_key_is_entered_with_the_keyboard_and_every_view_is_labelled(
     expect(page).to_have_url(re.compile(r"#/graph$"))
     expect(page.get_by_label("Search nodes")).to_be_focused()
     assert page.get_by_role("link", name="Graph").get_attribute("aria-current") == "page"
-    for view, ready in (("jobs", "#jobs-list[aria-busy=false]"), ("quality", "table.facts")):
+    views = (("jobs", "#jobs-list[aria-busy=false]"), ("policies", "#policies-list"), ("quality", "table.facts"))
+    for view, ready in views:
         page.evaluate(f"location.hash = '#/{view}'")
         wait_view(page, ready)
         assert_every_control_labelled(page)
@@ -169,7 +170,7 @@ def test_nothing_is_requested_from_another_host(console_stack: ConsoleStack, chr
     page.wait_for_timeout(500)
     assert outside == [], outside
     assert seen and all(u.startswith((local, "data:", "blob:")) for u in seen), seen
-    assert any("/vendor/cytoscape-3.35.0/" in u for u in seen) and any("/vendor/uplot-1.6.32/" in u for u in seen)
+    assert any("/vendor/uplot-1.6.32/" in u for u in seen)
     page.close()
 
 
@@ -317,7 +318,47 @@ def test_the_policy_view_plays_its_episode_and_offers_both_downloads(
     page.close()
 
 
-def test_a_1000_node_neighbourhood_is_drawn_in_slices_and_the_page_keeps_answering(
+def current_view(page: Page) -> list[str]:
+    """The navigation links marked as the current page."""
+    return page.locator("nav a[aria-current=page]").all_inner_texts()
+
+
+def test_the_policies_list_opens_each_policy_and_the_navigation_marks_where_the_user_is(
+    console_stack: ConsoleStack, chromium: Any, shots: Path
+) -> None:
+    with console_stack.api(READ_KEY) as api:
+        stored = api.get("/v1/nodes", params={"label": "Policy", "limit": 100}).json()["items"]
+    assert {"policy:ur5x4", "policy:ur5x4_contested"} <= {p["id"] for p in stored}
+    page = open_console(chromium, console_stack, READ_KEY)
+    page.goto(f"{console_stack.console}#/policies")
+    wait_view(page, "#policies-list")
+    assert current_view(page) == ["Policies"]
+    listing = page.locator("#policies-list tbody tr")
+    expect(listing).to_have_count(len(stored))
+
+    def row(policy_id: str) -> Any:
+        return listing.filter(has=page.get_by_text(policy_id, exact=True))
+
+    for policy in stored:
+        expect(row(policy["id"])).to_contain_text(f"{round(100 * policy['properties']['success_rate'])} %")
+    shot(page, shots, "policies")
+    name = next(p["properties"]["name"] for p in stored if p["id"] == "policy:ur5x4")
+    row("policy:ur5x4").get_by_role("link", name=name, exact=True).click()
+    wait_view(page, "#policy-metrics")
+    expect(page).to_have_url(re.compile(r"#/policies/policy%3Aur5x4$"))
+    assert current_view(page) == ["Policies"]  # a policy's page belongs to the policies
+    for hash_, ready, nav in (
+        ("#/jobs", "#jobs-list[aria-busy=false]", "Jobs"),
+        ("#/graph/resource%3Aur5", "#graph-canvas[data-render-ms]", "Graph"),
+        ("#/task", "#task-form", "Task"),
+    ):
+        page.evaluate(f"location.hash = '{hash_}'")
+        wait_view(page, ready)
+        assert current_view(page) == [nav], hash_
+    page.close()
+
+
+def test_a_1000_node_neighbourhood_is_drawn_without_freezing_the_page(
     console_stack: ConsoleStack, chromium: Any, shots: Path
 ) -> None:
     """Last in this module: the hub it ingests stays in the graph the other tests share."""
@@ -326,9 +367,9 @@ def test_a_1000_node_neighbourhood_is_drawn_in_slices_and_the_page_keeps_answeri
         assert api.post("/v1/ingest", json=browser.hub_batch(hub, n)).status_code == 200
     result = browser.neighbourhood_render(chromium, console_stack.console, hub, key=READ_KEY, limit=n)
     assert result["nodes_drawn"] == n + 1, result
-    # The drawing yields to the browser between slices (nodes, then edges, a slice per
-    # animation frame in graph_view.js), so frames are painted while it comes in.
-    assert result["slices"] > 2 and result["frames"] >= result["slices"], result
+    # No main-thread task while it draws (and for a moment after) is long enough to leave
+    # input unanswered: the longest, as the browser's long-task observer reports it.
+    assert result["longest_task_ms"] <= browser.NO_FREEZE_MS, result
     # And it answers the keyboard afterwards: expanding a part from the table selects it.
     page = open_console(chromium, console_stack, READ_KEY)
     page.goto(f"{console_stack.console}#/graph/{hub.replace(':', '%3A')}?limit={n}")

@@ -30,7 +30,7 @@ def test_console_redirects_to_its_index_with_a_strict_policy(api: TestClient) ->
 
 
 def test_modules_are_served_as_javascript(api: TestClient) -> None:
-    for path in ("js/app.js", "vendor/cytoscape-3.35.0/cytoscape.esm.min.mjs", "vendor/uplot-1.6.32/uPlot.esm.js"):
+    for path in ("js/app.js", "js/widgets/graph_view.js", "vendor/uplot-1.6.32/uPlot.esm.js"):
         response = api.get(f"/console/{path}")
         assert response.status_code == 200, path
         assert response.headers["content-type"].split(";")[0] == "text/javascript", path
@@ -57,7 +57,7 @@ def test_vendored_files_match_the_manifest_with_their_licences() -> None:
     listed = {path for lib in recorded.values() for path in lib["files"]}
     assert on_disk == listed, "vendor/ holds files the manifest does not list (or misses some)"
     for lib in recorded.values():
-        # Both are MIT-licensed: the licence text travels with the files.
+        # MIT-licensed: the licence text travels with the files.
         assert lib["licence"] in lib["files"]
         assert "Permission is hereby granted" in (vendor / lib["licence"]).read_text()
         for path, digest in lib["files"].items():

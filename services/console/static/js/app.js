@@ -10,6 +10,7 @@ const VIEWS = {
   task: () => import("./views/task.js"),
   jobs: () => import("./views/jobs.js"),
   job: () => import("./views/job.js"),
+  policies: () => import("./views/policies.js"),
   policy: () => import("./views/policy.js"),
   graph: () => import("./views/graph.js"),
   node: () => import("./views/node.js"),
@@ -18,7 +19,7 @@ const VIEWS = {
 
 // #/<first>[/<id>] -> view name; an id turns a list view into its item view.
 const ITEM_VIEW = { jobs: "job", policies: "policy", graph: "node" };
-const NAV_OF = { job: "jobs", policy: "task", node: "graph" };
+const NAV_OF = { job: "jobs", policy: "policies", node: "graph" };
 
 let stopCurrent = null;
 let renderCount = 0;

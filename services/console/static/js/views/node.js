@@ -8,7 +8,13 @@ import { graphView } from "../widgets/graph_view.js";
 
 export const title = (id) => id;
 
-const LISTED = 200; // rows in the neighbour table; the drawing holds all of them
+// Rows of the neighbour table added at a time ("Show more" adds the next ones); the drawing
+// holds all of them. Laying out a table costs time in its row count, and a few hundred rows
+// at once is a long task on a busy machine.
+const LISTED = 50;
+
+// Lets the browser paint and answer input before more work: a new task, not a microtask.
+const nextTask = () => new Promise((resolve) => setTimeout(resolve));
 
 export function propertyRows(properties) {
   return Object.entries(properties || {})
@@ -103,28 +109,46 @@ export async function render(main, { id, query }) {
       status.textContent =
         `${hood.neighbors.length} neighbour(s) of ${nodeId}, ${added.nodes} new; ${hood.edges.length} edge(s)` +
         `${hood.edges_truncated ? " (more not shown)" : ""}; drawn in ${Math.round(added.ms)} ms.`;
-      if (nodeId === node.id) listNeighbours(hood);
       view.select(nodeId);
       showSelected(nodeId);
+      if (nodeId === node.id) {
+        await nextTask(); // the drawing is on screen before the table is built
+        listNeighbours(hood);
+      }
     } catch (error) {
       status.replaceChildren(problemBox(error));
     }
   }
 
+  function neighbourRow(n) {
+    return [
+      link(route("graph", n.id), String(n.properties?.name ?? n.id)),
+      chip(n.label),
+      String(n.distance),
+      h("button", { type: "button", class: "small", onclick: () => expand(n.id) }, "Expand"),
+    ];
+  }
+
   function listNeighbours(hood) {
-    clear(listing).append(
-      table(
-        `Neighbours (${hood.neighbors.length}${hood.neighbors.length > LISTED ? `, first ${LISTED} listed` : ""})`,
-        ["Name", "Label", "Hops", ""],
-        hood.neighbors.slice(0, LISTED).map((n) => [
-          link(route("graph", n.id), String(n.properties?.name ?? n.id)),
-          chip(n.label),
-          String(n.distance),
-          h("button", { type: "button", class: "small", onclick: () => expand(n.id) }, "Expand"),
-        ]),
-        { class: "results" },
-      ),
-    );
+    const all = hood.neighbors;
+    const listed = table(null, ["Name", "Label", "Hops", ""], [], { class: "results" });
+    const caption = h("caption");
+    listed.prepend(caption);
+    const body = listed.querySelector("tbody");
+    const more = h("button", { type: "button", id: "more-neighbours" });
+    function showMore() {
+      const shown = body.rows.length;
+      for (const cells of all.slice(shown, shown + LISTED).map(neighbourRow)) {
+        body.append(h("tr", null, cells.map((cell) => h("td", null, cell))));
+      }
+      const count = body.rows.length;
+      caption.textContent = `Neighbours (${all.length}${count < all.length ? `, first ${count} listed` : ""})`;
+      more.textContent = `Show ${Math.min(LISTED, all.length - count)} more`;
+      if (count >= all.length) more.remove();
+    }
+    more.addEventListener("click", showMore);
+    clear(listing).append(listed, more);
+    showMore();
   }
 
   controls.addEventListener("submit", (event) => {
