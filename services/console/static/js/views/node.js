@@ -106,8 +106,10 @@ export async function render(main, { id, query }) {
       });
       for (const n of hood.neighbors) if (!known.has(n.id)) known.set(n.id, n);
       const added = await view.addNeighborhood(hood);
+      const nearest = hood.neighbors_truncated ? " (the nearest; the limit left more out)" : "";
       status.textContent =
-        `${hood.neighbors.length} neighbour(s) of ${nodeId}, ${added.nodes} new; ${hood.edges.length} edge(s)` +
+        `${hood.neighbors.length} neighbour(s) of ${nodeId}${nearest}, ` +
+        `${added.nodes} new; ${hood.edges.length} edge(s)` +
         `${hood.edges_truncated ? " (more not shown)" : ""}; drawn in ${Math.round(added.ms)} ms.`;
       view.select(nodeId);
       showSelected(nodeId);

@@ -17,6 +17,7 @@ const RING_GAP = 110; // px between rings
 const RING_CAPACITY = 120; // most nodes on one ring
 const RADIUS = 8; // a node's radius, px at zoom 1
 const CENTRE_RADIUS = 13;
+const MARKED_PX = { centre: 6, selected: 5, ring: 2 }; // the centre and the selection stay visible zoomed out
 const HIT_SLACK = 3; // px around a node that still hits it
 const LABELLED_EDGES = 80; // above this many edges, types show on selection only
 const NAMED_NODES = 300; // above this many nodes, names show on selection only
@@ -94,7 +95,9 @@ function link(state, a, b) {
 }
 
 function radiusOf(state, node) {
-  return state.centres.has(node.id) ? CENTRE_RADIUS : RADIUS;
+  if (state.centres.has(node.id)) return Math.max(CENTRE_RADIUS, MARKED_PX.centre / state.zoom);
+  if (state.selected === node.id) return Math.max(RADIUS, MARKED_PX.selected / state.zoom);
+  return RADIUS;
 }
 
 function drawEdges(ctx, state, labelled) {
@@ -156,7 +159,7 @@ function drawNodes(ctx, state, named) {
     ctx.fillStyle = colour;
     ctx.fill(path);
   }
-  ctx.lineWidth = 3;
+  ctx.lineWidth = Math.max(3, MARKED_PX.ring / state.zoom);
   for (const id of state.centres) ring(ctx, state, id, COLOURS.centre);
   if (state.selected) ring(ctx, state, state.selected, COLOURS.selected);
   // Names: on small views all of them; on large ones the centres, the selection and its
