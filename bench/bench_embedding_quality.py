@@ -36,7 +36,7 @@ sys.path.insert(0, str(REPO / "bench"))
 from services.core.results import add_output_options, output_path  # noqa: E402
 from services.embedding.config import EmbeddingConfig  # noqa: E402
 from services.embedding.evaluate import filtered_ranks, summarise, translation_scorers  # noqa: E402
-from services.embedding.service import holdout_split  # noqa: E402
+from services.embedding.lifecycle import holdout_split  # noqa: E402
 from services.embedding.store import NodeRow, graph_from_rows  # noqa: E402
 from services.embedding.train import GraphData, train  # noqa: E402
 from services.embedding.triples import graph_from_triples, index_triples, read_triples  # noqa: E402

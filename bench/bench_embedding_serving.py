@@ -34,7 +34,7 @@ from bench_ingest_throughput import generate_graph, to_batches  # noqa: E402
 from services.core.results import add_output_options, measured_args, output_path  # noqa: E402
 from services.core.settings import Settings  # noqa: E402
 from services.embedding.config import EmbeddingConfig  # noqa: E402
-from services.embedding.service import train_model  # noqa: E402
+from services.embedding.lifecycle import train_model  # noqa: E402
 from services.graph.client import GraphClient  # noqa: E402
 from services.ingest.writer import ingest  # noqa: E402
 

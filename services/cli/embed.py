@@ -52,7 +52,7 @@ def train(
 ) -> None:
     """Train on the IKG in Neo4j, write the embeddings back and record the model."""
     from services.core.settings import get_settings
-    from services.embedding.service import train_model
+    from services.embedding.lifecycle import train_model
     from services.graph.client import GraphClient, GraphUnavailable
 
     config = build_config(seed, epochs, dim, overrides)
@@ -125,8 +125,8 @@ def ensure_trained(settings: Any) -> None:
 def status() -> None:
     """The current model and how many nodes are newer than it."""
     from services.core.settings import get_settings
-    from services.embedding.service import ModelRecordInvalid, NoEmbeddingModel
-    from services.embedding.service import status as get_status
+    from services.embedding import ModelRecordInvalid, NoEmbeddingModel
+    from services.embedding.lifecycle import status as get_status
     from services.graph.client import GraphClient
 
     async def run() -> Any:
@@ -155,8 +155,8 @@ def refresh() -> None:
     """Re-embed the stale nodes (added, edited, or with edges added or removed since their
     embedding) and their neighbours, without retraining."""
     from services.core.settings import get_settings
-    from services.embedding.service import ModelUnusable, NoEmbeddingModel
-    from services.embedding.service import refresh as run_refresh
+    from services.embedding import ModelUnusable, NoEmbeddingModel
+    from services.embedding.inductive import refresh as run_refresh
     from services.graph.client import GraphClient
 
     settings = get_settings()
@@ -227,7 +227,7 @@ def eval_ikg(
 
     from services.core.settings import get_settings
     from services.embedding import store
-    from services.embedding.service import evaluate_holdout
+    from services.embedding.lifecycle import evaluate_holdout
     from services.graph.client import GraphClient
 
     config = build_config(seed, epochs, dim, overrides)

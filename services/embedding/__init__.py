@@ -2,8 +2,12 @@
 written back to Neo4j with a cosine vector index, and the semantic searches built on
 them (Eq. 2 translation search, Eq. 3 cosine max-probability match, SEM_D).
 
-Service API (all ``async``, keyword-only after the client; ``services.embedding.service``)
------------------------------------------------------------------------------------------
+Service API (all ``async``, keyword-only after the client)
+----------------------------------------------------------
+
+Three modules: ``lifecycle`` (train with persistence, load and activate a model),
+``inductive`` (encode nodes and texts the model has not seen, refresh) and ``search``
+(the semantic searches).
 
 Training and status::
 
@@ -72,42 +76,40 @@ from typing import Any
 
 # Imported on first use (PEP 562): the API and CLI import this package at start-up, and
 # torch takes seconds to import, which only the embedding code paths should pay.
-_LAZY = {"EmbeddingConfig": "services.embedding.config"}
+_MODULES = {
+    "services.embedding.config": ["EmbeddingConfig"],
+    "services.embedding.artifacts": ["ModelArtifactInvalid", "ModelArtifactMissing", "ModelUnusable"],
+    "services.embedding.store": ["NoEmbeddingModel"],
+    "services.embedding.lifecycle": [
+        "EmbeddingStatus",
+        "ModelInfo",
+        "ModelRecordInvalid",
+        "current_model",
+        "status",
+        "train_model",
+        "trained_model",
+    ],
+    "services.embedding.inductive": ["NewNode", "RefreshResult", "embed_new", "embed_text", "node_vectors", "refresh"],
+    "services.embedding.search": [
+        "Hit",
+        "SearchResult",
+        "Source",
+        "UnknownRelation",
+        "cosine",
+        "cosine_score",
+        "maxprob_search",
+        "nearest",
+        "semantic_similarity",
+        "translation_search",
+    ],
+}
+_LAZY = {name: module for module, names in _MODULES.items() for name in names}
 
 
 def __getattr__(name: str) -> Any:
-    if name in __all__:
-        return getattr(import_module(_LAZY.get(name, "services.embedding.service")), name)
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name]), name)
     raise AttributeError(f"module 'services.embedding' has no attribute {name!r}")
 
 
-__all__ = [
-    "EmbeddingConfig",
-    "EmbeddingStatus",
-    "Hit",
-    "ModelArtifactInvalid",
-    "ModelArtifactMissing",
-    "ModelInfo",
-    "ModelRecordInvalid",
-    "ModelUnusable",
-    "NewNode",
-    "NoEmbeddingModel",
-    "RefreshResult",
-    "SearchResult",
-    "Source",
-    "UnknownRelation",
-    "cosine",
-    "cosine_score",
-    "current_model",
-    "embed_new",
-    "embed_text",
-    "maxprob_search",
-    "nearest",
-    "node_vectors",
-    "refresh",
-    "semantic_similarity",
-    "status",
-    "train_model",
-    "trained_model",
-    "translation_search",
-]
+__all__ = sorted(_LAZY)

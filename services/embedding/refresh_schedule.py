@@ -6,7 +6,7 @@ removed edge changes the degree stored with the embedding, see
 ``cypher/embedding/stale_nodes.cypher``). Searches stay correct meanwhile, since a node
 without a current embedding is embedded on the fly (the inductive path), but only nodes
 with a current embedding are in the vector index. So after an ingest the API asks for a
-refresh, :func:`services.embedding.service.refresh`, which re-embeds the stale nodes and
+refresh, :func:`services.embedding.inductive.refresh`, which re-embeds the stale nodes and
 their neighbours with the trained weights (no retraining).
 
 Debounced: the first ingest of a burst sets a Redis key (``SET NX``) and publishes one
@@ -89,7 +89,7 @@ class RefreshScheduler:
 
 def run_scheduled_refresh(settings: Settings) -> dict[str, Any]:
     """The worker side: clear the pending key, then refresh. Blocking (one event loop)."""
-    from services.embedding.service import ModelUnusable, NoEmbeddingModel, refresh
+    from services.embedding import ModelUnusable, NoEmbeddingModel, refresh
 
     redis.Redis.from_url(settings.redis_url, socket_timeout=5).delete(PENDING_KEY)
 

@@ -1,7 +1,7 @@
 """Training of the encoder + TransE model on an in-memory graph: pure, seeded, reproducible.
 
-Neo4j access lives in :mod:`services.embedding.service`; this module only sees arrays,
-so the same code trains on the IKG and on any triple files (``ikg embed eval``).
+Neo4j access lives in :mod:`services.embedding.store`; this module only sees arrays, so
+the same code trains on the IKG and on any triple files (``ikg embed eval``).
 :mod:`services.embedding.model` (and so PyTorch Geometric, a few CPU-seconds to import)
 is imported by the functions that build, train or run a model, not by this module: the
 modules that only carry ``GraphData`` or stored vectors stay light.

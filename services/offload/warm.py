@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import torch
 
-import services.embedding.service
+import services.embedding.search  # imports lifecycle and inductive too
 import services.quality.checks  # noqa: F401
 from services.core.settings import Settings
 from services.extraction.models import TextDocument

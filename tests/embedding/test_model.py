@@ -70,7 +70,7 @@ def test_relation_types_change_the_relation_aware_encoding_only() -> None:
 def test_serving_and_cli_modules_do_not_import_pyg() -> None:
     """PyG costs a few CPU-seconds to import: only building, loading or running a model
     pays it, never the API's start-up, ``ikg --help`` or the modules that serve vectors."""
-    modules = "services.api.app, services.cli.main, services.embedding.service, services.embedding.triples"
+    modules = "services.api.app, services.cli.main, services.embedding.search, services.embedding.triples"
     code = f"import sys, {modules}; print('torch_geometric' in sys.modules)"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=600)
     assert done.stdout.strip() == "False"

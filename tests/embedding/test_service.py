@@ -139,7 +139,7 @@ def test_inductive_embedding_of_an_existing_node_equals_its_stored_one(trained_s
     async def work(client: GraphClient) -> tuple[np.ndarray, np.ndarray]:
         model = await current_model(client)
         stored = await store.node_embeddings(client, ["component:ur5:gripper"], version=model.version)
-        from services.embedding.service import embed_around
+        from services.embedding.inductive import embed_around
 
         computed, _ = await embed_around(client, model, centers=["component:ur5:gripper"])
         return np.asarray(stored["component:ur5:gripper"]["embedding"]), computed["component:ur5:gripper"]

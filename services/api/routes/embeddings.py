@@ -21,17 +21,17 @@ async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
     the embedding store and verify (else `detail` says why); `stale_nodes` counts the nodes whose
     embedding is missing or out of date (added, edited, or with edges added or removed
     since it was computed) until `ikg embed refresh` runs."""
-    from services.embedding import service, store  # torch is imported on first use
+    from services.embedding import artifacts, lifecycle, store  # torch is imported on first use
 
     try:
-        st = await service.status(client)
-    except (service.NoEmbeddingModel, service.ModelRecordInvalid) as exc:
+        st = await lifecycle.status(client)
+    except (store.NoEmbeddingModel, lifecycle.ModelRecordInvalid) as exc:
         return EmbeddingStatusOut(model=None, stale_nodes=await store.stale_count(client, version=-1), detail=str(exc))
     m = st.model
     try:
-        await service.trained_model(client, m)
+        await lifecycle.trained_model(client, m)
         usable, detail = True, None
-    except service.ModelUnusable as exc:
+    except artifacts.ModelUnusable as exc:
         usable, detail = False, str(exc)
     return EmbeddingStatusOut(
         model=EmbeddingModelOut(

@@ -79,19 +79,19 @@ async def semantic_query(
     with `threshold` (default from the server's settings). A text source, or a node added
     after training, is embedded from its features and neighbours without retraining.
     The answer names the embedding version it used."""
-    from services.embedding import service  # torch is imported on the first semantic query
+    from services.embedding import artifacts, lifecycle, search, store  # torch is imported on the first semantic query
 
     violations = _check_limits(
         query, max_top_k=settings.embedding_max_top_k, max_text=settings.embedding_max_text_length, client=client
     )
     if violations:
         return problem(422, "Invalid request", f"{len(violations)} violation(s)", violations=violations)
-    source = service.Source(node_id=query.source.id, text=query.source.text, label=query.source.label or "")
+    source = search.Source(node_id=query.source.id, text=query.source.text, label=query.source.label or "")
     threshold = query.threshold if query.threshold is not None else settings.embedding_threshold
     try:
-        model = await service.current_model(client)
+        model = await lifecycle.current_model(client)
         if query.relation is not None:
-            result = await service.translation_search(
+            result = await search.translation_search(
                 client,
                 source=source,
                 relation=query.relation,
@@ -101,7 +101,7 @@ async def semantic_query(
                 model=model,
             )
         else:
-            result = await service.maxprob_search(
+            result = await search.maxprob_search(
                 client,
                 source=source,
                 target_label=query.target_label,
@@ -110,11 +110,11 @@ async def semantic_query(
                 exact=query.exact,
                 model=model,
             )
-    except service.NoEmbeddingModel:
+    except store.NoEmbeddingModel:
         return no_model_problem()
-    except service.ModelUnusable as exc:
+    except artifacts.ModelUnusable as exc:
         return unusable_model_problem(exc)
-    except service.UnknownRelation as exc:
+    except search.UnknownRelation as exc:
         return problem(
             422,
             "Invalid request",
