@@ -1,7 +1,8 @@
 """Relation extraction between mentions of one sentence, typed by the ontology.
 
 Surface patterns (always): for each rule, a mention takes the nearest earlier mention
-of the rule's labels (in the rule's label priority) and the rule fires if the words in
+of the rule's labels (in the rule's label priority; the rules are data,
+``data/relation_rules.yaml``) and the rule fires if the words in
 between carry one of its triggers, or, for adjacency rules, are only a few words with
 no clause break. Dependency patterns (only when the pipeline has a parser): a task verb's
 subject and object. Every edge is checked against the ontology's allowed endpoint labels
@@ -14,11 +15,14 @@ import re
 from bisect import bisect_left
 from collections import defaultdict
 from dataclasses import dataclass
+from pathlib import Path
 
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictInt, StrictStr, ValidationError
 from spacy.tokens import Doc, Span
 
 from services.extraction.models import Mention, Relation
-from services.ontology import get_ontology
+from services.ontology import Ontology, get_ontology
 
 EXTRACTOR_SURFACE = "surface-patterns/1"
 EXTRACTOR_DEPENDENCY = "dependency-patterns/1"
@@ -26,169 +30,73 @@ CLAUSE_BREAK = frozenset({";", ":", ".", "!", "?", "(", ")"})
 NUMBER_WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8}
 
 
-@dataclass(frozen=True)
-class Rule:
-    type: str
-    left: tuple[str, ...]
+RULES_FILE = Path(__file__).with_name("data") / "relation_rules.yaml"
+
+
+class Rule(BaseModel):
+    """One surface rule of ``data/relation_rules.yaml`` (the file explains the fields)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    type: StrictStr
+    left: tuple[StrictStr, ...] = Field(min_length=1)
     """Labels of the earlier mention, in priority order (nearest of the first label wins)."""
-    right: frozenset[str]
-    triggers: tuple[str, ...] = ()
+    right: frozenset[StrictStr] = Field(min_length=1)
+    triggers: tuple[StrictStr, ...] = ()
     """Phrases of which one must occur between the two mentions; empty = adjacency rule."""
-    max_gap: int = 8
-    reverse: bool = False
+    max_gap: StrictInt = Field(ge=0)
+    reverse: StrictBool = False
     """The edge goes from the later mention to the earlier one."""
-    forbid: tuple[str, ...] = ()
+    forbid: tuple[StrictStr, ...] = ()
     """Phrases that must not occur in between (adjacency rules)."""
-    confidence: float = 0.8
-    breaks_ok: frozenset[str] = frozenset()
+    confidence: float = Field(default=0.8, ge=0.0, le=1.0)
+    breaks_ok: frozenset[StrictStr] = frozenset()
     """Clause-break tokens this rule may cross ("Maintenance: lubricate ...")."""
 
 
-def _labels(*names: str) -> frozenset[str]:
-    return frozenset(names)
+class RelationRulesInvalid(ValueError):
+    """``relation_rules.yaml`` is malformed; the message names the rule and the field."""
 
 
-_OBJECT_STOPS = ("with", "using", "by", "before", "after", "then", "requires", "require", "and", "while", "in", "at")
+def _check_ontology(rule: Rule, ontology: Ontology) -> list[str]:
+    problems = [] if rule.type in ontology.relationships else [f"type {rule.type!r} is not a relationship type"]
+    problems += [
+        f"label {label!r} is not in the ontology"
+        for label in (*rule.left, *sorted(rule.right))
+        if label not in ontology.labels
+    ]
+    problems += [
+        f"breaks_ok {token!r} is not a clause break" for token in sorted(rule.breaks_ok) if token not in CLAUSE_BREAK
+    ]
+    return problems
 
-# Priority order: the first rule that links a pair wins.
-RULES: tuple[Rule, ...] = (
-    Rule(
-        "PRECEDES", ("Task",), _labels("Task"), ("before", "then", "prior to", "followed by", "afterwards", "next"), 14
-    ),
-    Rule("PRECEDES", ("Task",), _labels("Task"), ("after", "once"), 14, reverse=True),
-    Rule(
-        "REQUIREMENT",
-        ("Task", "ObjectEntity"),
-        _labels("EnvironmentFactor", "Resource", "TaskSpace", "Constraint", "ObjectTemplate"),
-        ("require", "requires", "required", "need", "needs", "needed", "demand", "demands", "calls for", "only"),
-        10,
-    ),
-    Rule(
-        "REQUIREMENT",
-        ("Resource", "EnvironmentFactor", "TaskSpace", "Constraint", "ObjectTemplate"),
-        _labels("Task"),
-        ("required for", "needed for", "required to", "needed to", "necessary for", "required during"),
-        8,
-        reverse=True,
-    ),
-    Rule(
-        "CONSTRAINED_BY",
-        ("Task", "Resource", "Component"),
-        _labels("Constraint"),
-        ("must", "keep", "keeps", "respect", "observe", "limited", "subject", "within", "exceed", "maintain", "below"),
-        10,
-    ),
-    Rule(
-        "CONFLICTS_WITH",
-        ("Resource", "Component", "Task"),
-        _labels("Resource", "Component", "Task"),
-        ("conflicts with", "conflict with", "cannot be used with", "interferes with", "collides with", "incompatible"),
-        8,
-    ),
-    Rule(
-        "CAN_USE",
-        ("Resource",),
-        _labels("Component"),
-        (
-            "can use",
-            "uses",
-            "use",
-            "mount",
-            "mounts",
-            "switches to",
-            "swaps",
-            "changes to",
-            "can be fitted",
-            "picks up",
-        ),
-        8,
-    ),
-    Rule(
-        "HAS_COMPONENT",
-        ("Resource", "Component"),
-        _labels("Component"),
-        (
-            "has",
-            "have",
-            "with",
-            "equipped",
-            "features",
-            "consists",
-            "comprises",
-            "includes",
-            "'s",
-            "fitted",
-            "contains",
-        ),
-        14,
-    ),
-    Rule(
-        "HAS_COMPONENT",
-        ("Component",),
-        _labels("Resource", "Component"),
-        ("of the", "of", "on the", "of each"),
-        3,
-        reverse=True,
-    ),
-    Rule("HAS_COMPONENT", ("Resource",), _labels("Component"), (), 0, confidence=0.7),
-    Rule(
-        "ATTRIBUTE",
-        ("ObjectEntity", "Component", "Resource"),
-        _labels("ObjectTemplate", "EnvironmentFactor"),
-        ("has a", "have a", "with a", "sensitive", "depends on", "needs", "requires", "affected by", "rated"),
-        8,
-    ),
-    Rule(
-        "OPERATES_ON",
-        ("ObjectEntity",),
-        _labels("Task"),
-        ("is", "are", "was", "were", "be", "been", "gets", "get"),
-        4,
-        reverse=True,
-    ),
-    Rule("HAS_PROPERTY", ("Task",), _labels("Component"), ("with", "using", "by", "via"), 6, reverse=True),
-    Rule("USES_RESOURCE", ("Task",), _labels("Resource"), ("with", "using", "by"), 6),
-    Rule("HAS_PROPERTY", ("Component",), _labels("Task"), (), 4, forbid=(",", "and", "which", "that"), confidence=0.7),
-    Rule(
-        "USES_RESOURCE",
-        ("Resource",),
-        _labels("Task"),
-        (),
-        4,
-        reverse=True,
-        forbid=(",", "and", "which", "that"),
-        confidence=0.7,
-    ),
-    Rule("OPERATES_ON", ("Task",), _labels("ObjectEntity"), (), 5, forbid=(",", *_OBJECT_STOPS), confidence=0.7),
-    # A task done to a part ("lubricate the gearbox"): OPERATES_ON cannot end at a Component.
-    Rule(
-        "HAS_PROPERTY",
-        ("Task",),
-        _labels("Component"),
-        (),
-        4,
-        reverse=True,
-        forbid=(",", *_OBJECT_STOPS),
-        confidence=0.7,
-    ),
-    Rule(
-        "ENVIRONMENT",
-        ("Task", "ObjectEntity"),
-        _labels("EnvironmentFactor", "ObjectTemplate", "TaskSpace"),
-        ("in", "inside", "within", "under", "at", "takes place", "performed", "carried out", "done"),
-        10,
-    ),
-    Rule("HAS_FUNCTION", ("Task",), _labels("TaskFunction"), ("for", "during", "part of", "in", "of", "step"), 12),
-    Rule(
-        "HAS_FUNCTION",
-        ("TaskFunction",),
-        _labels("Task"),
-        ("during", "in", ",", ":", "starts", "step", "begins"),
-        14,
-        reverse=True,
-        breaks_ok=frozenset({":"}),
-    ),
-)
+
+def load_rules(path: Path = RULES_FILE, ontology: Ontology | None = None) -> tuple[Rule, ...]:
+    """The rules of ``path``, validated (fields, ontology types and labels);
+    :class:`RelationRulesInvalid` naming the first bad rule."""
+    ontology = ontology or get_ontology()
+    data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    entries = data.get("rules") if isinstance(data, dict) else None
+    if not isinstance(entries, list) or not entries:
+        raise RelationRulesInvalid(f"{path}: expected a non-empty list under `rules`")
+    rules = []
+    for number, entry in enumerate(entries, start=1):
+        kind = entry.get("type", "no type") if isinstance(entry, dict) else "not a mapping"
+        name = f"rule {number} ({kind})"
+        try:
+            rule = Rule.model_validate(entry)
+        except ValidationError as exc:
+            fields = "; ".join(f"{'.'.join(map(str, e['loc'])) or 'rule'}: {e['msg']}" for e in exc.errors())
+            raise RelationRulesInvalid(f"{path}: {name}: {fields}") from None
+        problems = _check_ontology(rule, ontology)
+        if problems:
+            raise RelationRulesInvalid(f"{path}: {name}: {'; '.join(problems)}")
+        rules.append(rule)
+    return tuple(rules)
+
+
+RULES = load_rules()
+"""Priority order: the first rule that links a pair wins."""
 
 
 @dataclass
