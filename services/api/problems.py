@@ -19,6 +19,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from services.api.deps import route_table
 from services.decomposition.service import NothingToSimulate
+from services.embedding.errors import ModelUnusable, NoEmbeddingModel
 from services.graph.client import GraphBusy, GraphTimeout, GraphUnavailable
 from services.ingest.csv_reader import TooManyRows
 from services.ingest.writer import BatchTooLarge
@@ -31,6 +32,7 @@ from services.policies.store import ArtifactCorrupt, ArtifactMissing
 
 log = logging.getLogger(__name__)
 PROBLEM_JSON = "application/problem+json"
+TRAIN_HINT = "No embedding model exists yet. Train one with `ikg embed train` (or the embedding refresh job)."
 
 
 def problem(
@@ -85,6 +87,15 @@ def install_problem_handlers(app: FastAPI, *, retry_after_s: int) -> None:
     async def _nothing_to_simulate(_: Request, exc: NothingToSimulate) -> JSONResponse:
         detail = "The task names no resource that the IKG knows and the simulator can model."
         return problem(422, "Nothing to simulate", detail, violations=[v.as_dict() for v in exc.violations])
+
+    @app.exception_handler(NoEmbeddingModel)
+    async def _no_embedding_model(_: Request, exc: NoEmbeddingModel) -> JSONResponse:
+        return problem(409, "No embedding model", TRAIN_HINT, type_="/problems/no-embedding-model")
+
+    @app.exception_handler(ModelUnusable)
+    async def _embedding_model_unusable(_: Request, exc: ModelUnusable) -> JSONResponse:
+        detail = f"{exc}. Retrain with `ikg embed train` (a model node the service did not write can be deleted)."
+        return problem(409, "Embedding model unusable", detail, type_="/problems/embedding-model-unusable")
 
     @app.exception_handler(QueueFull)
     async def _queue_full(_: Request, exc: QueueFull) -> JSONResponse:

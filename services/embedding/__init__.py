@@ -78,12 +78,17 @@ from typing import Any
 # torch takes seconds to import, which only the embedding code paths should pay.
 _MODULES = {
     "services.embedding.config": ["EmbeddingConfig"],
-    "services.embedding.artifacts": ["ModelArtifactInvalid", "ModelArtifactMissing", "ModelUnusable"],
-    "services.embedding.store": ["NoEmbeddingModel"],
+    "services.embedding.errors": [
+        "ModelArtifactInvalid",
+        "ModelArtifactMissing",
+        "ModelRecordInvalid",
+        "ModelUnusable",
+        "NoEmbeddingModel",
+        "UnknownRelation",
+    ],
     "services.embedding.lifecycle": [
         "EmbeddingStatus",
         "ModelInfo",
-        "ModelRecordInvalid",
         "current_model",
         "status",
         "train_model",
@@ -94,7 +99,6 @@ _MODULES = {
         "Hit",
         "SearchResult",
         "Source",
-        "UnknownRelation",
         "cosine",
         "cosine_score",
         "maxprob_search",

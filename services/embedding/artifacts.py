@@ -23,26 +23,13 @@ from typing import Final
 import torch
 
 from services.core.settings import Settings
+from services.embedding.errors import ModelArtifactInvalid, ModelArtifactMissing
 from services.embedding.train import TrainedEmbedding
 from services.policies.store import ArtifactMissing, ArtifactStore, check_digest
 
 KIND: Final = "pt"
 CACHE_SIZE = 2
 """Models kept loaded per process: the current one and the one it replaces."""
-
-
-class ModelUnusable(RuntimeError):
-    """The current embedding model cannot be used (its record or its weights are bad or
-    missing). The API answers 409 and the semantic steps of Algorithm 1 are off until a
-    model is retrained (``ikg embed train``) or the bad record is removed."""
-
-
-class ModelArtifactMissing(ModelUnusable):
-    """The weights with the model's digest are not in this machine's embedding store."""
-
-
-class ModelArtifactInvalid(ModelUnusable):
-    """The stored bytes do not match the digest, or are not a model this service saved."""
 
 
 def model_store(settings: Settings) -> ArtifactStore:
@@ -93,9 +80,6 @@ def load(store: ArtifactStore, digest: str, *, version: int) -> TrainedEmbedding
 
 __all__ = [
     "KIND",
-    "ModelArtifactInvalid",
-    "ModelArtifactMissing",
-    "ModelUnusable",
     "load",
     "model_store",
     "save",

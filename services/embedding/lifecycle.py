@@ -20,17 +20,12 @@ import torch
 
 from services.core.settings import Settings
 from services.embedding import artifacts, store
-from services.embedding.artifacts import ModelUnusable
 from services.embedding.config import EmbeddingConfig
+from services.embedding.errors import ModelRecordInvalid
 from services.embedding.evaluate import link_prediction
 from services.embedding.store import MODEL_LABEL
 from services.embedding.train import GraphData, Progress, TrainedEmbedding, train
 from services.graph.client import GraphClient
-
-
-class ModelRecordInvalid(ModelUnusable):
-    """The ``EmbeddingModel`` node is not one this service wrote (a property is missing or
-    has the wrong type)."""
 
 
 @dataclass(frozen=True)

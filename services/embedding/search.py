@@ -12,6 +12,7 @@ from typing import Literal
 import numpy as np
 
 from services.embedding import store
+from services.embedding.errors import UnknownRelation
 from services.embedding.inductive import embed_text, node_vectors
 from services.embedding.lifecycle import ModelInfo, current_model, trained_model
 from services.embedding.train import TrainedEmbedding
@@ -21,10 +22,6 @@ Method = Literal["translation", "cosine"]
 INDEX_OVERSAMPLE = 4
 """The vector index is asked for top_k times this many candidates (approximate search,
 and hits of an older version or the source itself are dropped before rescoring)."""
-
-
-class UnknownRelation(ValueError):
-    """The relation has no TransE vector in the current model (not in its training graph)."""
 
 
 @dataclass(frozen=True)

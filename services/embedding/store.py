@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 from neo4j import AsyncManagedTransaction
 
+from services.embedding.errors import NoEmbeddingModel
 from services.embedding.features import node_text, numeric_properties
 from services.embedding.train import GraphData
 from services.graph.client import GraphClient
@@ -23,10 +24,6 @@ from services.graph.shared_read import SHARED_READS
 
 MODEL_LABEL = "EmbeddingModel"
 INDEX_QUERY = "embedding/index_vector"
-
-
-class NoEmbeddingModel(LookupError):
-    """No trained embedding model yet: semantic search needs ``ikg embed train`` first."""
 
 
 def vector_index_name(label: str) -> str:

@@ -5,7 +5,6 @@ from __future__ import annotations
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Body, Depends
-from fastapi.responses import JSONResponse
 
 from services.api.deps import (
     AuthProblem,
@@ -103,7 +102,7 @@ async def configure_route(
     celery: CeleryDep,
     store: StoreDep,
     scope: Annotated[Scope, Depends(require_read)],
-) -> ConfigureAnswer | JSONResponse:
+) -> ConfigureAnswer:
     """Decompose, then Find_configuration per sub-task, Conflict (Eq. 4) and Fusion (PageRank
     Eq. 5, Louvain Eq. 6). Returns the integrated configuration set, the `marl_spec` the
     trainer accepts (`ikg marl train --spec`), which of its fields are defaults, and either

@@ -6,6 +6,7 @@ from fastapi import APIRouter
 
 from services.api.deps import ClientDep, ReadScope
 from services.api.json_body import JsonSchemaRoute
+from services.embedding.errors import ModelRecordInvalid, ModelUnusable, NoEmbeddingModel
 from services.embedding.models import EmbeddingModelOut, EmbeddingStatusOut
 
 router = APIRouter(prefix="/v1/embeddings", tags=["embeddings"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
@@ -21,17 +22,17 @@ async def embedding_status(client: ClientDep) -> EmbeddingStatusOut:
     the embedding store and verify (else `detail` says why); `stale_nodes` counts the nodes whose
     embedding is missing or out of date (added, edited, or with edges added or removed
     since it was computed) until `ikg embed refresh` runs."""
-    from services.embedding import artifacts, lifecycle, store  # torch is imported on first use
+    from services.embedding import lifecycle, store  # torch is imported on first use
 
     try:
         st = await lifecycle.status(client)
-    except (store.NoEmbeddingModel, lifecycle.ModelRecordInvalid) as exc:
+    except (NoEmbeddingModel, ModelRecordInvalid) as exc:
         return EmbeddingStatusOut(model=None, stale_nodes=await store.stale_count(client, version=-1), detail=str(exc))
     m = st.model
     try:
         await lifecycle.trained_model(client, m)
         usable, detail = True, None
-    except artifacts.ModelUnusable as exc:
+    except ModelUnusable as exc:
         usable, detail = False, str(exc)
     return EmbeddingStatusOut(
         model=EmbeddingModelOut(

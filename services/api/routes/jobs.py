@@ -5,7 +5,6 @@ from __future__ import annotations
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Path, Query, Response
-from fastapi.responses import JSONResponse
 
 from services.api.deps import CeleryDep, ClientDep, ReadScope, SettingsDep, WriteScope
 from services.api.json_body import JsonSchemaRoute
@@ -36,7 +35,7 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
 )
 async def create_job(
     body: JobCreate, client: ClientDep, celery: CeleryDep, settings: SettingsDep, response: Response
-) -> JobOut | JSONResponse:
+) -> JobOut:
     job, created = await service.create(client, celery, body=body, settings=settings)
     response.status_code = 202 if created else 200
     response.headers["Location"] = f"/v1/jobs/{job.id}"
