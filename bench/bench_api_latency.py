@@ -37,14 +37,11 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
+import httpx
+import neo4j
+from neo4j import AsyncManagedTransaction
 
-import httpx  # noqa: E402
-import neo4j  # noqa: E402
-from bench_ingest_throughput import (  # noqa: E402
+from bench.bench_ingest_throughput import (
     PARTS,
     all_nodes,
     bench_neo4j,
@@ -60,13 +57,12 @@ from bench_ingest_throughput import (  # noqa: E402
     wipe,
     write_json,
 )
-from neo4j import AsyncManagedTransaction  # noqa: E402
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.core.settings import Settings  # noqa: E402
-from services.graph.client import GraphClient  # noqa: E402
-from services.query.compiler import compile_rule_query  # noqa: E402
-from services.query.models import RuleQuery  # noqa: E402
+from bench.helpers import REPO_ROOT
+from services.core.results import add_output_options, output_path
+from services.core.settings import Settings
+from services.graph.client import GraphClient
+from services.query.compiler import compile_rule_query
+from services.query.models import RuleQuery
 
 API_KEY = "bench-read-key"
 Request = Callable[[int], Awaitable[None]]

@@ -24,7 +24,6 @@ import asyncio
 import json
 import os
 import statistics
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -32,18 +31,13 @@ from typing import Any
 
 import httpx
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
-
-from bench_ingest_throughput import BENCH_VAR, bench_neo4j  # noqa: E402
-from console_browser import NO_FREEZE_MS, SETTLE_MS, chromium, first_paint, hub_batch, neighbourhood_render  # noqa: E402
-from worker_stack import API_KEY, api_server  # noqa: E402
-
-from services.cli.graph_commands import default_seed_files  # noqa: E402
-from services.policies.seed import register_committed  # noqa: E402
-from services.seed.loader import seed_files  # noqa: E402
+from bench.bench_ingest_throughput import BENCH_VAR, bench_neo4j
+from bench.console_browser import NO_FREEZE_MS, SETTLE_MS, chromium, first_paint, hub_batch, neighbourhood_render
+from bench.helpers import REPO_ROOT
+from bench.worker_stack import API_KEY, api_server
+from services.cli.graph_commands import default_seed_files
+from services.policies.seed import register_committed
+from services.seed.loader import seed_files
 
 OUT = REPO_ROOT / "bench" / "results" / "console.json"
 FIRST_PAINT_TARGET_MS = 1000.0

@@ -36,21 +36,15 @@ import os
 import random
 import shutil
 import statistics
-import sys
 import time
 from collections.abc import Iterator
 from datetime import UTC, datetime
-from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
+import httpx
 
-import httpx  # noqa: E402
-from bench_api_latency import API_KEY, api_server  # noqa: E402
-from bench_ingest_throughput import (  # noqa: E402
+from bench.bench_api_latency import API_KEY, api_server
+from bench.bench_ingest_throughput import (
     generate_graph,
     ingest_batches,
     install_sigterm,
@@ -59,19 +53,19 @@ from bench_ingest_throughput import (  # noqa: E402
     to_batches,
     write_json,
 )
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.core.settings import Settings  # noqa: E402
-from services.decomposition import analytics  # noqa: E402
-from services.decomposition.marl_spec import MarlSpec, build_env_config  # noqa: E402
-from services.decomposition.models import PAPER_EXAMPLE, PARAPHRASE_EXAMPLE  # noqa: E402
-from services.decomposition.semantic import METHOD_SETS  # noqa: E402
-from services.decomposition.semantic_index import ensure_embeddings  # noqa: E402
-from services.embedding.config import EmbeddingConfig  # noqa: E402
-from services.graph.client import GraphClient  # noqa: E402
-from services.graph.sync_client import SyncGraph  # noqa: E402
-from services.policies.packaging import PolicyMetrics, policy_properties  # noqa: E402
-from services.seed.default import seed_default  # noqa: E402
+from bench.helpers import REPO_ROOT
+from services.core.results import add_output_options, output_path
+from services.core.settings import Settings
+from services.decomposition import analytics
+from services.decomposition.marl_spec import MarlSpec, build_env_config
+from services.decomposition.models import PAPER_EXAMPLE, PARAPHRASE_EXAMPLE
+from services.decomposition.semantic import METHOD_SETS
+from services.decomposition.semantic_index import ensure_embeddings
+from services.embedding.config import EmbeddingConfig
+from services.graph.client import GraphClient
+from services.graph.sync_client import SyncGraph
+from services.policies.packaging import PolicyMetrics, policy_properties
+from services.seed.default import seed_default
 
 NEO4J_PORT = 18640
 API_PORT = 18641

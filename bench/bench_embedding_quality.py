@@ -29,17 +29,13 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-sys.path.insert(0, str(REPO / "bench"))
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.embedding.config import EmbeddingConfig  # noqa: E402
-from services.embedding.evaluate import filtered_ranks, summarise, translation_scorers  # noqa: E402
-from services.embedding.lifecycle import holdout_split  # noqa: E402
-from services.embedding.store import NodeRow, graph_from_rows  # noqa: E402
-from services.embedding.train import GraphData, train  # noqa: E402
-from services.embedding.triples import graph_from_triples, index_triples, read_triples  # noqa: E402
+from services.core.results import add_output_options, output_path
+from services.embedding.config import EmbeddingConfig
+from services.embedding.evaluate import filtered_ranks, summarise, translation_scorers
+from services.embedding.lifecycle import holdout_split
+from services.embedding.store import NodeRow, graph_from_rows
+from services.embedding.train import GraphData, train
+from services.embedding.triples import graph_from_triples, index_triples, read_triples
 
 
 def nations_dir() -> Path:
@@ -84,7 +80,7 @@ def load_seed_ikg() -> GraphData:
 
 
 def load_generated_ikg(cells: int) -> GraphData:
-    from bench_ingest_throughput import generate_graph
+    from bench.bench_ingest_throughput import generate_graph
 
     graph = generate_graph(cells=cells)
     return ikg_graph([n for c in graph for n in c.nodes], [e for c in graph for e in c.edges])

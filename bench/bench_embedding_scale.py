@@ -22,11 +22,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-sys.path.insert(0, str(REPO / "bench"))
-from services.core.results import add_update_option, measured_args, results_dir  # noqa: E402
-from services.core.settings import get_settings  # noqa: E402
+from services.core.results import add_update_option, measured_args, results_dir
+from services.core.settings import get_settings
 
 EDGES_PER_CELL = 150
 TARGET_S_PER_EPOCH_AT_100K = 1.0
@@ -35,8 +32,8 @@ TARGET_S_PER_EPOCH_AT_100K = 1.0
 def measure(edges: int, epochs: int, threads: int) -> dict[str, Any]:
     import numpy as np
     import torch
-    from bench_embedding_quality import load_generated_ikg
 
+    from bench.bench_embedding_quality import load_generated_ikg
     from services.embedding.config import EmbeddingConfig
     from services.embedding.train import train
 

@@ -23,20 +23,17 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-sys.path.insert(0, str(REPO / "bench"))
+import httpx
 
-import httpx  # noqa: E402
-from bench_api_latency import API_KEY, api_server  # noqa: E402
-from bench_ingest_throughput import generate_graph, to_batches  # noqa: E402
-
-from services.core.results import add_output_options, measured_args, output_path  # noqa: E402
-from services.core.settings import Settings  # noqa: E402
-from services.embedding.config import EmbeddingConfig  # noqa: E402
-from services.embedding.lifecycle import train_model  # noqa: E402
-from services.graph.client import GraphClient  # noqa: E402
-from services.ingest.writer import ingest  # noqa: E402
+from bench.bench_api_latency import API_KEY, api_server
+from bench.bench_ingest_throughput import generate_graph, to_batches
+from bench.helpers import REPO_ROOT
+from services.core.results import add_output_options, measured_args, output_path
+from services.core.settings import Settings
+from services.embedding.config import EmbeddingConfig
+from services.embedding.lifecycle import train_model
+from services.graph.client import GraphClient
+from services.ingest.writer import ingest
 
 NEO4J_PORT = 18631
 API_PORT = 18632
@@ -90,7 +87,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     from services.neo4j_local import launcher
 
-    var_dir = Path(tempfile.mkdtemp(prefix="embedding-serving-", dir=REPO / "var"))
+    var_dir = Path(tempfile.mkdtemp(prefix="embedding-serving-", dir=REPO_ROOT / "var"))
     settings = Settings(var_dir=var_dir, neo4j_bolt_port=NEO4J_PORT, neo4j_uri=f"bolt://127.0.0.1:{NEO4J_PORT}")
     rng = random.Random(0)
     results: dict[str, Any] = {}

@@ -36,20 +36,16 @@ import numpy as np
 import torch
 import yaml
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-sys.path.insert(0, str(REPO / "bench"))
+from bench.bench_embedding_quality import ikg_split, load_seed_ikg
+from bench.helpers import REPO_ROOT
+from services.core.results import add_output_options, measured_args, output_path
+from services.embedding.config import EmbeddingConfig
+from services.embedding.evaluate import filtered_ranks, realistic_rank, summarise, translation_scorers
+from services.embedding.features import TEXT_ENCODERS, minilm_dim
+from services.embedding.store import NodeRow
+from services.embedding.train import GraphData, TrainedEmbedding, encode_subgraph, train
 
-from bench_embedding_quality import ikg_split, load_seed_ikg  # noqa: E402
-
-from services.core.results import add_output_options, measured_args, output_path  # noqa: E402
-from services.embedding.config import EmbeddingConfig  # noqa: E402
-from services.embedding.evaluate import filtered_ranks, realistic_rank, summarise, translation_scorers  # noqa: E402
-from services.embedding.features import TEXT_ENCODERS, minilm_dim  # noqa: E402
-from services.embedding.store import NodeRow  # noqa: E402
-from services.embedding.train import GraphData, TrainedEmbedding, encode_subgraph, train  # noqa: E402
-
-QUERIES = REPO / "bench" / "data" / "semantic_queries.yaml"
+QUERIES = REPO_ROOT / "bench" / "data" / "semantic_queries.yaml"
 SEARCH_METRICS = ("mrr", "hits_at_1", "hits_at_3")
 SEARCH_FEATURES = {"embedding": "search", "text": "search_text_block_only", "fusion": "search_fusion"}
 """The features a bare-text query is ranked on -> its section of the results."""
@@ -217,7 +213,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             "n_test": int(test.shape[0]),
         },
         "queries": {
-            "file": str(args.queries.resolve().relative_to(REPO)),
+            "file": str(args.queries.resolve().relative_to(REPO_ROOT)),
             "sha256": hashlib.sha256(args.queries.read_bytes()).hexdigest(),
             "n": len(queries),
             "by_kind": {k: sum(q["kind"] == k for q in queries) for k in sorted({q["kind"] for q in queries})},

@@ -26,24 +26,18 @@ import math
 import os
 import platform
 import random
-import sys
 import time
 from datetime import UTC, datetime
 from importlib import metadata
-from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-if str(REPO_ROOT) not in sys.path:
-    sys.path.insert(0, str(REPO_ROOT))
-
-from services.core.results import add_update_option, results_dir  # noqa: E402
-from services.extraction.evaluation import HALVES, load_half  # noqa: E402
-from services.extraction.models import TextDocument  # noqa: E402
-from services.extraction.pipeline import TermMatcher, extract_documents, load_nlp  # noqa: E402
-from services.extraction.resolution import KnownEntity, ResolutionIndex  # noqa: E402
-from services.extraction.terms import build_corpus  # noqa: E402
-from services.ontology import get_ontology  # noqa: E402
+from services.core.results import add_update_option, results_dir
+from services.extraction.evaluation import HALVES, load_half
+from services.extraction.models import TextDocument
+from services.extraction.pipeline import TermMatcher, extract_documents, load_nlp
+from services.extraction.resolution import KnownEntity, ResolutionIndex
+from services.extraction.terms import build_corpus
+from services.ontology import get_ontology
 
 SEED = 20261214
 WORDS = (

@@ -13,15 +13,10 @@ import json
 import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-sys.path.insert(0, str(REPO / "bench"))
-
-from bench_learning import flexibility  # noqa: E402
-
-from services.marl.artifact import resolve_artifact  # noqa: E402
-from services.marl.config import EvalConfig  # noqa: E402
-from services.marl.evaluate import evaluate  # noqa: E402
+from bench.bench_learning import flexibility
+from services.marl.artifact import resolve_artifact
+from services.marl.config import EvalConfig
+from services.marl.evaluate import evaluate
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -46,15 +46,12 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-if str(REPO_ROOT) not in sys.path:
-    sys.path.insert(0, str(REPO_ROOT))
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.core.settings import Settings  # noqa: E402
-from services.graph.client import GraphClient  # noqa: E402
-from services.ingest.models import EdgeIn, IngestBatch, NodeIn  # noqa: E402
-from services.ingest.writer import ingest, ingest_per_item  # noqa: E402
+from bench.helpers import REPO_ROOT
+from services.core.results import add_output_options, output_path
+from services.core.settings import Settings
+from services.graph.client import GraphClient
+from services.ingest.models import EdgeIn, IngestBatch, NodeIn
+from services.ingest.writer import ingest, ingest_per_item
 
 BENCH_VAR = REPO_ROOT / "var" / "bench"
 TARGET_ITEMS_PER_S = 50_000

@@ -38,13 +38,10 @@ from typing import Any
 import numpy as np
 import torch
 
-REPO = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(REPO))
-
-from services.core.results import add_output_options, measured_args, output_path  # noqa: E402
-from services.embedding.config import EmbeddingConfig  # noqa: E402
-from services.embedding.evaluate import filtered_ranks, summarise  # noqa: E402
-from services.embedding.triples import evaluate_triple_files, index_triples, read_triples  # noqa: E402
+from services.core.results import add_output_options, measured_args, output_path
+from services.embedding.config import EmbeddingConfig
+from services.embedding.evaluate import filtered_ranks, summarise
+from services.embedding.triples import evaluate_triple_files, index_triples, read_triples
 
 DATASETS = {"nations": "Nations", "kinships": "Kinships", "umls": "UMLS"}
 """Folder of the wheel's files -> PyKEEN dataset class."""

@@ -37,7 +37,6 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
 FETCH_QUERY = "UNWIND range(1, $n) AS i RETURN i, toString(i) AS s"
 ROUND_TRIP_QUERY = "RETURN $x AS x"
 MODES = ("rust", "pure")
@@ -222,8 +221,6 @@ def main() -> int:
     args = parser.parse_args()
     args.output = output_path(args, "neo4j_driver_rust_ext")
 
-    # Reading settings is the only thing this script needs from the service.
-    sys.path.insert(0, str(REPO_ROOT))
     from services.core.settings import get_settings
 
     settings = get_settings()

@@ -16,24 +16,17 @@ from __future__ import annotations
 
 import argparse
 import statistics
-import sys
 import time
 from collections.abc import Sequence
 from datetime import UTC, datetime
-from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
+import httpx
 
-import httpx  # noqa: E402
-from bench_ingest_throughput import install_sigterm, machine_info, package_versions, write_json  # noqa: E402
-from worker_stack import Stack, stack  # noqa: E402
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.jobs.celery_app import PING_TASK, make_celery  # noqa: E402
+from bench.bench_ingest_throughput import install_sigterm, machine_info, package_versions, write_json
+from bench.worker_stack import Stack, stack
+from services.core.results import add_output_options, output_path
+from services.jobs.celery_app import PING_TASK, make_celery
 
 POLL_S = 0.01
 

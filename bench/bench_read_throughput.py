@@ -41,14 +41,10 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
+import neo4j
 
-import neo4j  # noqa: E402
-from bench_api_latency import API_KEY, api_server, percentiles  # noqa: E402
-from bench_ingest_throughput import (  # noqa: E402
+from bench.bench_api_latency import API_KEY, api_server, percentiles
+from bench.bench_ingest_throughput import (
     all_nodes,
     bench_neo4j,
     free_port,
@@ -63,10 +59,10 @@ from bench_ingest_throughput import (  # noqa: E402
     wipe,
     write_json,
 )
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.graph.client import GraphClient  # noqa: E402
-from services.nodes import service as nodes_service  # noqa: E402
+from bench.helpers import REPO_ROOT
+from services.core.results import add_output_options, output_path
+from services.graph.client import GraphClient
+from services.nodes import service as nodes_service
 
 TARGET_RPS = 1000.0
 TARGET_P99_MS = 25.0

@@ -22,19 +22,12 @@ import statistics
 import subprocess
 import sys
 import time
-from pathlib import Path
 from typing import Any
 
-REPO = Path(__file__).resolve().parents[1]
-for _p in (REPO, REPO / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
-
-from bench_ingest_throughput import bench_neo4j, install_sigterm  # noqa: E402
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.core.settings import Settings  # noqa: E402
-from services.embedding.config import EmbeddingConfig  # noqa: E402
+from bench.bench_ingest_throughput import bench_neo4j, install_sigterm
+from services.core.results import add_output_options, output_path
+from services.core.settings import Settings
+from services.embedding.config import EmbeddingConfig
 
 IKG = [sys.executable, "-m", "services.cli.main", "seed", "--reset"]
 TRAINED = re.compile(r"embedding model v\d+: trained on the graph in ([0-9.]+) s")

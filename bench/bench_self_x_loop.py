@@ -20,26 +20,19 @@ from __future__ import annotations
 import argparse
 import asyncio
 import statistics
-import sys
 import time
 from collections.abc import Sequence
 from datetime import UTC, datetime
-from pathlib import Path
 from typing import Any
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
+import httpx
 
-import httpx  # noqa: E402
-from bench_ingest_throughput import install_sigterm, machine_info, package_versions, write_json  # noqa: E402
-from worker_stack import stack  # noqa: E402
-
-from services.cli.graph_commands import default_seed_files  # noqa: E402
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.decomposition.models import PAPER_EXAMPLE  # noqa: E402
-from services.seed.loader import seed_files  # noqa: E402
+from bench.bench_ingest_throughput import install_sigterm, machine_info, package_versions, write_json
+from bench.worker_stack import stack
+from services.cli.graph_commands import default_seed_files
+from services.core.results import add_output_options, output_path
+from services.decomposition.models import PAPER_EXAMPLE
+from services.seed.loader import seed_files
 
 
 def request_body(args: argparse.Namespace) -> dict[str, Any]:

@@ -6,11 +6,6 @@ Started by the benchmark as ``celery -A offload_celery worker -Q default``."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
 from services.core.settings import get_settings
 from services.extraction.models import TextDocument
 from services.extraction.service import plan_text

@@ -18,14 +18,9 @@ from pathlib import Path
 import httpx
 import redis
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
-
-from bench_ingest_throughput import BENCH_VAR, bench_neo4j, free_port  # noqa: E402
-
-from services.core.settings import Settings  # noqa: E402
+from bench.bench_ingest_throughput import BENCH_VAR, bench_neo4j, free_port
+from bench.helpers import REPO_ROOT
+from services.core.settings import Settings
 
 API_KEY = "bench-write-key"
 IKG = str(Path(sys.executable).with_name("ikg"))

@@ -6,10 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-except ImportError:
-    from bench.tables.common import load, table
+from bench.tables.common import load, table
 
 SPLITS = (("heldout", "held out"), ("tune", "tuned on"))
 BEFORE = "decompose_eval_before_tuning"

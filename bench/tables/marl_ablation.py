@@ -12,12 +12,8 @@ import json
 from pathlib import Path
 from typing import Any
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import table
-    from tables.marl_common import config_arguments, learning_command, pct
-except ImportError:
-    from bench.tables.common import table
-    from bench.tables.marl_common import config_arguments, learning_command, pct
+from bench.tables.common import table
+from bench.tables.marl_common import config_arguments, learning_command, pct
 
 GLOB = "learning_ablation_*.json"
 HEADLINE_SEED_0 = "learning_contested_s0"

@@ -4,12 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-    from tables.marl_common import baseline_label, num, pct
-except ImportError:
-    from bench.tables.common import load, table
-    from bench.tables.marl_common import baseline_label, num, pct
+from bench.tables.common import load, table
+from bench.tables.marl_common import baseline_label, num, pct
 
 
 def render(results_dir: Path) -> str:

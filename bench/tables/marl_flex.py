@@ -11,14 +11,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from bench.tables.common import load, table
+from bench.tables.marl_common import learning_command, pct
 from services.marl.config import TrainConfig
-
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-    from tables.marl_common import learning_command, pct
-except ImportError:
-    from bench.tables.common import load, table
-    from bench.tables.marl_common import learning_command, pct
 
 TARGET = 0.85
 

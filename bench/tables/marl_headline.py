@@ -9,12 +9,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-    from tables.marl_common import baseline_label, headline_runs, learning_command, mean_spread, num, pct
-except ImportError:
-    from bench.tables.common import load, table
-    from bench.tables.marl_common import baseline_label, headline_runs, learning_command, mean_spread, num, pct
+from bench.tables.common import load, table
+from bench.tables.marl_common import baseline_label, headline_runs, learning_command, mean_spread, num, pct
 
 
 def _to90(run: dict[str, Any]) -> str:

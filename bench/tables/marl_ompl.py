@@ -6,12 +6,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-    from tables.marl_common import num, pct
-except ImportError:
-    from bench.tables.common import load, table
-    from bench.tables.marl_common import num, pct
+from bench.tables.common import load, table
+from bench.tables.marl_common import num, pct
 
 
 def _cells(s: dict[str, Any]) -> list[str]:

@@ -13,12 +13,8 @@ import json
 from pathlib import Path
 from typing import Any
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-    from tables.marl_common import baseline_label, learning_command, pct
-except ImportError:
-    from bench.tables.common import load, table
-    from bench.tables.marl_common import baseline_label, learning_command, pct
+from bench.tables.common import load, table
+from bench.tables.marl_common import baseline_label, learning_command, pct
 
 HEADLINE = "policies/ur5x4_contested"
 HEADER = [

@@ -5,12 +5,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-    from tables.marl_common import pct
-except ImportError:
-    from bench.tables.common import load, table
-    from bench.tables.marl_common import pct
+from bench.tables.common import load, table
+from bench.tables.marl_common import pct
 
 
 def render(results_dir: Path) -> str:
