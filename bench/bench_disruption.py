@@ -8,17 +8,15 @@ arm stops mid-episode and stays as an obstacle, and when the targets move mid-ep
 
 from __future__ import annotations
 
-import argparse
 import json
 import time
-from pathlib import Path
 from typing import Any
 
-from services.core.results import add_output_options, output_flag, output_path
-from services.marl.artifact import load_policy_artifact
+from bench.helpers import load_eval_policy, policy_command, policy_parser
+from services.core.results import output_path
 from services.marl.config import EvalConfig, SafetyConfig
 from services.marl.disruption import KINDS, DisruptionConfig, run_disrupted
-from services.marl.evaluate import PolicyController, eval_env_config, machine, use_eval_threads
+from services.marl.evaluate import PolicyController, eval_env_config, machine
 from services.marl.safety import deployed_safety, install_safety_layer
 from services.sim.env import MultiUR5Env
 
@@ -27,19 +25,15 @@ NAME = "disruption"
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--policy", type=Path, required=True)
-    parser.add_argument("--episodes", type=int, default=EvalConfig.episodes)
+    parser = policy_parser(__doc__, NAME)
     parser.add_argument(
         "--safety-layer",
         action="store_true",
         help="Run under the default safety layer even if the artifact records none.",
     )
-    add_output_options(parser, NAME)
     args = parser.parse_args()
-    use_eval_threads()  # as deployed
     ev = EvalConfig()
-    model, meta = load_policy_artifact(args.policy)
+    model, meta = load_eval_policy(args.policy)
     cfg = eval_env_config(meta["env_config"], n_arms=int(meta["env_config"]["n_arms"]), layout=None, tolerance=None)
     env = MultiUR5Env(cfg)
     recorded = deployed_safety(meta)
@@ -54,9 +48,7 @@ def main() -> None:
         "env_config": cfg.to_dict(),
         "eval_seed": ev.seed,
         "results": {},
-        "command": f"python bench/bench_disruption.py --policy {args.policy} --episodes {args.episodes}"
-        + (" --safety-layer" if args.safety_layer else "")
-        + f" {output_flag(args)}",
+        "command": policy_command("bench_disruption.py", args, *(["--safety-layer"] if args.safety_layer else [])),
     }
     for kind in KINDS:
         config = DisruptionConfig(kind=kind)

@@ -14,17 +14,15 @@ through as well as by its speed.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import json
 import time
-from pathlib import Path
 from typing import Any, get_args
 
-from services.core.results import add_output_options, output_flag, output_path
-from services.marl.artifact import load_policy_artifact
+from bench.helpers import load_eval_policy, policy_command, policy_parser
+from services.core.results import output_path
 from services.marl.config import EvalConfig, Prediction, SafetyConfig
-from services.marl.evaluate import decision_timing, evaluate, machine, use_eval_threads
+from services.marl.evaluate import decision_timing, evaluate, machine
 from services.marl.safety import deployed_safety
 
 NAME = "safety_prediction"
@@ -32,14 +30,9 @@ NAME = "safety_prediction"
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--policy", type=Path, required=True)
-    parser.add_argument("--episodes", type=int, default=EvalConfig.episodes)
-    add_output_options(parser, NAME)
-    args = parser.parse_args()
-    use_eval_threads()
+    args = policy_parser(__doc__, NAME).parse_args()
     ev = EvalConfig()
-    _, meta = load_policy_artifact(args.policy)
+    _, meta = load_eval_policy(args.policy)
     layer = SafetyConfig.from_dict(deployed_safety(meta) or SafetyConfig().to_dict())
     out: dict[str, Any] = {
         "benchmark": NAME,
@@ -47,8 +40,7 @@ def main() -> None:
         "sha256": meta["sha256"],
         "episodes": args.episodes,
         "seed": ev.seed,
-        "command": f"python bench/bench_safety_prediction.py --policy {args.policy} --episodes {args.episodes}"
-        + f" {output_flag(args)}",
+        "command": policy_command("bench_safety_prediction.py", args),
         "rows": {},
     }
     cpu0 = time.process_time()

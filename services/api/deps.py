@@ -20,8 +20,9 @@ from __future__ import annotations
 
 import re
 import secrets
+from collections.abc import Awaitable, Callable
 from dataclasses import dataclass
-from typing import Annotated, Any
+from typing import Annotated, Any, TypeVar
 
 from celery import Celery
 from fastapi import Depends, FastAPI, HTTPException, Request, Security
@@ -35,55 +36,32 @@ from services.graph.client import GraphClient
 from services.ontology import Ontology
 from services.policies.store import ArtifactStore
 
+T = TypeVar("T")
 API_KEY_HEADER = "X-API-Key"
 _api_key_header = APIKeyHeader(name=API_KEY_HEADER, auto_error=False, description="A key from IKG_API_KEYS.")
 
 
-async def get_client(request: Request) -> GraphClient:
-    client: GraphClient = request.app.state.graph
-    return client
+def _from_state(attribute: str, kind: type[T]) -> Callable[[Request], Awaitable[T]]:
+    """A dependency returning ``app.state.<attribute>`` (set once by the app's lifespan)."""
+
+    async def dependency(request: Request) -> T:
+        value: T = getattr(request.app.state, attribute)
+        return value
+
+    dependency.__name__ = f"get_{attribute}"
+    return dependency
 
 
-async def get_settings_dep(request: Request) -> Settings:
-    settings: Settings = request.app.state.settings
-    return settings
-
-
-async def get_ontology_dep(request: Request) -> Ontology:
-    ontology: Ontology = request.app.state.ontology
-    return ontology
-
-
-async def get_refresh_scheduler(request: Request) -> RefreshScheduler:
-    scheduler: RefreshScheduler = request.app.state.embedding_refresh
-    return scheduler
-
-
-async def get_celery(request: Request) -> Celery:
-    celery: Celery = request.app.state.celery
-    return celery
-
-
-async def get_store(request: Request) -> ArtifactStore:
-    store: ArtifactStore = request.app.state.artifacts
-    return store
-
-
-async def get_index(request: Request) -> SemanticIndex:
-    index: SemanticIndex = request.app.state.semantic_index
-    return index
-
-
-ClientDep = Annotated[GraphClient, Depends(get_client)]
-CeleryDep = Annotated[Celery, Depends(get_celery)]
+ClientDep = Annotated[GraphClient, Depends(_from_state("graph", GraphClient))]
+CeleryDep = Annotated[Celery, Depends(_from_state("celery", Celery))]
 """Publishes tasks (the API never reads their results)."""
-StoreDep = Annotated[ArtifactStore, Depends(get_store)]
-IndexDep = Annotated[SemanticIndex, Depends(get_index)]
+StoreDep = Annotated[ArtifactStore, Depends(_from_state("artifacts", ArtifactStore))]
+IndexDep = Annotated[SemanticIndex, Depends(_from_state("semantic_index", SemanticIndex))]
 """The graph embeddings as the decomposition's semantic steps use them (Eqs. 2-3)."""
-RefreshDep = Annotated[RefreshScheduler, Depends(get_refresh_scheduler)]
+RefreshDep = Annotated[RefreshScheduler, Depends(_from_state("embedding_refresh", RefreshScheduler))]
 """Asks for the debounced embedding refresh after a write (``services.embedding.refresh_schedule``)."""
-SettingsDep = Annotated[Settings, Depends(get_settings_dep)]
-OntologyDep = Annotated[Ontology, Depends(get_ontology_dep)]
+SettingsDep = Annotated[Settings, Depends(_from_state("settings", Settings))]
+OntologyDep = Annotated[Ontology, Depends(_from_state("ontology", Ontology))]
 
 
 class AuthProblem(HTTPException):
