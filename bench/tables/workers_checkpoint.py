@@ -4,10 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-except ImportError:
-    from bench.tables.common import load, table
+from bench.tables.common import load, table
 
 
 def render(results_dir: Path) -> str:
