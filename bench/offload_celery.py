@@ -9,7 +9,7 @@ from __future__ import annotations
 from services.core.settings import get_settings
 from services.extraction.models import TextDocument
 from services.extraction.service import plan_text
-from workers.app import DEFAULT_QUEUE, make_celery
+from services.jobs.celery_app import DEFAULT_QUEUE, make_celery
 
 TASK = "bench.offload.plan_text"
 app = make_celery(get_settings())
