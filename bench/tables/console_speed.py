@@ -11,6 +11,11 @@ def _verdict(met: bool) -> str:
     return "met" if met else "**missed**"
 
 
+def _task(ms: float) -> str:
+    # The browser's long-task observer reports only tasks over 50 ms; 0 means none was.
+    return f"{ms:.0f} ms" if ms else "< 50 ms"
+
+
 def render(results_dir: Path) -> str:
     data = load(results_dir, "console")
     paint, hoods = data["first_paint"], data["neighbourhood"]
@@ -23,8 +28,8 @@ def render(results_dir: Path) -> str:
          f"{docs['median_first_contentful_paint_ms'] / console['median_first_contentful_paint_ms']:.2f}×"],
     ]  # fmt: skip
     draws = [
-        [f"{int(n):,} neighbours", f"{h['median_render_ms']:.0f} ms", f"{h['median_longest_task_ms']:.0f} ms",
-         f"{h['max_longest_task_ms']:.0f} ms", f"{h['median_max_frame_gap_ms']:.0f} ms", f"{h['median_frames']:.0f}"]
+        [f"{int(n):,} neighbours", f"{h['median_render_ms']:.0f} ms", _task(h['median_longest_task_ms']),
+         _task(h['max_longest_task_ms']), f"{h['median_max_frame_gap_ms']:.0f} ms", f"{h['median_frames']:.0f}"]
         for n, h in sorted(hoods.items(), key=lambda item: int(item[0]))
     ]  # fmt: skip
     load_avg = data["machine"]["load_avg_1m"]
