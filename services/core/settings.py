@@ -189,8 +189,6 @@ class Settings(BaseSettings):
     # --- embedding (GCN + TransE, Eq. 1-3; hyper-parameters live in EmbeddingConfig) ---
     embedding_page_size: int = Field(default=2_000, ge=1)
     """Nodes per page when the training graph is streamed from Neo4j, and rows per write-back batch."""
-    embedding_threshold: float = Field(default=0.8, ge=0.0, le=1.0)
-    """Default lambda of Find_maxprob_task: a cosine match counts when its score (1 + cos) / 2 reaches it."""
     embedding_max_top_k: int = Field(default=100, ge=1)
     """Largest top_k a semantic query may ask for."""
     embedding_max_text_length: int = Field(default=2_000, ge=1)
@@ -212,9 +210,11 @@ class Settings(BaseSettings):
     decomposition_methods: DecompositionMethods = "rules+semantic+maxprob"
     """Which search steps of Algorithm 1 run: ``rules`` (no embeddings at all, also none for
     SEM_D), ``rules+semantic`` (Eq. 2 and SEM_D, no Find_maxprob_task) or all of them."""
-    decomposition_lambda: float = Field(default=0.2, ge=-1.0, le=1.0)
-    """lambda: the least cosine of every embedding sub-task, Find_maxprob_task's best match
-    (Eq. 3) and Task_search_semantic's cos(h + e, t) (Eq. 2). The seed's embeddings put true
+    semantic_lambda: float = Field(default=0.2, ge=-1.0, le=1.0)
+    """lambda, on the raw cosine in [-1, 1]: an embedding match counts when its cosine reaches
+    it. It is the default of ``POST /v1/query/semantic``'s ``threshold`` and Algorithm 1's
+    least cosine of every embedding sub-task (Find_maxprob_task's best match, Eq. 3, and
+    Task_search_semantic's cos(h + e, t), Eq. 2). The seed's embeddings put true
     component-task pairs at cosines of about 0.2-0.5."""
     decomposition_semantic_max_distance: float = Field(default=0.8, ge=0.0)
     """Task_search_semantic: largest ||h + e - t|| (Eq. 2) accepted as a translation hit. On the

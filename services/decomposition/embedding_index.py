@@ -82,7 +82,7 @@ class GraphEmbeddingIndex:
         if not hits:
             return None
         best = min(hits, key=lambda h: (h.distance if h.distance is not None else float("inf"), h.id))
-        return Hit(best.id, best.name or best.id, float(best.distance or 0.0), cosine=2.0 * float(best.score) - 1.0)
+        return Hit(best.id, best.name or best.id, float(best.distance or 0.0), cosine=best.cosine)
 
     async def most_similar(self, *, node_id: str | None, text: str, candidates: list[str] | None) -> Hit | None:
         """Eq. 3 through ``maxprob_search``; the most similar allowed Task and its cosine."""
@@ -108,7 +108,7 @@ class GraphEmbeddingIndex:
         if not hits:
             return None
         best = max(hits, key=lambda h: (h.score, h.id))
-        return Hit(best.id, best.name or best.id, 2.0 * float(best.score) - 1.0)
+        return Hit(best.id, best.name or best.id, best.cosine)
 
     async def cosine(self, a: str, b: str) -> float | None:
         """SEM_D (Eq. 3) of two nodes, None without a model or an embedding."""

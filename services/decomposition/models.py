@@ -96,7 +96,7 @@ class ResolvedThresholds(BaseModel):
     def resolve(cls, settings: Settings, overrides: Thresholds | None) -> ResolvedThresholds:
         """Settings hold the one default of each threshold; a request may override any."""
         base = cls(
-            lambda_maxprob=settings.decomposition_lambda,
+            lambda_maxprob=settings.semantic_lambda,
             semantic_max_distance=settings.decomposition_semantic_max_distance,
             rho=settings.decomposition_rho,
             damping=settings.decomposition_damping,

@@ -31,11 +31,11 @@ Searches (``Source(node_id=...)`` or ``Source(text=..., label=...)``)::
     # Task_search_semantic: argmin_t ||h + e_r - t|| over target_label (Eq. 2)
     res = await translation_search(client, source=Source(node_id="component:x"),
                                    relation="HAS_PROPERTY", target_label="Task", top_k=5)
-    # Find_maxprob_task: best cosine (Eq. 3) as a score (1 + cos) / 2 in [0, 1] vs lambda
+    # Find_maxprob_task: best cosine (Eq. 3), ranked by the score (1 + cos) / 2 in [0, 1]
     res = await maxprob_search(client, source=Source(node_id="task:y"), target_label="Task",
-                               top_k=5, threshold=settings.embedding_threshold)
-    res.hits            # [Hit(id, name, score in [0, 1], distance or None)], best first
-    res.matched         # maxprob only: best score >= threshold
+                               top_k=5, threshold=settings.semantic_lambda)
+    res.hits            # [Hit(id, name, score in [0, 1], distance or None)], best first; hit.cosine in [-1, 1]
+    res.matched         # maxprob only: best hit's cosine >= threshold (lambda, raw cosine)
     res.version         # embedding model version used
     # SEM_D of Eq. 4: cosine in [-1, 1] of two nodes' embeddings
     cos = await semantic_similarity(client, "task:a", "task:b")

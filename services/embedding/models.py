@@ -72,7 +72,11 @@ class SemanticQuery(BaseModel):
         default=10, ge=1, le=10_000, description="How many ranked targets (bounded by the server)."
     )
     threshold: StrictFloat | None = Field(
-        default=None, ge=0.0, le=1.0, description="lambda: `matched` tells whether the best score reaches it."
+        default=None,
+        ge=-1.0,
+        le=1.0,
+        description="lambda on the raw cosine: `matched` tells whether the best hit's cosine reaches it "
+        "(default: the server's IKG_SEMANTIC_LAMBDA, also /v1/decompose's lambda).",
     )
     exact: StrictBool = Field(default=False, description="Brute force over the label instead of the vector index.")
 
@@ -80,7 +84,8 @@ class SemanticQuery(BaseModel):
 class SemanticHit(BaseModel):
     id: str
     name: str | None
-    score: float = Field(description="Cosine score (1 + cos) / 2 in [0, 1].")
+    score: float = Field(description="Cosine score (1 + cos) / 2 in [0, 1], the ranking.")
+    cosine: float = Field(description="The raw cosine in [-1, 1], the scale lambda (`threshold`) is on.")
     distance: float | None = Field(default=None, description="||h + e_r - t|| for a translation search.")
 
 
@@ -90,7 +95,7 @@ class SemanticResult(BaseModel):
     relation: str | None
     target_label: str
     threshold: float
-    matched: bool = Field(description="The best score reaches the threshold.")
+    matched: bool = Field(description="The best hit's cosine reaches the threshold.")
     source_inductive: bool = Field(
         description="The source was embedded on the fly (text or a node newer than the model)."
     )

@@ -34,6 +34,11 @@ class Hit:
     score: float
     distance: float | None = None
 
+    @property
+    def cosine(self) -> float:
+        """The raw cosine in [-1, 1], the scale lambda is on."""
+        return 2.0 * self.score - 1.0
+
 
 @dataclass(frozen=True)
 class SearchResult:
@@ -178,15 +183,15 @@ async def maxprob_search(
     model: ModelInfo | None = None,
 ) -> SearchResult:
     """Find_maxprob_task (Eq. 3): the ``target_label`` nodes most cosine-similar to the
-    source, scored (1 + cos) / 2 in [0, 1]; ``matched`` tells whether the best score
-    reaches the threshold lambda."""
+    source, scored (1 + cos) / 2 in [0, 1]; ``matched`` tells whether the best hit's
+    raw cosine reaches the threshold lambda (``Settings.semantic_lambda``'s scale)."""
     model = model or await current_model(client)
     vector, inductive = await _source_vector(client, source, model)
     exclude = [source.node_id] if source.node_id else []
     hits = await nearest(
         client, vector, target_label=target_label, top_k=top_k, model=model, exact=exact, exclude=exclude
     )
-    matched = bool(hits) and hits[0].score >= threshold
+    matched = bool(hits) and hits[0].cosine >= threshold
     return SearchResult(
         method="cosine",
         version=model.version,

@@ -42,8 +42,15 @@ def test_translation_search_reports_method_and_version(trained_api: TestClient, 
 
 def test_cosine_search_from_text_with_threshold(trained_api: TestClient) -> None:
     body = {"source": {"text": "battery module", "label": "ObjectEntity"}, "target_label": "ObjectEntity", "top_k": 2}
-    data = trained_api.post("/v1/query/semantic", json={**body, "threshold": 0.0}).json()
+    data = trained_api.post("/v1/query/semantic", json={**body, "threshold": -1.0}).json()
     assert data["method"] == "cosine" and data["matched"] is True and data["source_inductive"] is True
+    best = data["results"][0]
+    assert best["cosine"] == pytest.approx(2 * best["score"] - 1)
+    at_best = trained_api.post("/v1/query/semantic", json={**body, "threshold": round(best["cosine"], 6) - 1e-6})
+    above = trained_api.post("/v1/query/semantic", json={**body, "threshold": min(1.0, best["cosine"] + 1e-4)})
+    assert at_best.json()["matched"] is True and above.json()["matched"] is False, "lambda is on the raw cosine"
+    default = trained_api.post("/v1/query/semantic", json=body).json()
+    assert default["threshold"] == 0.2, "IKG_SEMANTIC_LAMBDA, the lambda of /v1/decompose"
     assert data["results"][0]["id"] == "object:battery_module" and data["results"][0]["distance"] is None
     empty = trained_api.post("/v1/query/semantic", json={**body, "target_label": "Job"})
     assert empty.status_code == 200 and empty.json()["results"] == []  # a label with no nodes yet

@@ -98,12 +98,17 @@ def test_maxprob_scores_in_unit_interval_against_threshold(trained_seed: Trained
             client, source=Source(node_id="task:unscrew"), target_label="Task", top_k=4, threshold=threshold
         )
 
-    low = call(trained_seed, lambda c: search(c, 0.0))
+    low = call(trained_seed, lambda c: search(c, -1.0))
     high = call(trained_seed, lambda c: search(c, 1.0 + 1e-9))
     assert low.method == "cosine" and low.matched is True and high.matched is False
     assert "task:unscrew" not in [h.id for h in low.hits]
     scores = [h.score for h in low.hits]
     assert all(0.0 <= s <= 1.0 for s in scores) and scores == sorted(scores, reverse=True)
+    # lambda is on the raw cosine (the scale of /v1/decompose), not on the score.
+    best = low.hits[0].cosine
+    assert best == pytest.approx(2 * low.hits[0].score - 1)
+    assert call(trained_seed, lambda c: search(c, best)).matched is True
+    assert call(trained_seed, lambda c: search(c, best + 1e-6)).matched is False
 
 
 def test_semantic_similarity_is_the_cosine_of_stored_embeddings(trained_seed: Trained) -> None:

@@ -55,8 +55,10 @@ def _check_limits(query: SemanticQuery, *, max_top_k: int, max_text: int, client
 async def semantic_query(query: SemanticQuery, client: ClientDep, settings: SettingsDep) -> SemanticResult:
     """With `relation`: the targets t minimising ||h + e_relation - t|| (TransE, Eq. 2),
     e.g. a Component's tasks through HAS_PROPERTY. Without: the targets most cosine-similar
-    to the source (Eq. 3). Scores are (1 + cos) / 2 in [0, 1]; `matched` compares the best
-    with `threshold` (default from the server's settings). A text source, or a node added
+    to the source (Eq. 3). Each hit has its raw `cosine` in [-1, 1] and the `score`
+    (1 + cos) / 2 in [0, 1]; `matched` tells whether the best hit's cosine reaches
+    `threshold`, lambda on the raw cosine (default `IKG_SEMANTIC_LAMBDA`, the lambda of
+    /v1/decompose too). A text source, or a node added
     after training, is embedded from its features and neighbours without retraining.
     The answer names the embedding version it used."""
     from services.embedding import lifecycle, search  # torch is imported on the first semantic query
@@ -67,7 +69,7 @@ async def semantic_query(query: SemanticQuery, client: ClientDep, settings: Sett
     if violations:
         raise ViolationError(violations)
     source = search.Source(node_id=query.source.id, text=query.source.text, label=query.source.label or "")
-    threshold = query.threshold if query.threshold is not None else settings.embedding_threshold
+    threshold = query.threshold if query.threshold is not None else settings.semantic_lambda
     # NoEmbeddingModel and ModelUnusable are 409s (services/api/problems.py).
     try:
         model = await lifecycle.current_model(client)
@@ -93,14 +95,14 @@ async def semantic_query(query: SemanticQuery, client: ClientDep, settings: Sett
             )
     except UnknownRelation as exc:
         raise ViolationError([Violation("body.relation", str(exc), NO_RELATION_VECTOR)], detail=str(exc)) from exc
-    hits = [SemanticHit(id=h.id, name=h.name, score=h.score, distance=h.distance) for h in result.hits]
+    hits = [SemanticHit(id=h.id, name=h.name, score=h.score, cosine=h.cosine, distance=h.distance) for h in result.hits]
     return SemanticResult(
         method=result.method,
         embedding_version=result.version,
         relation=query.relation,
         target_label=query.target_label,
         threshold=threshold,
-        matched=bool(hits) and hits[0].score >= threshold,
+        matched=bool(hits) and hits[0].cosine >= threshold,
         source_inductive=result.source_inductive,
         results=hits,
     )
