@@ -28,6 +28,7 @@ from services.jobs.celery_app import (
     RUN_JOB_TASK,
     settings_of,
 )
+from services.jobs.outcome import AttemptOutcome
 from services.jobs.reconciler import reconcile_once
 from services.jobs.runner import run_job
 from services.policies.complement import run_complement
@@ -50,8 +51,8 @@ class ComplementPayload(BaseModel):
     new_node_ids: list[str] = Field(max_length=100)
 
 
-def _queue_complement(outcome: dict[str, Any]) -> None:
-    payload = {k: outcome[k] for k in ("job_id", "configuration_id", "new_node_ids")}
+def _queue_complement(outcome: AttemptOutcome) -> None:
+    payload = {k: outcome.to_dict()[k] for k in ("job_id", "configuration_id", "new_node_ids")}
     app.send_task(COMPLEMENT_TASK, args=[payload], queue=DEFAULT_QUEUE)
 
 
@@ -59,7 +60,7 @@ def _queue_complement(outcome: dict[str, Any]) -> None:
 def run_job_task(self: Task, payload: dict[str, Any]) -> dict[str, Any]:
     job = JobPayload.model_validate(payload)
     settings = settings_of(app)
-    return run_job(job.job_id, settings=settings, graph=process_graph(settings), on_policy=_queue_complement)
+    return run_job(job.job_id, settings=settings, graph=process_graph(settings), on_policy=_queue_complement).to_dict()
 
 
 @app.task(name=COMPLEMENT_TASK, acks_late=True)

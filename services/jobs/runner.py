@@ -24,6 +24,7 @@ from services.core.settings import Settings
 from services.graph.sync_client import SyncGraph
 from services.jobs.bounds import stored_job_problems, wall_clock_limit
 from services.jobs.models import JOB_ID_PATTERN
+from services.jobs.outcome import AttemptOutcome
 from services.jobs.resume import ATTEMPT_PREFIX, discard_checkpoints, resume_point
 from services.jobs.spec import Budget, TrainingSpec
 from services.policies.packaging import (
@@ -35,6 +36,7 @@ from services.policies.packaging import (
     policy_properties,
 )
 from services.policies.store import ArtifactStore
+from services.sim.config import EnvConfig
 
 log = logging.getLogger(__name__)
 MAX_ERROR_CHARS = 2_000
@@ -153,7 +155,7 @@ def _dead_claim(job: dict[str, Any]) -> str | None:
     return None
 
 
-OnPolicy = Callable[[dict[str, Any]], None]
+OnPolicy = Callable[[AttemptOutcome], None]
 _JOB_ID = re.compile(JOB_ID_PATTERN)
 
 
@@ -188,14 +190,14 @@ def exhausted_error(settings: Settings) -> str:
     )
 
 
-def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnPolicy | None = None) -> dict[str, Any]:
-    """Run one delivery of a job; return a small summary (also the Celery result).
+def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnPolicy | None = None) -> AttemptOutcome:
+    """Run one delivery of a job; return what it ended with (``to_dict()`` is the Celery result).
 
-    ``on_policy`` gets the write-back summary (job, policy, configuration and linked node
+    ``on_policy`` gets the write-back outcome (job, policy, configuration and linked node
     ids) once the Policy is in the graph; the worker uses it to queue the complement."""
     rows = graph.read_named("jobs/get_job", id=job_id)
     if not rows:
-        return {"job_id": job_id, "outcome": "missing"}
+        return AttemptOutcome(job_id, "missing")
     claim = uuid.uuid4().hex
     now = time.time()
     refused = refusal(job_id, rows[0]["job"], settings)
@@ -214,13 +216,13 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
         refusal=refused,
     )
     if not claimed:
-        return {"job_id": job_id, "outcome": "duplicate", "state": rows[0]["job"].get("status")}
+        return AttemptOutcome(job_id, "duplicate", state=rows[0]["job"].get("status"))
     job = claimed[0]["job"]
     if claimed[0]["outcome"] != "running":  # cancelled, refused or out of attempts: no work
-        return {"job_id": job_id, "outcome": claimed[0]["outcome"], "error": job.get("error")}
+        return AttemptOutcome(job_id, claimed[0]["outcome"], error=job.get("error"))
     if job.get("kind") == "noop":
         graph.write_named("jobs/finish_job", id=job_id, claim=claim, status="succeeded", now=time.time(), props={})
-        return {"job_id": job_id, "outcome": "succeeded"}
+        return AttemptOutcome(job_id, "succeeded")
     # The heartbeat runs until the very end (training, evaluation and write-back), so a
     # slow evaluation on a busy host is not mistaken for a dead worker.
     state = AttemptState()
@@ -228,7 +230,7 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
     heartbeat.start()
     try:
         outcome = _train(job, claim=claim, state=state, attempt_dir=attempt_dir, settings=settings, graph=graph)
-        if outcome["outcome"] == "succeeded" and on_policy is not None:
+        if outcome.succeeded and on_policy is not None:
             on_policy(outcome)
         return outcome
     except Exception as exc:
@@ -237,14 +239,14 @@ def run_job(job_id: str, *, settings: Settings, graph: SyncGraph, on_policy: OnP
         graph.write_named(
             "jobs/finish_job", id=job_id, claim=claim, status="failed", now=time.time(), props={"error": error}
         )
-        return {"job_id": job_id, "outcome": "failed", "error": error}
+        return AttemptOutcome(job_id, "failed", error=error)
     finally:
         heartbeat.stop()
 
 
 def _train(
     job: dict[str, Any], *, claim: str, state: AttemptState, attempt_dir: Path, settings: Settings, graph: SyncGraph
-) -> dict[str, Any]:
+) -> AttemptOutcome:
     from services.marl.callbacks import ProgressCallback
     from services.marl.checkpoint import config_digest
     from services.marl.train import train
@@ -272,14 +274,64 @@ def _train(
     result = train(config, callback=callback, resume=resume)
     train_s = time.perf_counter() - t0
     if state.stop_reason == "lost_claim":
-        return {"job_id": job_id, "outcome": "lost_claim"}
+        return AttemptOutcome(job_id, "lost_claim")
     done = {**progress_properties(state.progress), "train_s": train_s, "timesteps": result.timesteps}
     if state.stop_reason == "cancelled":
         graph.write_named("jobs/finish_job", id=job_id, claim=claim, status="cancelled", now=time.time(), props=done)
-        return {"job_id": job_id, "outcome": "cancelled", "checkpoint": str(result.artifact_path)}
+        return AttemptOutcome(job_id, "cancelled", checkpoint=str(result.artifact_path))
     return _evaluate_and_write_back(
         job, spec=spec, claim=claim, result=result, state=state, done=done, settings=settings, graph=graph
     )
+
+
+@dataclass(frozen=True)
+class Evaluated:
+    """The trained policy in the store and its final evaluation (``EvalConfig``)."""
+
+    sha256: str
+    model: Any
+    evaluation: PolicyEvaluation
+    episode_gif: Path | None
+    seconds: float
+
+
+def _store_and_evaluate(spec: TrainingSpec, artifact_path: Path, store: ArtifactStore) -> Evaluated:
+    """Store the artifact, then evaluate the stored bytes under the layer they are deployed with."""
+    from services.marl.artifact import resolve_artifact
+    from services.marl.evaluate import LastEpisodeGif, PolicyController, run_episodes, use_eval_threads
+    from services.marl.safety import deployed_safety, install_safety_layer
+    from services.policies.loader import load_model
+    from services.policies.media import EPISODE_FILE
+    from services.sim.env import MultiUR5Env
+
+    zip_path, json_path = resolve_artifact(artifact_path)
+    sha256 = store.put_file(zip_path, "zip")
+    store.put_file(json_path, "json")
+    t0 = time.perf_counter()
+    use_eval_threads()  # as deployed, whatever threads the training used
+    env_cfg = spec.env_config()
+    model = load_model(store, sha256)
+    env = MultiUR5Env(env_cfg.with_(seed=None))
+    install_safety_layer(env, deployed_safety(json.loads(json_path.read_text())))
+    config = spec.eval_config()
+    episode = LastEpisodeGif(config.episodes, artifact_path.parent / EPISODE_FILE)
+    report = run_episodes(
+        env,
+        PolicyController(model, env.possible_agents),
+        episodes=config.episodes,
+        seed=config.seed,
+        on_step=episode.on_step,
+        on_episode_end=episode.on_episode_end,
+    )
+    evaluation = PolicyEvaluation(
+        target_distribution=env_cfg.target_distribution,
+        n_arms=env_cfg.n_arms,
+        episodes=report.episodes,
+        seed=config.seed,
+        success_rate=report.success_rate,
+        collision_rate=report.collision_rate,
+    )
+    return Evaluated(sha256, model, evaluation, episode.written, time.perf_counter() - t0)
 
 
 def _evaluate_and_write_back(
@@ -292,62 +344,15 @@ def _evaluate_and_write_back(
     done: dict[str, Any],
     settings: Settings,
     graph: SyncGraph,
-) -> dict[str, Any]:
-    from services.marl.artifact import resolve_artifact, versions
-    from services.marl.evaluate import LastEpisodeGif, PolicyController, run_episodes, use_eval_threads
-    from services.marl.plots import plot_learning_curves
-    from services.marl.safety import deployed_safety, install_safety_layer
-    from services.policies.loader import load_model
-    from services.policies.media import EPISODE_FILE, store_media
-    from services.sim.env import MultiUR5Env
-
+) -> AttemptOutcome:
+    """Evaluate, then write the Policy, its Configuration and links in one transaction that
+    also finishes the job (Step 4); an attempt that lost its claim writes nothing."""
     job_id = str(job["id"])
     store = ArtifactStore.from_settings(settings)
-    zip_path, json_path = resolve_artifact(result.artifact_path)
-    sha256 = store.put_file(zip_path, "zip")
-    store.put_file(json_path, "json")
-
-    t_eval = time.perf_counter()
-    use_eval_threads()  # as deployed, whatever threads the training used
-    env_cfg = spec.env_config()
-    model = load_model(store, sha256)
-    env = MultiUR5Env(env_cfg.with_(seed=None))
-    install_safety_layer(env, deployed_safety(json.loads(json_path.read_text())))  # as it is deployed
-    evaluation = spec.eval_config()
-    episode = LastEpisodeGif(evaluation.episodes, Path(result.artifact_path).parent / EPISODE_FILE)
-    report = run_episodes(
-        env,
-        PolicyController(model, env.possible_agents),
-        episodes=evaluation.episodes,
-        seed=evaluation.seed,
-        on_step=episode.on_step,
-        on_episode_end=episode.on_episode_end,
-    )
-    eval_s = time.perf_counter() - t_eval
-
+    evaluated = _store_and_evaluate(spec, Path(result.artifact_path), store)
     t_wb = time.perf_counter()
-    curve_png = plot_learning_curves(
-        {f"{env_cfg.n_arms} arms (train, stochastic)": state.curve},
-        Path(result.artifact_path).parent / "job_curve.png",
-        title=job_id,
-    )
-    curve_sha = store.put_file(curve_png, "png")
-    media = store_media(store, model=model, episode_gif=episode.written, work_dir=Path(result.artifact_path).parent)
+    env_cfg = spec.env_config()
     config_hash = str(job.get("config_hash") or spec.config_hash())
-    metrics = PolicyMetrics(
-        evaluation=PolicyEvaluation(
-            target_distribution=env_cfg.target_distribution,
-            n_arms=env_cfg.n_arms,
-            episodes=report.episodes,
-            seed=evaluation.seed,
-            success_rate=report.success_rate,
-            collision_rate=report.collision_rate,
-        ),
-        train_success_rate=result.success_rate,
-        trained_steps=result.timesteps,
-        wall_time_s=result.wall_time_s,
-        seed=int(job.get("seed") or 0),
-    )
     policy_id = policy_id_for_job(job_id)
     configuration_id = str(job.get("configuration_id") or configuration_id_for(config_hash))
     source = f"training job {job_id}"
@@ -356,21 +361,8 @@ def _evaluate_and_write_back(
         job_id=job_id,
         claim=claim,
         policy_id=policy_id,
-        policy=policy_properties(
-            name=f"Shared SAC policy, {env_cfg.n_arms} UR5 ({job_id})",
-            env=env_cfg,
-            config_hash=config_hash,
-            sha256=sha256,
-            metrics=metrics,
-            versions=versions(),
-            curve=state.curve,
-            curve_sha256=curve_sha,
-            job_id=job_id,
-            task_id=job.get("task_id"),
-            source=source,
-        )
-        | media,
-        solves=metrics.evaluation.meets(
+        policy=_policy_record(job, env_cfg, config_hash, result, state, evaluated, store, source),
+        solves=evaluated.evaluation.meets(
             min_success=settings.decomposition_reuse_min_success,
             max_collision=settings.decomposition_reuse_max_collision,
         ),
@@ -383,16 +375,62 @@ def _evaluate_and_write_back(
         now=time.time(),
         # writeback_s covers storing the files and preparing the write; the one graph
         # transaction that follows is what makes the job succeeded.
-        job={**done, "eval_s": eval_s, "writeback_s": time.perf_counter() - t_wb},
+        job={**done, "eval_s": evaluated.seconds, "writeback_s": time.perf_counter() - t_wb},
     )
     if not rows:
-        return {"job_id": job_id, "outcome": "lost_claim"}
+        return AttemptOutcome(job_id, "lost_claim")
     discard_checkpoints(job_run_dir(settings, job_id))
     linked = [n for n in (job.get("task_id"), *(job.get("resource_ids") or [])) if n]
-    return {
-        "job_id": job_id,
-        "outcome": "succeeded",
-        "policy_id": policy_id,
-        "configuration_id": configuration_id,
-        "new_node_ids": [policy_id, configuration_id, job_id, *linked],
-    }
+    return AttemptOutcome(
+        job_id,
+        "succeeded",
+        policy_id=policy_id,
+        configuration_id=configuration_id,
+        new_node_ids=(policy_id, configuration_id, job_id, *linked),
+    )
+
+
+def _policy_record(
+    job: dict[str, Any],
+    env_cfg: EnvConfig,
+    config_hash: str,
+    result: Any,
+    state: AttemptState,
+    evaluated: Evaluated,
+    store: ArtifactStore,
+    source: str,
+) -> dict[str, Any]:
+    """The Policy node's properties: metrics, provenance, curve and media (Step 4 packaging)."""
+    from services.marl.artifact import versions
+    from services.marl.plots import plot_learning_curves
+    from services.policies.media import store_media
+
+    job_id = str(job["id"])
+    work_dir = Path(result.artifact_path).parent
+    curve_png = plot_learning_curves(
+        {f"{env_cfg.n_arms} arms (train, stochastic)": state.curve}, work_dir / "job_curve.png", title=job_id
+    )
+    metrics = PolicyMetrics(
+        evaluation=evaluated.evaluation,
+        train_success_rate=result.success_rate,
+        trained_steps=result.timesteps,
+        wall_time_s=result.wall_time_s,
+        seed=int(job.get("seed") or 0),
+    )
+    media = store_media(store, model=evaluated.model, episode_gif=evaluated.episode_gif, work_dir=work_dir)
+    return (
+        policy_properties(
+            name=f"Shared SAC policy, {env_cfg.n_arms} UR5 ({job_id})",
+            env=env_cfg,
+            config_hash=config_hash,
+            sha256=evaluated.sha256,
+            metrics=metrics,
+            versions=versions(),
+            curve=state.curve,
+            curve_sha256=store.put_file(curve_png, "png"),
+            job_id=job_id,
+            task_id=job.get("task_id"),
+            source=source,
+        )
+        | media
+    )

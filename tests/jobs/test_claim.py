@@ -61,7 +61,7 @@ def test_out_of_attempts_is_failed_at_claim(graph: SyncGraph, clean_graph: neo4j
     _job(clean_graph, "job:poison", status="running", attempts=settings.job_max_attempts, heartbeat_ts=stale)
     outcome = run_job("job:poison", settings=settings, graph=graph)
     state = _state(clean_graph, "job:poison")
-    assert outcome["outcome"] == state["status"] == "failed"
+    assert outcome.outcome == state["status"] == "failed"
     assert state["attempts"] == settings.job_max_attempts and "IKG_JOB_MAX_ATTEMPTS" in state["error"]
     assert "claim" not in state
 
@@ -69,14 +69,14 @@ def test_out_of_attempts_is_failed_at_claim(graph: SyncGraph, clean_graph: neo4j
 def test_a_pending_cancel_ends_cancelled_at_claim(graph: SyncGraph, clean_graph: neo4j.Driver) -> None:
     stale = _stale()
     _job(clean_graph, "job:cancelled", status="running", attempts=1, heartbeat_ts=stale, cancel_requested=True)
-    assert run_job("job:cancelled", settings=graph.settings, graph=graph)["outcome"] == "cancelled"
+    assert run_job("job:cancelled", settings=graph.settings, graph=graph).outcome == "cancelled"
     state = _state(clean_graph, "job:cancelled")
     assert state["status"] == "cancelled" and state["attempts"] == 1 and state["finished_ts"]
 
 
 def test_a_job_past_the_caps_is_refused_at_claim(graph: SyncGraph, clean_graph: neo4j.Driver) -> None:
     _job(clean_graph, "job:huge", budget_json=json.dumps({"timesteps": graph.settings.job_max_timesteps + 1}))
-    assert run_job("job:huge", settings=graph.settings, graph=graph)["outcome"] == "failed"
+    assert run_job("job:huge", settings=graph.settings, graph=graph).outcome == "failed"
     state = _state(clean_graph, "job:huge")
     assert "IKG_JOB_MAX_TIMESTEPS" in state["error"] and state["attempts"] == 0
 

@@ -200,7 +200,7 @@ def test_job_ids_with_slash_or_dotdot_never_become_paths(
         graph.close()
     # A running worker's reconciler may have refused it first (the same check): then
     # this delivery finds it finished.
-    assert outcome["outcome"] in ("failed", "duplicate"), outcome
+    assert outcome.outcome in ("failed", "duplicate"), outcome
     assert not any(tmp_path.rglob("*escaped*")) and not (tmp_path / "runs").exists()
     records, _, _ = clean_graph.execute_query("MATCH (j:Job {id: $id}) RETURN j.status AS s, j.error AS e", id=evil)
     assert records[0]["s"] == "failed" and "does not match" in records[0]["e"]
