@@ -42,7 +42,9 @@ def test_translation_search_reports_method_and_version(trained_api: TestClient, 
 
 def test_cosine_search_from_text_with_threshold(trained_api: TestClient) -> None:
     body = {"source": {"text": "battery module", "label": "ObjectEntity"}, "target_label": "ObjectEntity", "top_k": 2}
-    data = trained_api.post("/v1/query/semantic", json={**body, "threshold": -1.0}).json()
+    response = trained_api.post("/v1/query/semantic", json={**body, "threshold": -1.0})
+    assert response.status_code == 200, response.text
+    data = response.json()
     assert data["method"] == "cosine" and data["matched"] is True and data["source_inductive"] is True
     best = data["results"][0]
     assert best["cosine"] == pytest.approx(2 * best["score"] - 1)
