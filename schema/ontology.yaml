@@ -121,6 +121,10 @@ labels:
     properties:
       success_rate: {type: float}
       collision_rate: {type: float}
+      target_distribution:
+        type: string
+        enum: [spread, contested, fixed]
+        description: "The targets the success was measured on; Find_configuration counts it only for requests of the same."
       recorded_at: {type: string, description: "ISO 8601 date."}
   Policy:
     description: "A trained policy artifact with metrics and provenance (Step 4 packaging)."

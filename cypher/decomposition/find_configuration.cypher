@@ -1,7 +1,7 @@
 // Find_configuration: Configuration nodes a sub-task reaches through its own cases
 // (HAS_CASE -> HAS_CONFIGURATION), direct HAS_CONFIGURATION / SOLVED_BY, or the cases of
 // a context task it is part of (`via`: that task, of kind `via_kind`); with the case's
-// success and the resources it uses.
+// success, the target distribution it was measured on (when recorded) and the resources it uses.
 UNWIND $task_ids AS tid
 MATCH (s:IkgNode:Task {id: tid})
 CALL (s) {
@@ -22,7 +22,7 @@ RETURN tid AS task, kind, scope, via, via_kind, cfg.id AS id, cfg.name AS name,
        cfg {.n_agents, .layout, .action_mode, .observation_radius_m, .tolerance_m, .horizon,
             .reward_individual_weight, .reward_group_weight, .collision_penalty, .objective,
             .config_hash, .pagerank, .community} AS properties,
-       c.success_rate AS success_rate,
+       c.success_rate AS success_rate, c.target_distribution AS case_distribution,
        [x IN nodes(p) | {id: x.id, name: x.name, label: [l IN labels(x) WHERE l <> 'IkgNode'][0]}] AS nodes,
        [rel IN relationships(p) | type(rel)] AS types,
        collect(DISTINCT r.id) AS resources

@@ -11,7 +11,9 @@ Requirement" (section 3.1.2). Two queries per request:
   REQUIREMENT (the layout, the observation radius, the target region, the resources).
 
 A candidate that uses another resource model than the request's is dropped (the IKG's
-"model conflict" constraint); the others are ranked by :func:`fit`.
+"model conflict" constraint), and so is the evidence of a case measured on another target
+distribution than the request's (a success on spread targets says nothing of contested
+ones); the others are ranked by :func:`fit`.
 """
 
 from __future__ import annotations
@@ -81,6 +83,7 @@ def find_configuration(
     *,
     resource_id: str | None,
     n_agents: int,
+    distribution: str | None = None,
 ) -> CandidateConfig | None:
     """Find_configuration(sub-task): the best-fitting candidate, or None."""
     best: CandidateConfig | None = None
@@ -88,6 +91,9 @@ def find_configuration(
         used = [str(r) for r in row.get("resources") or []]
         if resource_id is not None and used and resource_id not in used:
             continue  # a configuration of another robot model: the IKG's model conflict
+        measured_on = row.get("case_distribution")
+        if distribution is not None and measured_on is not None and measured_on != distribution:
+            continue  # a success measured on other targets does not transfer
         props = dict(row["properties"])
         n = props.get("n_agents")
         score = fit(None if n is None else int(n), n_agents, row.get("success_rate"), str(row["scope"]))
@@ -115,8 +121,10 @@ def configurations_for(
     instances: frozenset[str],
     resource_id: str | None,
     n_agents: int,
+    distribution: str | None = None,
 ) -> list[CandidateConfig]:
-    """Find_configuration over the sub-task set, most specific evidence first:
+    """Find_configuration over the sub-task set (``distribution``: the request's target
+    distribution), most specific evidence first:
 
     1. the sub-tasks the request names (not only its resources' components carry them),
        through their own cases and the cases of the context tasks it is an instance of;
@@ -140,7 +148,9 @@ def configurations_for(
     def search(ids: list[str], usable: Callable[[str], list[dict[str, Any]]]) -> list[CandidateConfig]:
         out = []
         for tid in ids:
-            found = find_configuration(tid, usable(tid), resource_id=resource_id, n_agents=n_agents)
+            found = find_configuration(
+                tid, usable(tid), resource_id=resource_id, n_agents=n_agents, distribution=distribution
+            )
             if found is not None:
                 out.append(found)
         return out

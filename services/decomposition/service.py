@@ -31,7 +31,7 @@ from services.decomposition.models import (
 from services.decomposition.reuse import choose_policy, stored_policies
 from services.decomposition.rule_search import RuleScope, task_search_rule, task_search_rule_resources
 from services.decomposition.semantic import SemanticIndex, find_maxprob_task, task_search_semantic
-from services.decomposition.spec_builder import build_spec
+from services.decomposition.spec_builder import build_spec, target_distribution
 from services.decomposition.terms import Lexicon, lexicon_cache
 from services.graph.client import GraphClient
 from services.ontology.validation import Violation
@@ -185,6 +185,7 @@ async def configure(
         instances=frozenset(k.node.id for k in result.context if k.instance),
         resource_id=resource.node.id,
         n_agents=n_agents,
+        distribution=target_distribution(task, path),
     )
     cfgs, conflicts = await _integrate(client, found, th, settings, index, frozenset(named))
     base = cfgs[0] if cfgs else None

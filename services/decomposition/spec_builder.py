@@ -137,11 +137,19 @@ def _layout(task: TaskRequest, path: Pathway, props: dict[str, Any], src: str, f
     return LayoutModel()
 
 
-def _targets(task: TaskRequest, path: Pathway, f: _Fields, reach_m: float) -> TargetModel:
+def target_distribution(task: TaskRequest, path: Pathway) -> Literal["spread", "contested", "fixed"]:
+    """The targets the request's policy is trained and judged on: its own (fixed), or drawn
+    in a workspace the arms share (contested), else spread around each arm."""
     if task.targets:
+        return "fixed"
+    return "contested" if path.workspace is not None else "spread"
+
+
+def _targets(task: TaskRequest, path: Pathway, f: _Fields, reach_m: float) -> TargetModel:
+    distribution = target_distribution(task, path)
+    if distribution == "fixed":
         f.provenance["targets"] = "request"
         return TargetModel(distribution="fixed", positions=task.targets)
-    distribution: Literal["spread", "contested"] = "contested" if path.workspace is not None else "spread"
     if path.target_region is not None:
         node_id, region = path.target_region
         low, high = region["bounds_min_m"], region["bounds_max_m"]

@@ -201,6 +201,7 @@ def register(committed: CommittedPolicy, *, settings: Settings, graph: SyncGraph
                 ),
                 "success_rate": ev.success_rate,
                 "collision_rate": ev.collision_rate,
+                "target_distribution": ev.target_distribution,
                 "recorded_at": str(meta.get("created_at", ""))[:10],
                 "source": source,
             },

@@ -106,3 +106,18 @@ def test_a_tie_on_resources_alone_goes_to_the_task_the_words_describe() -> None:
     assert not chosen[0].task.instance and "DESCRIBED 0.060" in chosen[0].task.evidence
     undecided = choose_context(ranked, lambda ids: {})
     assert len(undecided) == 3
+
+
+def test_a_case_counts_only_for_the_targets_it_was_measured_on() -> None:
+    """A trained policy's case (95 % on spread targets) is no evidence for a request whose
+    targets are contested: the recorded case without a distribution (94 %) is chosen, and
+    for a spread request the measured one still wins."""
+    trained = {**row("config:trained_4", n=4, success=0.95), "case_distribution": "spread"}
+    rows = {"task:reach": [trained, row("config:reach_4", n=4, success=0.94)]}
+    kwargs: dict[str, Any] = {
+        "subtasks": ["task:reach"], "named": ["task:reach"], "instances": frozenset(),
+        "resource_id": "resource:ur5", "n_agents": 4,
+    }  # fmt: skip
+    assert ids(configurations_for(rows, distribution="contested", **kwargs)) == ["config:reach_4"]
+    assert ids(configurations_for(rows, distribution="spread", **kwargs)) == ["config:trained_4"]
+    assert ids(configurations_for(rows, **kwargs)) == ["config:trained_4"]  # distribution unknown
