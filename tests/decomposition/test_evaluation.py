@@ -35,10 +35,13 @@ def _evaluate(settings: Settings, method_set: MethodSet) -> Report:
 
 def _best_four_arm_reaching_configuration(driver: neo4j.Driver) -> str:
     """What Find_configuration should pick for the paper's example on this graph: the
-    4-arm configuration of a reaching case with the highest recorded success."""
+    4-arm configuration of a reaching case with the highest recorded success, of the cases
+    measured on its contested targets or on targets not recorded (the committed
+    spread-target policy's case does not count)."""
     records, _, _ = driver.execute_query(
         "MATCH (:Task {id: 'task:multi_robot_reaching'})-[:HAS_CASE]->(k:Case)-[:HAS_CONFIGURATION]->(c) "
-        "WHERE c.n_agents = 4 RETURN c.id AS id ORDER BY k.success_rate DESC, c.id LIMIT 1"
+        "WHERE c.n_agents = 4 AND coalesce(k.target_distribution, 'contested') = 'contested' "
+        "RETURN c.id AS id ORDER BY k.success_rate DESC, c.id LIMIT 1"
     )
     return str(records[0]["id"])
 
