@@ -3,17 +3,19 @@ loop, and the hub neighbourhood statement, each measured in one run.
 
 (a) responsiveness: uvicorn with the default settings; four concurrent requests per
     worst case (100k digits, 60k ``(``, ``"UR5. " x 20k`` as text, a spec sheet with a 60k
-    ``(`` header and a 100k-digit cell, a quality check of a 100k-node graph), the same
-    scenario as tests/security/test_event_loop.py. Status and seconds of every request;
-    ``/healthz`` p50/p99/max from a separate process polling every 10 ms, idle and during
-    the bursts.
+    ``(`` header and a 100k-digit cell, a quality check of a 100k-node graph): the
+    scenario of tests/security/worst_case.py, which test_event_loop.py asserts. Status and
+    seconds of every request; ``/healthz`` p50/p99/max from a separate process polling
+    every 10 ms, idle and during the bursts; the load average before and after.
 (b) process pool vs Celery: the same function (``plan_text``, one document, dry run) in
     the service's :class:`ProcessPool` and as a task on the ``default`` Celery queue
     (Redis broker and result backend, a prefork worker of the same size). Latency p50 of
     sequential calls per document, and the event loop's worst lag (a 5 ms ticker) while
     four calls run at once. Baseline in the same run: the old way, ``asyncio.to_thread``.
-(c) hub neighbourhood: 25k-edge hub at depth 3, the old ``ANY SHORTEST`` statement vs the
-    level-by-level one, median seconds and database hits from the hub and from a leaf.
+(c) hub neighbourhood: 25k-edge hub at depth 3, limit 1000, the ``ANY SHORTEST``
+    statement the service used to run vs its level-by-level expansion (one statement per
+    level in one read transaction), median seconds and database hits from the hub and
+    from a leaf.
 
 Usage:  .venv/bin/python bench/bench_worst_case_latency.py [--calls 5] [--only SECTION ...]
 Writes var/bench/worst_case_latency.json; --update-results writes the committed
@@ -37,7 +39,6 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
-import httpx
 import neo4j
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
@@ -62,20 +63,17 @@ DOCUMENTS = {
     "60k (": "(" * 60_000,
     "UR5. x 20k": "UR5. " * 20_000,
 }
-OLD_NEIGHBORS = """MATCH p = ANY SHORTEST (start:IkgNode {id: $id})-[]-{1,3}(m:IkgNode)
-WHERE m <> start
-WITH m, length(p) AS distance
-ORDER BY distance, m.id
-LIMIT $limit
-RETURN m.id AS id, [l IN labels(m) WHERE l <> 'IkgNode'][0] AS label, properties(m) AS properties, distance"""
-
-
-def percentile(values: list[float], q: float) -> float:
-    ordered = sorted(values)
-    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
+HUB_GRAPH = "bench/hub"
+ANY_SHORTEST = "bench/neighbors_any_shortest"
+HUB_LEAVES = 25_000
+HUB_LIMIT = 1000
 
 
 def ms(values: list[float]) -> dict[str, float]:
+    from tests.security.worst_case import percentile
+
+    if not values:
+        return {"samples": 0}
     return {
         "p50_ms": round(percentile(values, 0.5) * 1e3, 1),
         "p99_ms": round(percentile(values, 0.99) * 1e3, 1),
@@ -94,28 +92,12 @@ def delete_all(driver: neo4j.Driver) -> None:
 
 def responsiveness(settings: Settings, driver: neo4j.Driver) -> dict[str, Any]:
     from tests.api.conftest import serve
-    from tests.conftest import WRITE_KEY
-    from tests.security.test_event_loop import SETTLE_S, WORST, Poller, burst
+    from tests.security import worst_case
 
     delete_all(driver)
     with serve(settings) as server:
-        with httpx.Client(base_url=server.url, headers={"X-API-Key": WRITE_KEY}, timeout=300) as client:
-            warm = client.post("/v1/ingest/text", json={"documents": [{"id": "w", "text": "UR5."}], "dry_run": True})
-            assert warm.status_code == 200, warm.text
-        idle = Poller(server, 5.0).latencies()
-        poller = Poller(server, 1_000.0)
-        outcomes: dict[str, list[tuple[int, float]]] = {}
-        try:
-            time.sleep(0.5)
-            for name, (method, path, body) in WORST.items():
-                outcomes[name] = burst(server, method, path, body)
-                time.sleep(SETTLE_S)
-            driver.execute_query(
-                "UNWIND range(1, 100000) AS i CREATE (:IkgNode:Resource {id: 'resource:q' + i, name: 'arm ' + i})"
-            )
-            outcomes["quality: 100k nodes"] = burst(server, "GET", "/v1/quality", {})
-        finally:
-            loaded = poller.latencies(stop=True)
+        worst_case.warm(server)
+        outcome = worst_case.run(server, driver)
     delete_all(driver)
     return {
         "requests": {
@@ -123,11 +105,14 @@ def responsiveness(settings: Settings, driver: neo4j.Driver) -> dict[str, Any]:
                 "statuses": sorted(status for status, _ in got),
                 "max_s": round(max(s for _, s in got), 3),
                 "seconds": sorted(round(s, 3) for _, s in got),
+                "healthz_meanwhile": ms(outcome.during(name)),
             }
-            for name, got in outcomes.items()
+            for name, got in outcome.requests.items()
         },
-        "healthz_idle": ms(idle),
-        "healthz_during": ms(loaded),
+        "targets": {"bound_s": worst_case.BOUND_S, "healthz_p99_ms": worst_case.HEALTHZ_P99_S * 1e3},
+        "healthz_idle": ms(outcome.idle),
+        "healthz_during": ms(outcome.loaded),
+        "loadavg": outcome.loadavg,
     }
 
 
@@ -185,7 +170,7 @@ def compare_offload(settings: Settings, calls: int) -> dict[str, Any]:
     from services.api.app import cpu_pool
     from services.extraction.models import TextDocument
     from services.extraction.service import plan_text
-    from tests.security.test_event_loop import CONCURRENCY
+    from tests.security.worst_case import CONCURRENCY
 
     workdir = Path(tempfile.mkdtemp(prefix="offload-", dir=BENCH_VAR))
     out: dict[str, Any] = {}
@@ -239,35 +224,86 @@ def compare_offload(settings: Settings, calls: int) -> dict[str, Any]:
 # ------------------------------------------------------------------ (c) hub neighbourhood
 
 
-def hub(driver: neo4j.Driver, runs: int) -> dict[str, Any]:
+class ProfiledTransaction:
+    """A read transaction whose statements run under ``PROFILE``, adding up their database hits."""
+
+    def __init__(self, tx: Any) -> None:
+        self.tx = tx
+        self.db_hits = 0
+
+    async def run(self, statement: str, params: dict[str, Any]) -> Any:
+        result = await self.tx.run("PROFILE " + statement, params)
+        records = [record async for record in result]
+        self.db_hits += plan_hits((await result.consume()).profile)
+
+        async def replay() -> Any:
+            for record in records:
+                yield record
+
+        return replay()
+
+
+def plan_hits(plan: Any) -> int:
+    hits, stack = 0, [plan]
+    while stack:
+        step = stack.pop()
+        hits += int(step.get("dbHits", 0))
+        stack.extend(step.get("children", []))
+    return hits
+
+
+def hub(settings: Settings, driver: neo4j.Driver, runs: int) -> dict[str, Any]:
+    """The service's level-by-level neighbourhood against the ``ANY SHORTEST`` statement it
+    replaced, on the same 25k-edge hub, both through the service's client."""
+    from services.graph.client import GraphClient
+    from services.nodes.service import NEIGHBOR_LEVEL, breadth_first
+
+    queries = get_queries()
     delete_all(driver)
-    driver.execute_query("CREATE CONSTRAINT bench_hub_id IF NOT EXISTS FOR (n:IkgNode) REQUIRE n.id IS UNIQUE")
-    driver.execute_query("CREATE (:IkgNode:Task {id: 'task:hub', name: 'hub'})")
-    driver.execute_query(
-        "MATCH (h:IkgNode {id: 'task:hub'}) UNWIND range(0, 24999) AS i "
-        "CREATE (h)-[:HAS_SUBTASK]->(:IkgNode:Task {id: 'task:' + i, name: 't' + i})"
-    )
-    new = get_queries().render("nodes/neighbors", rel_types=[], depth=3, direction="both")
+    driver.execute_query(queries.get(HUB_GRAPH), leaves=HUB_LEAVES)
+    any_shortest = queries.get(ANY_SHORTEST)
+    level = queries.render(NEIGHBOR_LEVEL, rel_types=[], direction="both")
     out: dict[str, Any] = {}
-    for name, statement in (("any_shortest", OLD_NEIGHBORS), ("level_by_level", new)):
-        for start in ("task:hub", "task:7"):
-            seconds = []
-            for _ in range(runs):
-                started = time.perf_counter()
-                driver.execute_query(statement, id=start, limit=1000)
-                seconds.append(time.perf_counter() - started)
-            _, summary, _ = driver.execute_query("PROFILE " + statement, id=start, limit=1000)
-            hits, stack = 0, [summary.profile]
-            while stack:
-                plan = stack.pop()
-                hits += int(plan.get("dbHits", 0))
-                stack.extend(plan.get("children", []))
-            out[f"{name} from {start}"] = {"median_s": round(statistics.median(seconds), 3), "db_hits": hits}
-            print(f"[hub] {name} from {start}: {out[f'{name} from {start}']}", flush=True)
+
+    async def measure() -> None:
+        client = GraphClient(settings)
+        try:
+            for start in ("task:hub", "task:7"):
+
+                async def old(start: str = start) -> int:
+                    return len(await client.read_cypher(any_shortest, id=start, limit=HUB_LIMIT))
+
+                async def new(start: str = start, profiled: bool = False) -> int:
+                    async def work(tx: Any) -> int:
+                        proxy = ProfiledTransaction(tx) if profiled else tx
+                        found, _ = await breadth_first(proxy, level, start=start, depth=3, limit=HUB_LIMIT)
+                        return proxy.db_hits if profiled else len(found)
+
+                    return await client.read(work)
+
+                for name, once in (("any_shortest", old), ("level_by_level", new)):
+                    seconds = []
+                    for _ in range(runs):
+                        started = time.perf_counter()
+                        rows = await once()
+                        seconds.append(time.perf_counter() - started)
+                    assert rows == HUB_LIMIT, (name, start, rows)
+                    if name == "any_shortest":
+                        _, summary, _ = driver.execute_query("PROFILE " + any_shortest, id=start, limit=HUB_LIMIT)
+                        hits = plan_hits(summary.profile)
+                    else:
+                        hits = await new(profiled=True)
+                    row = {"median_s": round(statistics.median(seconds), 3), "db_hits": hits}
+                    out[f"{name} from {start}"] = row
+                    print(f"[hub] {name} from {start}: {row}", flush=True)
+        finally:
+            await client.close()
+
+    asyncio.run(measure())
     delete_all(driver)
     for start in ("task:hub", "task:7"):
-        old, lvl = out[f"any_shortest from {start}"], out[f"level_by_level from {start}"]
-        out[f"speed-up from {start}"] = round(old["median_s"] / max(lvl["median_s"], 1e-6), 2)
+        old_row, new_row = out[f"any_shortest from {start}"], out[f"level_by_level from {start}"]
+        out[f"speed-up from {start}"] = round(old_row["median_s"] / max(new_row["median_s"], 1e-6), 2)
     return out
 
 
@@ -327,10 +363,11 @@ def main() -> None:
             work = {
                 "responsiveness": lambda: responsiveness(settings, driver),
                 "offload": lambda: compare_offload(settings, args.calls),
-                "hub": lambda: hub(driver, args.calls),
+                "hub": lambda: hub(settings, driver, args.calls),
             }
             for section in args.only:
                 result[section] = work[section]()
+                result["machine"][f"loadavg_after_{section}"] = [round(x, 2) for x in os.getloadavg()]
                 out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")  # each section as it ends
         finally:
             driver.close()

@@ -128,7 +128,7 @@ async def neighbors(
         nodes = await _rows(tx, node_statement, id=node_id)
         if not nodes:
             return None
-        found, truncated = await _breadth_first(tx, level_statement, start=node_id, depth=depth, limit=limit)
+        found, truncated = await breadth_first(tx, level_statement, start=node_id, depth=depth, limit=limit)
         ids = [node_id] + [n.id for n in found]
         edge_rows = await _rows(tx, edge_statement, ids=ids, types=edge_types, limit=edge_limit + 1)
         return Neighborhood(
@@ -145,7 +145,7 @@ async def neighbors(
     return hood
 
 
-async def _breadth_first(
+async def breadth_first(
     tx: AsyncManagedTransaction, level_statement: str, *, start: str, depth: int, limit: int
 ) -> tuple[list[Neighbor], bool]:
     """The nearest ``limit`` nodes, level by level, and whether more lie within ``depth``.
