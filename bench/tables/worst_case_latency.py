@@ -6,10 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-try:  # run as bench/readme_tables.py (bench/ on sys.path) or imported from the repo root
-    from tables.common import load, table
-except ImportError:
-    from bench.tables.common import load, table
+from bench.tables.common import load, table
 
 
 def _cell(row: dict[str, float]) -> str:
@@ -63,11 +60,12 @@ def render(results_dir: Path) -> str:
     data = load(results_dir, "worst_case_latency")
     command = f"`.venv/bin/python {data['command'].removeprefix('python ')}`"
     out = _responsiveness(data["responsiveness"])
-    backends = data["offload"]
-    documents = list(next(iter(backends.values())))
-    header = ["One document, dry run", *(f"{b}: p50 / loop lag" for b in backends)]
-    lines = [[doc, *(_cell(rows_[doc]) for rows_ in backends.values())] for doc in documents]
-    out += "\n" + table(header, lines)
+    if "offload" in data:  # a run with --only may leave a section out
+        backends = data["offload"]
+        documents = list(next(iter(backends.values())))
+        header = ["One document, dry run", *(f"{b}: p50 / loop lag" for b in backends)]
+        lines = [[doc, *(_cell(rows_[doc]) for rows_ in backends.values())] for doc in documents]
+        out += "\n" + table(header, lines)
     hub = data["hub"]
     hub_rows = [
         [
@@ -84,8 +82,13 @@ def render(results_dir: Path) -> str:
     note = (
         f"\nDefaults: {d['cpu_workers']} CPU workers, {d['cpu_queue']} waiting at most "
         f"{d['cpu_queue_wait_s']} s, {d['extraction_document_timeout_s']} s per document, quality checks of at "
-        f"most {d['quality_max_items']} items, {d['quality_concurrency']} at a time. Loop lag: the worst lateness of a "
-        f"5 ms timer in the submitting process while 4 calls run at once. Measured on {machine['nproc']} cores "
+        f"most {d['quality_max_items']} items, {d['quality_concurrency']} at a time."
+        + (
+            " Loop lag: the worst lateness of a 5 ms timer in the submitting process while 4 calls run at once."
+            if "offload" in data
+            else ""
+        )
+        + f" Measured on {machine['nproc']} cores "
         f"({machine['cpu_model']}), shared with other work: load average {machine['loadavg_at_start'][0]:.1f} "
         f"at the start. Reproduce: {command}\n"
     )
