@@ -23,15 +23,21 @@ def _head_on() -> MultiUR5Env:
     return MultiUR5Env(EnvConfig(n_arms=2, layout=layout, action_mode="cylindrical", horizon=60))
 
 
-def _drive_together(env: MultiUR5Env) -> list[dict[str, dict[str, float]]]:
-    """Both arms sent to one point between them by a controller that knows nothing of the other."""
+def _towards_each_other(env: MultiUR5Env) -> CylindricalPController:
+    """Both arms at the ready pose with one target between them, and a controller that
+    knows nothing of the other arm."""
     env.reset(seed=0)
     for i in range(2):
         env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
     mujoco.mj_forward(env.model, env.data)
     env.targets[:] = np.array([0.0, 0.0, 0.35])
     env.model.site_pos[env.target_ids] = env.targets
-    ctrl = CylindricalPController(env)
+    return CylindricalPController(env)
+
+
+def _drive_together(env: MultiUR5Env) -> list[dict[str, dict[str, float]]]:
+    """Both arms sent to one point between them by a controller that knows nothing of the other."""
+    ctrl = _towards_each_other(env)
     infos = []
     while env.agents:
         _, _, _, _, info = env.step(ctrl(env.observe()))
@@ -52,13 +58,7 @@ def test_the_layer_stops_the_yielding_arm_before_contact_and_keeps_the_clearance
     checker = ClearanceChecker(env, 0.02)
     gaps = []
     infos = []
-    env.reset(seed=0)
-    for i in range(2):
-        env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
-    mujoco.mj_forward(env.model, env.data)
-    env.targets[:] = np.array([0.0, 0.0, 0.35])
-    env.model.site_pos[env.target_ids] = env.targets
-    ctrl = CylindricalPController(env)
+    ctrl = _towards_each_other(env)
     while env.agents:
         _, _, _, _, info = env.step(ctrl(env.observe()))
         infos.append(info)
@@ -110,13 +110,7 @@ def test_the_kinematic_prediction_follows_the_rollout_as_the_arms_close() -> Non
     arms are apart, and never farther (so never less safe): from rest
     it ignores the servos' lag, and in contact it ignores the contact forces."""
     env = _head_on()
-    env.reset(seed=0)
-    for i in range(2):
-        env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
-    mujoco.mj_forward(env.model, env.data)
-    env.targets[:] = np.array([0.0, 0.0, 0.35])
-    env.model.site_pos[env.target_ids] = env.targets
-    ctrl = CylindricalPController(env)
+    ctrl = _towards_each_other(env)
     rollout = SafetyLayer(env, SafetyConfig(clearance=0.15))  # pairs within 15 cm report their distance
     kinematic = SafetyLayer(env, SafetyConfig(clearance=0.15, prediction="kinematic"))
     rolled, kin = [], []
@@ -141,13 +135,7 @@ def test_the_screen_reports_the_clearance_checkers_distances() -> None:
     instead of a second check: the margin decides which pairs are reported, not their
     distance. Checked on every step of the head-on approach."""
     env = _head_on()
-    env.reset(seed=0)
-    for i in range(2):
-        env.data.qpos[env.qadr[i][0]] = -_READY_FLANGE_ANGLE
-    mujoco.mj_forward(env.model, env.data)
-    env.targets[:] = np.array([0.0, 0.0, 0.35])
-    env.model.site_pos[env.target_ids] = env.targets
-    ctrl = CylindricalPController(env)
+    ctrl = _towards_each_other(env)
     clearance, screen = ClearanceChecker(env, 0.05), ClearanceChecker(env, 0.3)
     close_steps = 0
     while env.agents:
