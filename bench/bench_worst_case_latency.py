@@ -41,18 +41,13 @@ from typing import Any
 
 import neo4j
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-for _p in (REPO_ROOT, REPO_ROOT / "bench"):
-    if str(_p) not in sys.path:
-        sys.path.insert(0, str(_p))
-
 # Only light imports here: the CPU pool's fork server imports this module (as its main) once.
-from bench_ingest_throughput import BENCH_VAR, bench_neo4j, install_sigterm, machine_info  # noqa: E402
-from worker_stack import redis_server  # noqa: E402
-
-from services.core.results import add_output_options, output_path  # noqa: E402
-from services.core.settings import Settings  # noqa: E402
-from services.graph.queries import get_queries  # noqa: E402
+from bench.bench_ingest_throughput import BENCH_VAR, bench_neo4j, install_sigterm, machine_info
+from bench.helpers import REPO_ROOT
+from bench.worker_stack import redis_server
+from services.core.results import add_output_options, output_path
+from services.core.settings import Settings
+from services.graph.queries import get_queries
 
 NAME = "worst_case_latency"
 DOCUMENTS = {
@@ -156,7 +151,7 @@ def celery_worker(redis_url: str, log: Path, concurrency: int) -> Iterator[Any]:
                 raise RuntimeError(f"celery worker did not start: {log.read_text(errors='replace')[-2000:]}")
             time.sleep(0.3)
         os.environ["IKG_REDIS_URL"] = redis_url
-        import offload_celery
+        from bench import offload_celery
 
         offload_celery.app.conf.broker_url = redis_url
         offload_celery.app.conf.result_backend = redis_url
