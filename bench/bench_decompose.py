@@ -64,7 +64,9 @@ from services.decomposition.semantic_index import ensure_embeddings
 from services.embedding.config import EmbeddingConfig
 from services.graph.client import GraphClient
 from services.graph.sync_client import SyncGraph
-from services.policies.packaging import PolicyMetrics, policy_properties
+from services.policies.packaging import PolicyEvaluation, PolicyMetrics, policy_properties
+from services.policies.seed import POLICIES_DIR
+from services.policies.store import ArtifactStore
 from services.seed.default import seed_default
 
 NEO4J_PORT = 18640
@@ -202,24 +204,30 @@ def make_paper_example_reusable(settings: Settings, base: str) -> dict[str, Any]
     answer.raise_for_status()
     body = answer.json()
     spec = MarlSpec.model_validate(body["marl_spec"])
-    metrics = PolicyMetrics(
-        success_rate=0.9, collision_rate=0.01, eval_episodes=100, train_success_rate=0.9, trained_steps=0,
-        wall_time_s=0.0, seed=0,
+    env = build_env_config(spec)
+    evaluation = PolicyEvaluation(
+        target_distribution=env.target_distribution, n_arms=env.n_arms, episodes=100, seed=0,
+        success_rate=0.9, collision_rate=0.01,
     )  # fmt: skip
+    metrics = PolicyMetrics(evaluation=evaluation, train_success_rate=0.9, trained_steps=0, wall_time_s=0.0, seed=0)
+    # Reuse needs the artifact in the service's store: any real zip will do for latency.
+    sha256 = ArtifactStore.from_settings(settings).put_file(POLICIES_DIR / "ur5x4" / "policy.zip", "zip")
     graph = SyncGraph(settings)
     try:
         graph.write_named(
             "policies/register_policy",
             policy_id=REUSE_POLICY,
             policy=policy_properties(
-                name="Bench policy for the paper's example", env=build_env_config(spec),
-                config_hash=body["config_hash"], sha256="0" * 64, metrics=metrics, versions={}, curve=[],
-                curve_sha256=None, job_id=None, source="bench/bench_decompose.py (reuse latency)",
+                name="Bench policy for the paper's example", env=env,
+                config_hash=body["config_hash"], sha256=sha256, metrics=metrics, versions={}, curve=[],
+                curve_sha256=None, job_id=None, task_id="task:multi_robot_reaching",
+                source="bench/bench_decompose.py (reuse latency)",
             ),
             configuration_id=body["base"]["id"],
             configuration={},
             task_id="task:multi_robot_reaching",
             resource_ids=["resource:ur5"],
+            solves=True,
         )  # fmt: skip
     finally:
         graph.close()
