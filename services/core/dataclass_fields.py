@@ -7,7 +7,9 @@ from there:
 * :func:`check_fields`, called by the dataclass's ``__post_init__``, so no instance
   outside its ranges exists, however it was built (Python, CLI, a recorded JSON);
 * :func:`request_model`, the pydantic model of the fields a request may set, with the
-  same defaults, descriptions and ranges (and so the OpenAPI schema and every 422);
+  same defaults, descriptions, ranges and choices (and so the OpenAPI schema and every
+  422), and with JSON Schema's types (:func:`strict`): what the schema refuses, the
+  request refuses;
 * the CLI (``services.cli.dataclass_options``), which shows and enforces the range.
 """
 
@@ -21,10 +23,35 @@ import types
 import typing
 from collections.abc import Iterable
 from functools import cache
-from typing import Any
+from typing import Annotated, Any
 
 from annotated_types import BaseMetadata, GroupedMetadata, Interval
-from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError, create_model
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    PlainSerializer,
+    StrictBool,
+    StrictFloat,
+    StrictInt,
+    StrictStr,
+    TypeAdapter,
+    ValidationError,
+    create_model,
+)
+from pydantic_core import PydanticCustomError
+
+CROSS_FIELD = "cross_field"
+"""Violation type of a rule between fields (``target_min_radius`` below ``target_max_radius``,
+one yaw per base, ...): the one kind of 422 a request valid against the schema can get
+from a config, since JSON Schema states each field's type, choices and range but no rule
+between two fields."""
+
+_STRICT: dict[Any, Any] = {bool: StrictBool, int: StrictInt, float: StrictFloat, str: StrictStr}
+"""JSON Schema's scalar types: ``integer`` takes no ``true`` and no ``"5"`` (and a JSON
+``5.0`` reaches a route as ``5``, ``services.api.json_body``), ``number`` takes an integer
+but no boolean or string, ``boolean`` only ``true``/``false``, ``string`` only a string."""
 
 
 class FieldRangeError(ValueError):
@@ -107,10 +134,62 @@ def check_fields(instance: Any) -> None:
         raise FieldRangeError(cls, violations)
 
 
+def strict(annotation: Any) -> Any:
+    """``annotation`` with every scalar made strict (:data:`_STRICT`), through ``Annotated``
+    (its ranges and validators kept), unions, tuples and lists; a nested config dataclass
+    becomes its own strict model that builds the dataclass (:func:`_dataclass_model`).
+    Containers stay lax on purpose: a JSON array is a tuple's only form."""
+    if annotation in _STRICT:
+        return _STRICT[annotation]
+    origin, args = typing.get_origin(annotation), typing.get_args(annotation)
+    if origin is Annotated:
+        return Annotated[(strict(args[0]), *annotation.__metadata__)]
+    if origin in (typing.Union, types.UnionType):
+        return typing.Union[tuple(strict(a) for a in args)]  # noqa: UP007 (built from a tuple)
+    if origin is tuple:
+        if len(args) == 2 and args[1] is Ellipsis:
+            return tuple[strict(args[0]), ...]  # type: ignore[misc]
+        return tuple[tuple(strict(a) for a in args)]  # type: ignore[misc]
+    if origin is list:
+        return list[strict(args[0])]  # type: ignore[misc]
+    if isinstance(annotation, type) and dataclasses.is_dataclass(annotation):
+        return _dataclass_model(annotation)
+    return annotation
+
+
+def cross_field_error(exc: ValueError) -> PydanticCustomError:
+    """A broken rule between fields (a dataclass's ``__post_init__``) as a :data:`CROSS_FIELD` violation."""
+    if isinstance(exc, ValidationError):
+        rule = "; ".join(".".join(map(str, e["loc"])) + ": " + str(e["msg"]) for e in exc.errors())
+    else:
+        rule = str(exc)
+    return PydanticCustomError(CROSS_FIELD, "{rule}", {"rule": rule})
+
+
+def _as_dict(value: Any) -> dict[str, Any]:
+    return dataclasses.asdict(value)
+
+
+@cache
+def _dataclass_model(cls: type) -> Any:
+    """A nested config dataclass (``EnvConfig.layout``, ``TrainConfig.safety``) as a field:
+    validated by its strict model, then built, so its ``__post_init__`` rules hold too (a
+    broken one is a ``value_error`` at the field's path), and dumped as the dataclass."""
+    model = request_model(cls, name=cls.__name__)
+
+    def build(value: BaseModel) -> Any:
+        try:
+            return cls(**{name: getattr(value, name) for name in type(value).model_fields})
+        except ValueError as exc:  # the fields are in range (validated above): a rule between them
+            raise cross_field_error(exc) from exc
+
+    return Annotated[model, AfterValidator(build), PlainSerializer(_as_dict)]
+
+
 def request_model(cls: type, *, name: str, exclude: Iterable[str] = ()) -> type[BaseModel]:
     """A pydantic model of ``cls``'s fields minus ``exclude``: the dataclass's defaults,
-    docstrings (as descriptions) and ranges, unknown fields refused. Dump it with
-    ``exclude_unset=True`` to get only what a client set."""
+    docstrings (as descriptions), ranges and choices, JSON Schema's types (:func:`strict`),
+    unknown fields refused. Dump it with ``exclude_unset=True`` to get only what a client set."""
     skipped = set(exclude)
     docs = field_docs(cls)
     hints = field_annotations(cls)
@@ -124,7 +203,7 @@ def request_model(cls: type, *, name: str, exclude: Iterable[str] = ()) -> type[
             default = Field(default_factory=f.default_factory, description=docs.get(f.name))
         else:
             default = Field(description=docs.get(f.name))
-        fields[f.name] = (hints[f.name], default)
+        fields[f.name] = (strict(hints[f.name]), default)
     model: type[BaseModel] = create_model(  # type: ignore[call-overload]
         name,
         __config__=ConfigDict(extra="forbid", arbitrary_types_allowed=True),

@@ -17,17 +17,22 @@ import json
 import math
 from dataclasses import MISSING, fields
 from pathlib import Path
-from typing import Any, ClassVar, Literal, get_args
+from typing import Any, ClassVar, Literal, cast, get_args
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
 
+from services.core.dataclass_fields import interval, strict
 from services.marl.config import TrainConfig
 from services.ontology.model import get_ontology
 from services.sim.config import ActionMode, EnvConfig
+from services.sim.scene import Point, Yaw
 
 SPEC_VERSION = 1
 MAX_AGENTS = 30
-Vec3 = tuple[float, float, float]
+Vec3 = tuple[StrictFloat, StrictFloat, StrictFloat]
+BasePosition: Any = strict(Point)
+"""A base position with the range of ``LayoutSpec.base_positions`` (one source)."""
+BaseYaw: Any = strict(Yaw)
 
 
 def default_of(cls: type, name: str) -> Any:
@@ -52,26 +57,41 @@ class _Spec(BaseModel):
 
 
 class ObservationSpec(_Spec):
-    radius_m: float = Field(gt=0.0, le=5.0, description="Neighbours within this radius are observed (paper: 0.85).")
-    own_state: list[str] = Field(
+    radius_m: StrictFloat = Field(
+        gt=0.0, le=5.0, description="Neighbours within this radius are observed (paper: 0.85)."
+    )
+    own_state: list[StrictStr] = Field(
         default_factory=lambda: ["joint angles", "joint speeds", "flange position", "target offset"],
         max_length=16,
     )
-    neighbours: str = "positions of the other arms' link points within radius_m"
+    neighbours: StrictStr = "positions of the other arms' link points within radius_m"
 
 
 class ActionSpec(_Spec):
     DEFAULT_MODE: ClassVar[ActionMode] = default_of(EnvConfig, "action_mode")
     """The trainer's default action mode (EnvConfig.action_mode)."""
 
-    dof: int = Field(ge=1, le=12, description="Rotating joints driven by the policy (UR5: 6).")
+    dof: StrictInt = Field(ge=1, le=12, description="Rotating joints driven by the policy (UR5: 6).")
     mode: ActionMode = Field(description="joint: joint speeds; task/cylindrical: flange velocities via the Jacobian.")
-    joint_range_deg: float = Field(gt=0.0, le=720.0, description="Motion range of each joint, +/- degrees.")
-    max_speed_deg_s: float = Field(gt=0.0, le=1_000.0, description="Maximum joint speed, +/- degrees per second.")
-    payload_kg: float | None = Field(default=None, ge=0.0)
-    repeatability_mm: float | None = Field(default=None, ge=0.0)
-    reach_mm: float | None = Field(default=None, gt=0.0)
-    weight_kg: float | None = Field(default=None, gt=0.0)
+    joint_range_deg: StrictFloat = Field(gt=0.0, le=720.0, description="Motion range of each joint, +/- degrees.")
+    max_speed_deg_s: StrictFloat = Field(gt=0.0, le=1_000.0, description="Maximum joint speed, +/- degrees per second.")
+    payload_kg: StrictFloat | None = Field(default=None, ge=0.0)
+    repeatability_mm: StrictFloat | None = Field(default=None, ge=0.0)
+    reach_mm: StrictFloat | None = Field(default=None, gt=0.0)
+    weight_kg: StrictFloat | None = Field(default=None, gt=0.0)
+
+
+INDIVIDUAL_TERMS = ("w_progress", "w_reach", "w_precision")
+"""The trainer's individual reward terms, each scaled by ``reward.individual``."""
+GROUP_TERMS = ("w_group", "w_success")
+"""The trainer's group reward terms, each scaled by ``reward.group``."""
+
+
+def _largest_scale(terms: tuple[str, ...]) -> float:
+    """The largest factor on the trainer's default ``terms`` that keeps each within its
+    ``EnvConfig`` range (so a spec in range always builds an environment)."""
+    base = EnvConfig()
+    return min(cast(float, interval(EnvConfig, t).le) / float(getattr(base, t)) for t in terms)
 
 
 class RewardSpec(_Spec):
@@ -80,34 +100,46 @@ class RewardSpec(_Spec):
     DEFAULT_PENALTY: ClassVar[float] = default_of(EnvConfig, "w_collision")
     """The trainer's per-step collision penalty (EnvConfig.w_collision)."""
 
-    group: float = Field(ge=0.0, le=100.0, description="Weight of the reward paid when all agents reach their goals.")
-    individual: float = Field(ge=0.0, le=100.0, description="Weight of the reward an agent gets for its own goal.")
-    penalty: float = Field(ge=0.0, le=1_000.0, description="Penalty per step while the system has a collision.")
-    objective: str | None = Field(default=None, max_length=32, description="success, time, cost or energy.")
+    group: StrictFloat = Field(
+        ge=0.0,
+        le=_largest_scale(GROUP_TERMS),
+        description="Weight of the reward paid when all agents reach their goals.",
+    )
+    individual: StrictFloat = Field(
+        ge=0.0, le=_largest_scale(INDIVIDUAL_TERMS), description="Weight of the reward an agent gets for its own goal."
+    )
+    penalty: StrictFloat = Field(
+        ge=0.0,
+        le=interval(EnvConfig, "w_collision").le,
+        description="Penalty per step while the system has a collision.",
+    )
+    objective: StrictStr | None = Field(default=None, max_length=32, description="success, time, cost or energy.")
 
 
 class LayoutModel(_Spec):
     kind: Literal["polygon", "explicit"] = "polygon"
-    spacing_m: float = Field(default=1.0, gt=0.1, le=5.0, description="polygon: distance between neighbour bases.")
-    base_positions: list[Vec3] | None = Field(default=None, max_length=MAX_AGENTS)
-    base_yaws: list[float] | None = Field(default=None, max_length=MAX_AGENTS)
-    name: str | None = Field(default=None, max_length=64, description="Layout name in the graph, e.g. square_1m.")
+    spacing_m: StrictFloat = Field(
+        default=1.0, gt=0.1, le=5.0, description="polygon: distance between neighbour bases."
+    )
+    base_positions: list[BasePosition] | None = Field(default=None, max_length=MAX_AGENTS)
+    base_yaws: list[BaseYaw] | None = Field(default=None, max_length=MAX_AGENTS)
+    name: StrictStr | None = Field(default=None, max_length=64, description="Layout name in the graph, e.g. square_1m.")
 
 
 class TargetModel(_Spec):
     distribution: Literal["spread", "contested", "fixed"] = default_of(EnvConfig, "target_distribution")
     positions: list[Vec3] | None = Field(default=None, max_length=MAX_AGENTS)
-    min_radius_m: float = Field(default=default_of(EnvConfig, "target_min_radius"), ge=0.0, le=2.0)
-    max_radius_m: float = Field(default=default_of(EnvConfig, "target_max_radius"), gt=0.0, le=2.0)
-    min_height_m: float = Field(default=default_of(EnvConfig, "target_min_height"), ge=0.0, le=2.0)
-    min_separation_m: float = Field(default=default_of(EnvConfig, "target_min_separation"), ge=0.0, le=2.0)
+    min_radius_m: StrictFloat = Field(default=default_of(EnvConfig, "target_min_radius"), ge=0.0, le=2.0)
+    max_radius_m: StrictFloat = Field(default=default_of(EnvConfig, "target_max_radius"), gt=0.0, le=2.0)
+    min_height_m: StrictFloat = Field(default=default_of(EnvConfig, "target_min_height"), ge=0.0, le=2.0)
+    min_separation_m: StrictFloat = Field(default=default_of(EnvConfig, "target_min_separation"), ge=0.0, le=2.0)
 
 
 class BudgetModel(_Spec):
-    total_timesteps: int = Field(
+    total_timesteps: StrictInt = Field(
         default=default_of(TrainConfig, "total_timesteps"), ge=100, le=100_000_000, description="Agent transitions."
     )
-    seed: int = Field(default=default_of(TrainConfig, "seed"), ge=0, le=2**32 - 1)
+    seed: StrictInt = Field(default=default_of(TrainConfig, "seed"), ge=0, le=2**32 - 1)
 
 
 class MarlSpec(_Spec):
@@ -118,18 +150,18 @@ class MarlSpec(_Spec):
     DEFAULT_TOLERANCE_M: ClassVar[float] = default_of(EnvConfig, "tolerance")
     """The trainer's reach tolerance (EnvConfig.tolerance)."""
 
-    version: int = SPEC_VERSION
-    resource: str = Field(description="Graph id of the agents' Resource, e.g. resource:ur5.")
-    n_agents: int = Field(ge=1, le=MAX_AGENTS)
+    version: StrictInt = SPEC_VERSION
+    resource: StrictStr = Field(description="Graph id of the agents' Resource, e.g. resource:ur5.")
+    n_agents: StrictInt = Field(ge=1, le=MAX_AGENTS)
     observation: ObservationSpec
     action: ActionSpec
     reward: RewardSpec
     layout: LayoutModel = Field(default_factory=LayoutModel)
     targets: TargetModel = Field(default_factory=TargetModel)
-    horizon: int = Field(default=DEFAULT_HORIZON, ge=1, le=10_000, description="Control steps per episode.")
-    tolerance_m: float = Field(default=DEFAULT_TOLERANCE_M, gt=0.0, le=0.5)
+    horizon: StrictInt = Field(default=DEFAULT_HORIZON, ge=1, le=10_000, description="Control steps per episode.")
+    tolerance_m: StrictFloat = Field(default=DEFAULT_TOLERANCE_M, gt=0.0, le=0.5)
     budget: BudgetModel = Field(default_factory=BudgetModel)
-    provenance: dict[str, str] = Field(
+    provenance: dict[str, StrictStr] = Field(
         default_factory=dict, description="Field path -> graph node id, 'request' or 'default'."
     )
 
@@ -172,11 +204,8 @@ def _reward_fields(spec: MarlSpec, base: Any) -> dict[str, float]:
     """Group and individual weights scale the trainer's measured reward terms; the penalty
     is the per-step collision penalty itself (the seed's 10 equals the trainer's default)."""
     return {
-        "w_progress": base.w_progress * spec.reward.individual,
-        "w_reach": base.w_reach * spec.reward.individual,
-        "w_precision": base.w_precision * spec.reward.individual,
-        "w_group": base.w_group * spec.reward.group,
-        "w_success": base.w_success * spec.reward.group,
+        **{term: getattr(base, term) * spec.reward.individual for term in INDIVIDUAL_TERMS},
+        **{term: getattr(base, term) * spec.reward.group for term in GROUP_TERMS},
         "w_collision": spec.reward.penalty,
     }
 

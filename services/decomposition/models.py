@@ -11,7 +11,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, StrictStr
 
 from services.core.settings import Settings
-from services.decomposition.marl_spec import MarlSpec
+from services.decomposition.marl_spec import BasePosition, MarlSpec
 
 MAX_RESOURCES = 16
 MAX_AGENTS = 30
@@ -59,7 +59,7 @@ class LayoutRequest(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     spacing_m: StrictFloat | None = Field(default=None, gt=0.1, le=5.0, description="Side of the base polygon (m).")
-    base_positions: list[Vec3] | None = Field(
+    base_positions: list[BasePosition] | None = Field(
         default=None, max_length=MAX_AGENTS, description="Explicit base positions (m), one per agent."
     )
 

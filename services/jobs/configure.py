@@ -17,7 +17,7 @@ from __future__ import annotations
 from functools import partial
 
 from celery import Celery
-from pydantic import Field, StrictBool, StrictFloat
+from pydantic import Field, StrictBool, StrictFloat, ValidationError
 
 from services.core.settings import Settings
 from services.decomposition.models import ConfigureResult, TaskRequest, Thresholds
@@ -119,14 +119,18 @@ async def _queue_training(
     if active:
         return str(active[0]["id"])
     context = result.decomposition.context
-    job = JobCreate.model_validate(
-        {
-            "marl_spec": result.marl_spec,
-            "spec": body.training.model_dump(exclude_unset=True),
-            **({"budget": body.budget} if body.budget is not None else {}),
-            "task_id": context[0].node.id if context else None,
-        }
-    )
+    try:  # the request's own fields are valid; a rule between them and the graph's spec can still fail
+        job = JobCreate.model_validate(
+            {
+                "marl_spec": result.marl_spec,
+                "spec": body.training.model_dump(exclude_unset=True),
+                **({"budget": body.budget} if body.budget is not None else {}),
+                "task_id": context[0].node.id if context else None,
+            }
+        )
+    except ValidationError as exc:
+        found = [Violation(("body", *e["loc"]), str(e["msg"]), str(e["type"])) for e in exc.errors()]
+        raise ViolationError([_in_request(v, body) for v in found], title="The training job is invalid") from exc
     try:
         created, _ = await jobs.create(client, celery, body=job, settings=settings)
     except ViolationError as exc:  # located in the job; here the request's fields carry it

@@ -7,6 +7,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, model_validator
 
+from services.core.dataclass_fields import cross_field_error
 from services.decomposition.marl_spec import MarlSpec
 from services.ingest.models import NODE_ID_PATTERN
 from services.jobs.spec import Budget, TrainingSpec, env_fields
@@ -63,14 +64,17 @@ class JobCreate(BaseModel):
         if spec is None:
             return self
         if self.spec.env.model_fields_set:
-            raise ValueError("the environment is given twice: set spec.env or marl_spec, not both")
-        self.spec = TrainingSpec.model_validate(
-            {
-                "env": env_fields(spec),
-                "train": self.spec.train_overrides(),
-                "evaluation": self.spec.evaluation.model_dump(exclude_unset=True),
-            }
-        )
+            raise cross_field_error(ValueError("the environment is given twice: set spec.env or marl_spec, not both"))
+        try:  # the marl_spec's fields have the environment's ranges: what fails is a rule between them
+            self.spec = TrainingSpec.model_validate(
+                {
+                    "env": env_fields(spec),
+                    "train": self.spec.train_overrides(),
+                    "evaluation": self.spec.evaluation.model_dump(exclude_unset=True),
+                }
+            )
+        except ValueError as exc:
+            raise cross_field_error(exc) from exc
         if "budget" not in self.model_fields_set:
             self.budget = Budget(timesteps=spec.budget.total_timesteps)
         if "seed" not in self.model_fields_set:

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from services.core.dataclass_fields import request_model
+from services.core.dataclass_fields import cross_field_error, request_model
 from services.decomposition.marl_spec import MarlSpec, build_env_config
 from services.marl.config import EvalConfig, TrainConfig
 from services.sim.config import EnvConfig
@@ -99,9 +99,13 @@ class TrainingSpec(TrainingOptions):
     @model_validator(mode="after")
     def _check_together(self) -> TrainingSpec:
         """The rules between fields (target radii, layout size, ...) that EnvConfig and
-        TrainConfig check on construction."""
-        self.env_config()
-        TrainConfig(**self.train_overrides())
+        TrainConfig check on construction; each field is in its range already, so what
+        fails is a rule between fields."""
+        try:
+            self.env_config()
+            TrainConfig(**self.train_overrides())
+        except ValueError as exc:
+            raise cross_field_error(exc) from exc
         return self
 
     def env_config(self) -> EnvConfig:

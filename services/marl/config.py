@@ -17,6 +17,10 @@ from services.sim.observation import obs_size_for
 CurriculumMetric = Literal["success", "reach"]
 Priority = Literal["progress", "index"]
 Prediction = Literal["rollout", "kinematic"]
+Controller = Literal["scripted", "cartesian", "cylindrical", "prioritised", "planned", "ompl"]
+"""Every controller kind of ``services.marl.registry``, whose tables are keyed by it (and
+checked to cover it): a name here, so a config, its request schema and the CLI state the
+choices without importing the controllers (they build on the env)."""
 Rate = Annotated[float, Interval(ge=0.0, le=1.0)]
 MAX_BUFFER_SIZE = 2_000_000
 """Replay capacity ceiling: SB3 allocates the buffer up front (observations twice, about
@@ -29,15 +33,6 @@ def _ent_coef(value: str) -> str:
     if not _ENT_COEF.match(value):
         raise ValueError("expected 'auto', 'auto_<initial value>' or a number")
     return value
-
-
-def _baseline(name: str) -> str:
-    """A controller of ``services.marl.registry`` (imported on use: it builds on the env)."""
-    from services.marl.registry import BASELINES
-
-    if name not in BASELINES:
-        raise ValueError(f"expected one of {', '.join(BASELINES)}")
-    return name
 
 
 RECORDED_BEFORE: dict[str, Any] = {"curriculum_metric": "success"}
@@ -191,7 +186,7 @@ class TrainConfig:
     """Optional artifact to fine-tune from (e.g. train on 2 arms, continue on 4)."""
     demo_episodes: Annotated[int, Interval(ge=0, le=10_000)] = 0
     """Successful baseline episodes put in the replay buffer before learning (0: off)."""
-    demo_controller: Annotated[str, MaxLen(32), AfterValidator(_baseline)] = "prioritised"
+    demo_controller: Controller = "prioritised"
     """Baseline that produces the demonstrations (one of ``services.marl.baselines``)."""
     warm_start_steps: Annotated[int, Interval(ge=0, le=1_000_000)] = 0
     """Gradient steps fitting the actor (behaviour cloning) and the critics (soft policy

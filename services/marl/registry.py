@@ -6,7 +6,7 @@ from the controllers so the planner and the baselines do not import each other."
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
+from typing import Any, get_args
 
 from services.marl.baselines import (
     CartesianPController,
@@ -14,6 +14,7 @@ from services.marl.baselines import (
     PrioritisedController,
     ScriptedIKController,
 )
+from services.marl.config import Controller
 from services.marl.planner import PlannedController
 from services.sim.config import ActionMode
 from services.sim.env import MultiUR5Env
@@ -45,6 +46,8 @@ BASELINES: dict[str, Callable[[MultiUR5Env], Any]] = {
     "ompl": _ompl,
 }
 """Baseline kind -> controller factory."""
+if set(BASELINES) != set(get_args(Controller)) or set(BASELINE_MODES) != set(BASELINES):
+    raise ImportError(f"services.marl.config.Controller is {get_args(Controller)}; the registry has {list(BASELINES)}")
 PRIVILEGED: frozenset[str] = frozenset({"planned", "ompl"})
 """Kinds that see the simulator's future or every arm's state: references, not baselines."""
 CENTRALISED: frozenset[str] = frozenset({"planned", "ompl"})

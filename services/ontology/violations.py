@@ -15,6 +15,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 
+from services.core.dataclass_fields import CROSS_FIELD
+
 PathPart = str | int
 Loc = tuple[PathPart, ...]
 
@@ -42,6 +44,7 @@ class VType(StrEnum):
     TOO_LONG = "too_long"
     TOO_MANY_ROWS = "too_many_rows"
     SERVICE_OWNED = "service_owned"
+    CROSS_FIELD = CROSS_FIELD
 
 
 def render_path(loc: Sequence[PathPart]) -> str:

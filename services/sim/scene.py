@@ -29,6 +29,8 @@ Coordinate = Annotated[float, Interval(ge=-50.0, le=50.0)]
 """A position in the cell (m, world frame): 30 bases 5 m apart stand on a 24 m circle."""
 Point = tuple[Coordinate, Coordinate, Coordinate]
 HalfSize = Annotated[float, Interval(gt=0.0, le=10.0)]
+Yaw = Annotated[float, Interval(ge=-2 * math.pi, le=2 * math.pi)]
+"""A base's rotation about world z (rad)."""
 
 
 @dataclass(frozen=True)
@@ -51,7 +53,7 @@ class LayoutSpec:
 
     base_positions: Annotated[tuple[Point, ...], MinLen(1), MaxLen(MAX_ARMS)]
     """Base (DH frame 0) position of each arm, world frame, metres."""
-    base_yaws: Annotated[tuple[Annotated[float, Interval(ge=-2 * math.pi, le=2 * math.pi)], ...], MaxLen(MAX_ARMS)]
+    base_yaws: Annotated[tuple[Yaw, ...], MaxLen(MAX_ARMS)]
     """Rotation of each base about world z, radians."""
     workspace_low: Point = (-1.5, -1.5, 0.0)
     """Lower corner of the box every target must lie in."""
