@@ -24,7 +24,7 @@ paths); this only describes them, and the contract test checks that both agree.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
@@ -133,10 +133,15 @@ def _settings_limits(schemas: dict[str, Any], settings: Settings) -> None:
     for (model, field), (key, value) in limits.items():
         if model in schemas:
             schemas[model]["properties"][field][key] = value
-    source = schemas.get("SemanticSource", {}).get("properties", {}).get("text", {})
-    for option in source.get("anyOf", []):
-        if option.get("type") == "string":
-            option["maxLength"] = settings.embedding_max_text_length
+    nullable_limits: dict[tuple[str, str, str], tuple[str, float]] = {
+        ("SemanticSource", "text", "string"): ("maxLength", settings.embedding_max_text_length),
+        ("Budget", "timesteps", "integer"): ("maximum", settings.job_max_timesteps),
+        ("Budget", "wall_clock_s", "number"): ("maximum", settings.job_max_wall_clock_s),
+    }
+    for (model, field, kind), (key, limit) in nullable_limits.items():
+        for option in schemas.get(model, {}).get("properties", {}).get(field, {}).get("anyOf", []):
+            if option.get("type") == kind:
+                option[key] = limit
 
 
 def _enum_label(schema: dict[str, Any], names: list[str]) -> None:
@@ -198,28 +203,70 @@ def _union(schemas: dict[str, Any], base: str, key: str, members: dict[str, type
     }
 
 
+class Link(NamedTuple):
+    """An OpenAPI link: from a response of ``source`` to the operation ``target``."""
+
+    source: tuple[str, str, str]
+    """Path, method and status of the response the link is on."""
+    name: str
+    target: tuple[str, str]
+    """Path and method of the operation it leads to."""
+    parameter: str
+    expression: str
+
+
+_FILES = {"GetArtifact": "artifact", "GetCurve": "curve.png", "GetEpisode": "episode", "GetOnnx": "onnx"}
+LINKS: tuple[Link, ...] = (
+    Link(
+        ("/v1/ingest", "post", "200"),
+        "GetFirstNode",
+        ("/v1/nodes/{node_id}", "get"),
+        "node_id",
+        "$request.body#/nodes/0/id",
+    ),
+    Link(
+        ("/v1/ingest", "post", "200"),
+        "NeighborsOfFirstNode",
+        ("/v1/nodes/{node_id}/neighbors", "get"),
+        "node_id",
+        "$request.body#/nodes/0/id",
+    ),
+    Link(("/v1/jobs", "post", "202"), "GetJob", ("/v1/jobs/{job_id}", "get"), "job_id", "$response.body#/id"),
+    Link(("/v1/jobs", "post", "202"), "CancelJob", ("/v1/jobs/{job_id}", "delete"), "job_id", "$response.body#/id"),
+    *(
+        Link(
+            ("/v1/policies/{policy_id}", "get", "200"),
+            name,
+            (f"/v1/policies/{{policy_id}}/{file}", "get"),
+            "policy_id",
+            "$response.body#/id",
+        )
+        for name, file in _FILES.items()
+    ),
+)
+"""Links from a response to reading (or cancelling) what it names; each expression
+resolves in every response it is on, but one: an ingest of an empty batch (a valid
+request) has no first node, and OpenAPI links have no condition, while the link is right
+for every other batch. Nothing links to ``GET /v1/policies/{id}``: a worker writes a
+policy when a training ends, and the ids a response carries before that (a job's or a
+configure answer's ``policy_id``) are null, so no link to it would resolve."""
+
+
 def _add_links(spec: dict[str, Any]) -> None:
-    """OpenAPI links from an ingest to reading what it wrote, for clients and for
-    stateful testing: the first node of a successful batch can be fetched by id."""
+    """:data:`LINKS` into the document, naming each target by its operationId."""
     paths = spec.get("paths", {})
-    try:
-        ingest = paths["/v1/ingest"]["post"]
-        get_node = paths["/v1/nodes/{node_id}"]["get"]["operationId"]
-        neighbors = paths["/v1/nodes/{node_id}/neighbors"]["get"]["operationId"]
-    except KeyError:
-        return
-    ingest["responses"]["200"]["links"] = {
-        "GetFirstNode": {
-            "operationId": get_node,
-            "parameters": {"node_id": "$request.body#/nodes/0/id"},
-            "description": "The first node of the batch, as stored.",
-        },
-        "NeighborsOfFirstNode": {
-            "operationId": neighbors,
-            "parameters": {"node_id": "$request.body#/nodes/0/id"},
-            "description": "Its neighbourhood.",
-        },
-    }
+    for link in LINKS:
+        (source, method, status), (target, target_method) = link.source, link.target
+        try:
+            response = paths[source][method]["responses"][status]
+            operation = paths[target][target_method]
+        except KeyError:
+            continue
+        response.setdefault("links", {})[link.name] = {
+            "operationId": operation["operationId"],
+            "parameters": {link.parameter: link.expression},
+            "description": operation.get("summary", ""),
+        }
 
 
 def complete_openapi(app: FastAPI, ontology: Ontology, settings: Settings) -> dict[str, Any]:

@@ -84,3 +84,28 @@ def test_422s_a_schema_valid_request_can_get_name_their_rules() -> None:
     assert rules[("/v1/ingest/csv", "post")] == {"*"}
     assert rules[("/v1/nodes", "get")] == {"bad_cursor"}
     assert rules[("/v1/nodes/{node_id}/neighbors", "get")] == set()
+    assert rules[("/v1/jobs", "post")] == {"cross_field", "out_of_range"}
+    assert {"cross_field", "out_of_range"} <= rules[("/v1/configure", "post")]
+
+
+def test_the_job_caps_are_the_budget_schema_maxima() -> None:
+    settings = Settings(env="test", job_max_timesteps=12_345, job_max_wall_clock_s=67.0)
+    budget = create_app(settings).openapi()["components"]["schemas"]["Budget"]["properties"]
+    assert {"type": "integer", "minimum": 1, "maximum": 12_345} in budget["timesteps"]["anyOf"]
+    assert any(o.get("maximum") == 67.0 for o in budget["wall_clock_s"]["anyOf"])
+
+
+def test_every_link_names_an_operation_and_the_policy_files_are_linked() -> None:
+    document = spec()
+    operations = {op["operationId"] for ops in document["paths"].values() for op in ops.values()}
+    links = {
+        (path, name): link
+        for path, ops in document["paths"].items()
+        for op in ops.values()
+        for response in op["responses"].values()
+        for name, link in response.get("links", {}).items()
+    }
+    assert {link["operationId"] for link in links.values()} <= operations
+    policy_links = {name for path, name in links if path == "/v1/policies/{policy_id}"}
+    assert policy_links == {"GetArtifact", "GetCurve", "GetEpisode", "GetOnnx"}
+    assert links[("/v1/jobs", "GetJob")]["parameters"] == {"job_id": "$response.body#/id"}

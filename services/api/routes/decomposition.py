@@ -28,6 +28,7 @@ from services.decomposition.models import (
 )
 from services.decomposition.service import NothingToSimulate, decompose
 from services.jobs.configure import ConfigureAnswer, ConfigureRequest, configure_with_reuse
+from services.ontology.violations import VType
 
 router = APIRouter(prefix="/v1", tags=["decomposition"], dependencies=[ReadScope], route_class=JsonSchemaRoute)
 
@@ -87,8 +88,11 @@ async def decompose_route(task: TaskBody, client: ClientDep, settings: SettingsD
         403: {"description": "`train` or `force_train` needs a write key"},
         422: {
             **beyond_schema(
-                "Malformed task, or no resource the IKG knows and can simulate (the violations say which)",
+                "Malformed task, or no resource the IKG knows and can simulate (the violations say which); with "
+                "`train`, the job's rules beyond the schema as for `POST /v1/jobs` (`cross_field`, `out_of_range`)",
                 *NothingToSimulate.RULES,
+                VType.CROSS_FIELD,
+                VType.OUT_OF_RANGE,
             ),
             "content": {"application/problem+json": {}},
         },

@@ -11,6 +11,7 @@ from services.api.json_body import JsonSchemaRoute
 from services.api.openapi import beyond_schema
 from services.jobs import service
 from services.jobs.models import JOB_ID_PATTERN, JobCreate, JobOut, JobPage, JobState
+from services.ontology.violations import VType
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"], route_class=JsonSchemaRoute)
 JobId = Annotated[str, Path(pattern=JOB_ID_PATTERN, examples=["job:3f2a9c"])]
@@ -28,6 +29,14 @@ _ERRORS: dict[int | str, dict[str, Any]] = {
         **_ERRORS,
         200: {"model": JobOut, "description": "A job with this id already exists; it is returned"},
         409: {"description": "The id names a node that is not a job"},
+        422: beyond_schema(
+            "Invalid request; `violations` lists every problem. Beyond the schema: a rule between fields "
+            "(`cross_field`: a target radius below the other, one yaw per base, the environment given once, ...) "
+            "and the operator's caps (`out_of_range`: the replay buffer a job allocates, IKG_JOB_MAX_REPLAY_BYTES, "
+            "and the default or the marl_spec's timesteps over IKG_JOB_MAX_TIMESTEPS)",
+            VType.CROSS_FIELD,
+            VType.OUT_OF_RANGE,
+        ),
         429: {"description": "IKG_JOB_MAX_QUEUED jobs are queued already; see Retry-After"},
     },
     dependencies=[WriteScope],
