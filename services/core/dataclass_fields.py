@@ -117,8 +117,9 @@ def interval(cls: type, name: str) -> Interval:
 def check_fields(instance: Any) -> None:
     """Raise :class:`FieldRangeError` listing every field of ``instance`` outside its range.
 
-    The same pydantic validators as :func:`request_model` judge each value, so a request
-    and a direct construction accept exactly the same values."""
+    The same ranges and validators as :func:`request_model` judge each value, so a request
+    and a direct construction accept the same values; only the types are laxer here (a
+    numpy integer for an ``int`` is fine in Python, not in a request)."""
     cls: type = type(instance)
     violations: list[tuple[str, str]] = []
     for f in dataclasses.fields(instance):

@@ -45,19 +45,7 @@ RUN_TIMEOUT_S = 1800
 """The whole run's bound; on a loaded 2-core machine it takes well over the suite's 900 s default."""
 
 
-KNOWN_FAILURES = (
-    "the request models generated from EnvConfig/TrainConfig/EvalConfig (services.core."
-    "dataclass_fields.request_model) are not strict and do not state every rule in the schema: "
-    "POST /v1/configure accepts a non-integer training.evaluation.seed, POST /v1/jobs accepts a "
-    "non-number spec.env.layout_yaw_jitter, marl_spec.layout base_positions has a +-50 m range and "
-    "training.train.demo_controller an enum that the schema does not state (schema-valid 422s)"
-)
-"""What the run finds on this code, found by this test; it is expected to fail until they are
-fixed, and fails the suite if it passes (``strict``), so the mark is removed with the fix."""
-
-
 @pytest.mark.timeout(RUN_TIMEOUT_S + 300)
-@pytest.mark.xfail(reason=KNOWN_FAILURES, strict=True, raises=AssertionError)
 def test_schemathesis_finds_no_failure(
     live_server: LiveServer, neo4j_settings: Settings, clean_graph: neo4j.Driver, tmp_path: Path
 ) -> None:
