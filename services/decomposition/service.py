@@ -35,6 +35,7 @@ from services.decomposition.spec_builder import build_spec, target_distribution
 from services.decomposition.terms import Lexicon, lexicon_cache
 from services.graph.client import GraphClient
 from services.ontology.validation import Violation
+from services.ontology.violations import ViolationError, VType
 
 NEIGHBOURHOOD_FANOUT = 50
 NEIGHBOURHOOD_MAX_EDGES = 5_000
@@ -170,6 +171,7 @@ async def configure(
     resource, n_agents = division.agents()
     if resource is None or resource.node is None:
         raise NothingToSimulate(_missing(result), result)
+    _check_layout(task, n_agents)
     task_ids = list(dict.fromkeys(s.task.id for s in result.subtasks))
     path_ids = division.context_ids + task_ids
     rows, path, policies = await asyncio.gather(
@@ -218,6 +220,15 @@ async def configure(
         training_needed=reuse.policy is None,
         config_hash=config_hash(spec),
     )
+
+
+def _check_layout(task: TaskRequest, n_agents: int) -> None:
+    """An explicit layout has one base per agent: a rule between the request's layout and
+    its resources (their counts, or the description's), which the schema cannot state."""
+    positions = task.layout.base_positions if task.layout is not None else None
+    if positions and len(positions) != n_agents:
+        message = f"{len(positions)} base positions for {n_agents} agents; give one per agent"
+        raise ViolationError([Violation(("body", "layout", "base_positions"), message, VType.CROSS_FIELD)])
 
 
 def named_subtasks(result: DecomposeResult) -> list[str]:

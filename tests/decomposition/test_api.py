@@ -91,6 +91,17 @@ def test_bounds_are_checked_before_any_work(dec_api: TestClient) -> None:
     assert paths == {"body.thresholds.damping", "body.thresholds.lambda_maxprob"}
 
 
+def test_an_explicit_layout_has_one_base_per_agent(dec_api: TestClient) -> None:
+    """A rule between the layout and the resources: a 422 it names, not a 500."""
+    body = {**PAPER_EXAMPLE, "layout": {"base_positions": [[0.0, 0.0, 0.0]]}}
+    r = dec_api.post("/v1/configure", json=body)
+    assert r.status_code == 422, r.text
+    assert [(v["path"], v["type"]) for v in r.json()["violations"]] == [("body.layout.base_positions", "cross_field")]
+    far = {**PAPER_EXAMPLE, "layout": {"base_positions": [[60.0, 0.0, 0.0]] * 4}}
+    r = dec_api.post("/v1/configure", json=far)
+    assert r.status_code == 422 and r.json()["violations"][0]["path"] == "body.layout.base_positions[0][0]"
+
+
 def test_thresholds_default_from_settings_and_override_per_request(dec_api: TestClient) -> None:
     base = dec_api.post("/v1/decompose", json=PAPER_EXAMPLE).json()["thresholds"]
     assert base["lambda_maxprob"] == 0.2 and base["damping"] == 0.85
