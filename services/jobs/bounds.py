@@ -21,19 +21,17 @@ from services.marl.config import TrainConfig
 from services.ontology.violations import Violation, VType
 
 
-def budget_violations(spec: TrainingSpec, budget: Budget, settings: Settings) -> list[Violation]:
-    """Every cap the job exceeds, located in the request (``budget.timesteps``, ...)."""
+def _too_many_timesteps(where: tuple[str, ...], timesteps: int, settings: Settings) -> Violation:
+    message = f"{timesteps} timesteps; at most {settings.job_max_timesteps} (IKG_JOB_MAX_TIMESTEPS)"
+    return Violation(where, message, VType.OUT_OF_RANGE)
+
+
+def stated_budget_violations(budget: Budget, settings: Settings) -> list[Violation]:
+    """The operator's caps on what ``budget`` states (the Budget schema's maxima), checked
+    wherever a budget is taken, before any work, whether or not a job follows."""
     out: list[Violation] = []
-    timesteps = budget.timesteps if budget.timesteps is not None else TrainConfig().total_timesteps
-    if timesteps > settings.job_max_timesteps:
-        where = ("budget", "timesteps") if budget.timesteps is not None else ("budget",)
-        out.append(
-            Violation(
-                where,
-                f"{timesteps} timesteps; at most {settings.job_max_timesteps} (IKG_JOB_MAX_TIMESTEPS)",
-                VType.OUT_OF_RANGE,
-            )
-        )
+    if budget.timesteps is not None and budget.timesteps > settings.job_max_timesteps:
+        out.append(_too_many_timesteps(("budget", "timesteps"), budget.timesteps, settings))
     if budget.wall_clock_s is not None and budget.wall_clock_s > settings.job_max_wall_clock_s:
         out.append(
             Violation(
@@ -42,6 +40,15 @@ def budget_violations(spec: TrainingSpec, budget: Budget, settings: Settings) ->
                 VType.OUT_OF_RANGE,
             )
         )
+    return out
+
+
+def budget_violations(spec: TrainingSpec, budget: Budget, settings: Settings) -> list[Violation]:
+    """Every cap the job exceeds, located in the request (``budget.timesteps``, ...)."""
+    out = stated_budget_violations(budget, settings)
+    timesteps = budget.timesteps if budget.timesteps is not None else TrainConfig().total_timesteps
+    if budget.timesteps is None and timesteps > settings.job_max_timesteps:
+        out.append(_too_many_timesteps(("budget",), timesteps, settings))
     # The replay buffer the run allocates (judged at the timesteps cap when past it).
     within = budget if timesteps <= settings.job_max_timesteps else Budget(timesteps=settings.job_max_timesteps)
     config = spec.train_config(out_dir=Path(), seed=0, budget=within, torch_threads=1)

@@ -25,6 +25,7 @@ from services.decomposition.semantic import SemanticIndex
 from services.decomposition.service import configure
 from services.graph.client import GraphClient
 from services.jobs import service as jobs
+from services.jobs.bounds import stated_budget_violations
 from services.jobs.models import JobCreate
 from services.jobs.spec import Budget, TrainingOptions
 from services.ontology.violations import Violation, ViolationError
@@ -91,6 +92,8 @@ async def configure_with_reuse(
     celery: Celery,
     store: ArtifactStore,
 ) -> ConfigureAnswer:
+    if body.budget is not None and (capped := stated_budget_violations(body.budget, settings)):
+        raise ViolationError([v.under("body") for v in capped])
     result = await configure(
         client,
         _task_request(body),

@@ -7,10 +7,9 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 from annotated_types import Interval, MaxLen, MinLen
-from pydantic import AfterValidator
+from pydantic import StringConstraints
 
 from services.core.dataclass_fields import check_fields
-from services.core.patterns import linear
 from services.sim.config import EnvConfig, Seed
 from services.sim.observation import obs_size_for
 
@@ -25,14 +24,10 @@ Rate = Annotated[float, Interval(ge=0.0, le=1.0)]
 MAX_BUFFER_SIZE = 2_000_000
 """Replay capacity ceiling: SB3 allocates the buffer up front (observations twice, about
 0.8 KB per transition of a 4-arm task)."""
-_ENT_COEF = linear(r"^(auto(_[0-9]*\.?[0-9]+)?|[0-9]*\.?[0-9]+([eE]-?[0-9]+)?)$")
-
-
-def _ent_coef(value: str) -> str:
-    """SB3's ``ent_coef``: ``auto``, ``auto_<initial value>`` or a fixed temperature."""
-    if not _ENT_COEF.match(value):
-        raise ValueError("expected 'auto', 'auto_<initial value>' or a number")
-    return value
+ENT_COEF_PATTERN = r"^(auto(_[0-9]*\.?[0-9]+)?|[0-9]*\.?[0-9]+([eE]-?[0-9]+)?)$"
+"""SB3's ``ent_coef``: ``auto``, ``auto_<initial value>`` or a fixed temperature. A
+pattern, so the request schema states it; pydantic matches it with Rust's linear-time
+regex engine."""
 
 
 RECORDED_BEFORE: dict[str, Any] = {"curriculum_metric": "success"}
@@ -141,7 +136,7 @@ class TrainConfig:
         128,
     )
     """Hidden layers of the actor and of each of the twin critics."""
-    ent_coef: Annotated[str, MaxLen(32), AfterValidator(_ent_coef)] = "auto"
+    ent_coef: Annotated[str, StringConstraints(max_length=32, pattern=ENT_COEF_PATTERN)] = "auto"
     """``auto``: temperature alpha tuned by Eq. 9 towards ``target_entropy``."""
     target_entropy: Annotated[float, Interval(ge=-100.0, le=100.0)] | None = None
     """Entropy threshold H_0 of Eq. 8; ``None`` means SB3's ``-dim(A)``."""

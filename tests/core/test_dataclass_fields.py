@@ -18,7 +18,7 @@ from services.api.problems import install_problem_handlers
 from services.cli.marl import app
 from services.core.dataclass_fields import CROSS_FIELD, FieldRangeError, field_docs, interval, request_model
 from services.jobs.spec import TrainingSpec
-from services.marl.config import Controller, EvalConfig, SafetyConfig, TrainConfig
+from services.marl.config import ENT_COEF_PATTERN, Controller, EvalConfig, SafetyConfig, TrainConfig
 from services.marl.registry import BASELINES
 from services.sim.config import EnvConfig
 from services.sim.scene import Coordinate
@@ -116,6 +116,7 @@ def _violations(response: Any) -> dict[str, str]:
         ({"train": {"net_arch": [64, True]}}, "body.train.net_arch[1]", "int_type"),
         ({"train": {"safety": {"clearance": "0.1"}}}, "body.train.safety.clearance", "float_type"),
         ({"train": {"demo_controller": "nobody"}}, "body.train.demo_controller", "literal_error"),
+        ({"train": {"ent_coef": "hot"}}, "body.train.ent_coef", "string_pattern_mismatch"),
     ],
 )
 def test_a_request_takes_json_schema_types_only(body: dict[str, Any], path: str, kind: str) -> None:
@@ -170,5 +171,6 @@ def test_the_schema_states_the_choices_and_ranges_the_dataclasses_hold() -> None
     (coordinate,) = Coordinate.__metadata__
     assert (position["minimum"], position["maximum"]) == (coordinate.ge, coordinate.le) == (-50.0, 50.0)
     assert schemas["LayoutSpec"]["additionalProperties"] is False
+    assert train["ent_coef"]["pattern"] == ENT_COEF_PATTERN
     seed = schemas["EvalFields"]["properties"]["seed"]
     assert seed["type"] == "integer" and (seed["minimum"], seed["maximum"]) == (0, 2**32 - 1)
