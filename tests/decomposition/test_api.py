@@ -102,6 +102,14 @@ def test_an_explicit_layout_has_one_base_per_agent(dec_api: TestClient) -> None:
     assert r.status_code == 422 and r.json()["violations"][0]["path"] == "body.layout.base_positions[0][0]"
 
 
+def test_a_budget_over_the_operators_caps_is_refused_without_training_too(dec_api: TestClient) -> None:
+    """The caps are the Budget schema's maxima, so they hold wherever a budget is taken."""
+    body = {**PAPER_EXAMPLE, "budget": {"wall_clock_s": 10.0**9, "timesteps": 10**12}}
+    r = dec_api.post("/v1/configure", json=body)
+    assert r.status_code == 422, r.text
+    assert {v["path"] for v in r.json()["violations"]} == {"body.budget.wall_clock_s", "body.budget.timesteps"}
+
+
 def test_thresholds_default_from_settings_and_override_per_request(dec_api: TestClient) -> None:
     base = dec_api.post("/v1/decompose", json=PAPER_EXAMPLE).json()["thresholds"]
     assert base["lambda_maxprob"] == 0.2 and base["damping"] == 0.85
