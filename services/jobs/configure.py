@@ -44,7 +44,7 @@ class ConfigureRequest(TaskRequest):
         le=1.0,
         description="Least evaluated success rate of a reused policy; default IKG_DECOMPOSITION_REUSE_MIN_SUCCESS.",
     )
-    max_collision_rate: float | None = Field(
+    max_collision_rate: StrictFloat | None = Field(
         default=None,
         ge=0.0,
         le=1.0,

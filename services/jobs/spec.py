@@ -13,7 +13,7 @@ from dataclasses import fields
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, StrictInt, model_validator
 
 from services.core.dataclass_fields import cross_field_error, request_model
 from services.decomposition.marl_spec import MarlSpec, build_env_config
@@ -58,8 +58,8 @@ class Budget(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    timesteps: int | None = Field(default=None, ge=1, description="Agent transitions to train for at most.")
-    wall_clock_s: float | None = Field(default=None, gt=0, description="Seconds of training at most.")
+    timesteps: StrictInt | None = Field(default=None, ge=1, description="Agent transitions to train for at most.")
+    wall_clock_s: StrictFloat | None = Field(default=None, gt=0, description="Seconds of training at most.")
 
 
 class TrainingOptions(BaseModel):
