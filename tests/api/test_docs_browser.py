@@ -3,29 +3,20 @@ their JavaScript and CSS come from an installed package, not a CDN."""
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 from pathlib import Path
 
+from bench.console_browser import AIR_GAPPED, CHROMIUM
+from bench.console_browser import FLAGS as BROWSER_FLAGS
 from tests.api.conftest import LiveServer
 
-CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
-FLAGS = (
-    "--headless",
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    # Air-gapped: every host name except the server's fails to resolve.
-    "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1",
-    "--virtual-time-budget=15000",
-)
+# The console benchmark's browser, air-gapped: every host name except the server's fails
+# to resolve. --dump-dom waits for the page's scripts within the virtual time budget.
+FLAGS = (*BROWSER_FLAGS, AIR_GAPPED, "--virtual-time-budget=15000")
 
 
 def rendered_dom(url: str, profile: Path) -> str:
-    assert CHROMIUM, "chromium is not installed (apt-get install chromium)"
+    assert Path(CHROMIUM).exists(), "chromium is not installed (apt-get install chromium)"
     done = subprocess.run(
         [CHROMIUM, *FLAGS, f"--user-data-dir={profile}", "--dump-dom", url],
         capture_output=True,

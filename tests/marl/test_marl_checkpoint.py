@@ -19,26 +19,12 @@ from services.marl.checkpoint import (
 )
 from services.marl.config import TrainConfig
 from services.marl.train import build, train
-from services.sim.config import EnvConfig
+from tests.marl.test_marl_train import tiny as tiny_training
 
 
 def tiny(out: Path, **kw: object) -> TrainConfig:
-    base = TrainConfig(
-        env=EnvConfig().with_(n_arms=2, horizon=20),
-        total_timesteps=400,
-        seed=3,
-        out_dir=out,
-        learning_starts=100,
-        batch_size=32,
-        buffer_size=2_000,
-        net_arch=(32, 32),
-        checkpoint_every=150,
-        eval_every=0,
-        report_every=50,
-        success_window=2,
-        tensorboard=False,
-    )
-    return base.with_(**kw)
+    """The training tests' tiny run, checkpointing more often than it reports a curve."""
+    return tiny_training(out, **{"checkpoint_every": 150, "eval_every": 0, "tensorboard": False, **kw})
 
 
 @pytest.fixture(scope="module")
