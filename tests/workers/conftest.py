@@ -15,6 +15,7 @@ from tests.workers.fixtures import (
     settings_env,
     tiny_job,
     wait_for_job,
+    wait_running,
 )
 
 __all__ = [
@@ -28,4 +29,5 @@ __all__ = [
     "settings_env",
     "tiny_job",
     "wait_for_job",
+    "wait_running",
 ]

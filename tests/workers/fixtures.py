@@ -350,3 +350,23 @@ def tiny_job(n_arms: int = 2, timesteps: int = 200, **extra: Any) -> dict[str, A
     }
     body.update(extra)
     return body
+
+
+def wait_running(
+    api: TestClient,
+    job_id: str,
+    *,
+    min_timesteps: int = 1,
+    timeout: float = 180.0,
+    log: Callable[[], str] = lambda: "",
+) -> dict[str, Any]:
+    """The job, once it runs and has trained ``min_timesteps`` transitions; a job that ends
+    first fails the test (``log``: a worker's log, for the time-out message)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        job = api.get(f"/v1/jobs/{job_id}").json()
+        if job["state"] == "running" and job["progress"]["timesteps"] >= min_timesteps:
+            return job
+        assert job["state"] in ("queued", "running"), job
+        time.sleep(0.3)
+    raise TimeoutError(f"job {job_id} never reached {min_timesteps} transitions\n{log()[-3000:]}")

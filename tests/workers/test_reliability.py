@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import os
 import signal
-import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -16,7 +15,15 @@ from fastapi.testclient import TestClient
 
 from services.core.settings import Settings
 from services.jobs.celery_app import TRAINING_QUEUE
-from tests.workers.conftest import RedisServer, WorkerProcess, launch_worker, pool_paused, tiny_job, wait_for_job
+from tests.workers.conftest import (
+    RedisServer,
+    WorkerProcess,
+    launch_worker,
+    pool_paused,
+    tiny_job,
+    wait_for_job,
+    wait_running,
+)
 
 FINAL = {"succeeded", "failed", "cancelled"}
 
@@ -29,17 +36,6 @@ def second_worker(
     worker.wait_ready()
     yield worker
     worker.stop()
-
-
-def _wait_running(api: TestClient, job_id: str, *, min_timesteps: int = 1, timeout: float = 180.0) -> dict[str, Any]:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        job = api.get(f"/v1/jobs/{job_id}").json()
-        if job["state"] == "running" and job["progress"]["timesteps"] >= min_timesteps:
-            return job
-        assert job["state"] in ("queued", "running"), job
-        time.sleep(0.3)
-    raise TimeoutError(f"job {job_id} never trained")
 
 
 def _long_job(wall_clock_s: float = 6) -> dict[str, Any]:
@@ -70,7 +66,7 @@ def test_sigkilled_pool_child_is_taken_over_at_once(
     jobs_api: TestClient, pool_worker: WorkerProcess, second_worker: WorkerProcess
 ) -> None:
     job_id = jobs_api.post("/v1/jobs", json=_long_job()).json()["id"]
-    running = _wait_running(jobs_api, job_id)
+    running = wait_running(jobs_api, job_id)
     worker = _runner(running, pool_worker, second_worker)
     os.kill(int(running["worker"].rsplit(":", 1)[1]), signal.SIGKILL)  # the main process survives
     job = wait_for_job(jobs_api, job_id, FINAL, timeout=240, worker=worker)
@@ -83,7 +79,7 @@ def test_sigkilled_worker_job_is_redelivered_and_finishes(
 ) -> None:
     with pool_paused(worker_settings):  # resumed even if a step fails, so the next tests have a pool
         job_id = jobs_api.post("/v1/jobs", json=_long_job()).json()["id"]
-        running = _wait_running(jobs_api, job_id)
+        running = wait_running(jobs_api, job_id)
         assert _runner(running, second_worker) is second_worker
         second_worker.kill()  # main process and pool child, SIGKILL: no ack, no clean shutdown
         assert jobs_api.get(f"/v1/jobs/{job_id}").json()["state"] == "running"
@@ -97,7 +93,7 @@ def test_redis_restart_loses_no_job_and_cancel_keeps_checkpoint(
     jobs_api: TestClient, redis_up: RedisServer, pool_worker: WorkerProcess
 ) -> None:
     long_id = jobs_api.post("/v1/jobs", json=_long_job(120)).json()["id"]
-    _wait_running(jobs_api, long_id, min_timesteps=20)
+    wait_running(jobs_api, long_id, min_timesteps=20)
     waiting = [jobs_api.post("/v1/jobs", json={"kind": "noop"}).json()["id"] for _ in range(2)]
     assert redis_up.client().llen(TRAINING_QUEUE) == 2, "the busy worker leaves them queued in Redis"
     run_id = redis_up.client().info("server")["run_id"]

@@ -4,29 +4,16 @@ transition count instead of from zero."""
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
-from typing import Any
 
 from fastapi.testclient import TestClient
 
 from services.core.settings import Settings
 from services.marl.checkpoint import CHECKPOINT_DIR, read_manifest
-from tests.workers.conftest import StartWorker, WorkerProcess, pool_paused, tiny_job, wait_for_job
+from tests.workers.conftest import StartWorker, WorkerProcess, pool_paused, tiny_job, wait_for_job, wait_running
 
 BUDGET = 1_500
 CHECKPOINT_EVERY = 200
-
-
-def _trained_past(api: TestClient, job_id: str, timesteps: int, worker: WorkerProcess) -> dict[str, Any]:
-    deadline = time.monotonic() + 300
-    while time.monotonic() < deadline:
-        job = api.get(f"/v1/jobs/{job_id}").json()
-        if job["state"] == "running" and job["progress"]["timesteps"] >= timesteps:
-            return job
-        assert job["state"] in ("queued", "running"), job
-        time.sleep(0.3)
-    raise TimeoutError(f"job {job_id} never reached {timesteps} transitions:\n{worker.log_text()[-3000:]}")
 
 
 def test_sigkilled_job_resumes_from_its_last_checkpoint(
@@ -37,7 +24,9 @@ def test_sigkilled_job_resumes_from_its_last_checkpoint(
     with pool_paused(worker_settings):  # the job goes to the worker that is killed
         doomed = start_worker("doomed")
         job_id = jobs_api.post("/v1/jobs", json=body).json()["id"]
-        running = _trained_past(jobs_api, job_id, 2 * CHECKPOINT_EVERY + 50, doomed)
+        running = wait_running(
+            jobs_api, job_id, min_timesteps=2 * CHECKPOINT_EVERY + 50, timeout=300, log=doomed.log_text
+        )
         doomed.kill()  # SIGKILL, main process and pool child: no ack, no clean shutdown
         checkpoint = read_manifest(Path(running["checkpoint_path"]) / CHECKPOINT_DIR)
         assert checkpoint is not None and checkpoint.timesteps >= 2 * CHECKPOINT_EVERY
