@@ -23,6 +23,7 @@ common_node_properties:
   embedding: {type: float_list, description: "Node embedding of the GCN + TransE model (Eq. 1-2); written by `ikg embed train` and the refresh after training."}
   embedding_version: {type: integer, description: "Version of the EmbeddingModel that wrote `embedding`."}
   embedding_degree: {type: integer, description: "Degree of the node when `embedding` was written; a different degree marks the embedding stale."}
+  text_embedding: {type: float_list, description: "Text block of the node's name, aliases and description in the features of the EmbeddingModel of `embedding_version`: what a bare-text semantic search ranks on."}
 
 common_edge_properties:
   weight: {type: float, description: "Structural cost used by STR_D (Dijkstra, Eq. 4); default 1.0."}
@@ -322,7 +323,7 @@ owned:
   # Whole labels: every property of their nodes, and every edge that touches one.
   labels: [Job, Policy, EmbeddingModel]
   # Properties the service writes on nodes of any label.
-  node_properties: [pagerank, community, embedding, embedding_version, embedding_degree]
+  node_properties: [pagerank, community, embedding, embedding_version, embedding_degree, text_embedding]
   # Properties the service writes on nodes of one label.
   label_properties:
     # Step 4 packaging and Eq. 13 fusion: the hash and spec that reuse compares, and the fusion mark.

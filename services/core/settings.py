@@ -24,6 +24,7 @@ guessing over the network (``openssl rand -hex 24`` gives 48)."""
 
 Scope = Literal["read", "write"]
 DecompositionMethods = Literal["rules", "rules+semantic", "rules+semantic+maxprob"]
+SemanticTextFeatures = Literal["text", "embedding"]
 
 
 class Settings(BaseSettings):
@@ -216,6 +217,15 @@ class Settings(BaseSettings):
     least cosine of every embedding sub-task (Find_maxprob_task's best match, Eq. 3, and
     Task_search_semantic's cos(h + e, t), Eq. 2). The seed's embeddings put true
     component-task pairs at cosines of about 0.2-0.5."""
+    semantic_text_features: SemanticTextFeatures = "text"
+    """What a bare-text source of Find_maxprob_task (Eq. 3) is ranked on, in
+    ``POST /v1/query/semantic`` (a text and no relation) and in Algorithm 1 (a component
+    the graph does not hold): ``text``, the cosine of its text block (the current model's
+    text features of a name) to the nodes' stored ones (``text_embedding``), or
+    ``embedding``, its inductive embedding against the trained embeddings. The default is
+    the better of the two on ``bench/bench_embedding_text_features.py``'s bare-text
+    queries (table in docs/embeddings.md). A model without text features always ranks on
+    the embeddings; a node source always does."""
     decomposition_semantic_max_distance: float = Field(default=0.8, ge=0.0)
     """Task_search_semantic: largest ||h + e - t|| (Eq. 2) accepted as a translation hit. On the
     seed graph the HAS_PROPERTY edges the model learned lie at 0.36-0.71."""

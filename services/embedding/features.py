@@ -176,7 +176,17 @@ class FeatureSpace:
 
     @property
     def dim(self) -> int:
-        return len(self.labels) + (self.text_buckets if self.use_text else 0) + 2 * len(self.numeric_keys)
+        return len(self.labels) + self.text_dim + 2 * len(self.numeric_keys)
+
+    @property
+    def text_dim(self) -> int:
+        """Width of the text block in the feature vector (0 without text features)."""
+        return self.text_buckets if self.use_text else 0
+
+    @property
+    def text_columns(self) -> slice:
+        """Where the text block sits in a row of :meth:`transform`."""
+        return slice(len(self.labels), len(self.labels) + self.text_dim)
 
     @classmethod
     def fit(
@@ -233,10 +243,9 @@ class FeatureSpace:
         """The (n, dim) float32 feature matrix; unknown labels get an all-zero one-hot."""
         n = len(labels)
         out = np.zeros((n, self.dim), dtype=np.float32)
-        n_labels = len(self.labels)
-        text_end = n_labels + (self.text_buckets if self.use_text else 0)
+        text_end = self.text_columns.stop
         if self.use_text:
-            out[:, n_labels:text_end] = self.encode_texts(texts)
+            out[:, self.text_columns] = self.encode_texts(texts)
         for i, (label, _, numeric) in enumerate(zip(labels, texts, numerics, strict=True)):
             index = self._label_index.get(label)
             if index is not None:

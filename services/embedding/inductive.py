@@ -156,6 +156,47 @@ async def embed_text(client: GraphClient, text: str, *, label: str = "", model: 
     return await embed_new(client, NewNode(label=label, properties={"name": text}), model=model)
 
 
+def text_blocks_with(settings: Settings, model: ModelInfo, texts: list[str]) -> np.ndarray:
+    """The text blocks of ``texts`` in ``model``'s feature space, in a pool worker."""
+    return load_trained(settings, model).features.encode_texts(texts)
+
+
+async def text_block(client: GraphClient, text: str, *, model: ModelInfo) -> np.ndarray:
+    """The text block of a bare text, as the model's features encode a node's name: what a
+    bare-text search ranks on with ``IKG_SEMANTIC_TEXT_FEATURES=text``. Hashed n-grams are
+    encoded here (microseconds); MiniLM runs in a pool worker, off the event loop."""
+    trained = await trained_model(client, model)
+    texts = [NodeRow("", "", {"name": text}).text]
+    if trained.features.text_encoder == "hashed":
+        return np.asarray(trained.features.encode_texts(texts)[0])
+    blocks = await run_cpu(
+        text_blocks_with,
+        client.settings,
+        model,
+        texts,
+        timeout_s=client.settings.embedding_inference_timeout_s,
+        first_stage="text features",
+    )
+    return np.asarray(blocks[0])
+
+
+async def _text_blocks(client: GraphClient, model: ModelInfo, ids: Sequence[str]) -> np.ndarray | None:
+    """The current text blocks of nodes ``ids`` (None when the model stores none)."""
+    if not model.text_dim:
+        return None
+    rows = await store.nodes_by_id(client, list(ids))
+    texts = [rows[i][0].text if i in rows else "" for i in ids]
+    blocks = await run_cpu(
+        text_blocks_with,
+        client.settings,
+        model,
+        texts,
+        timeout_s=client.settings.embedding_inference_timeout_s,
+        first_stage="text features",
+    )
+    return np.asarray(blocks, dtype=np.float32).reshape(len(ids), -1)
+
+
 async def node_vectors(
     client: GraphClient, ids: Sequence[str], *, model: ModelInfo
 ) -> tuple[dict[str, np.ndarray], set[str]]:
@@ -194,9 +235,14 @@ async def refresh(
         ids = sorted(vectors)
         matrix = np.asarray([vectors[i] for i in ids], dtype=np.float32).reshape(len(ids), -1)
         refreshed += await store.write_embeddings(
-            client, ids=ids, vectors=matrix, version=model.version, page_size=settings.embedding_page_size
+            client,
+            ids=ids,
+            vectors=matrix,
+            version=model.version,
+            page_size=settings.embedding_page_size,
+            text_blocks=await _text_blocks(client, model, ids),
         )
     labels = {row[0].label for row in (await store.nodes_by_id(client, sorted(seeds))).values() if row[0].label}
     if labels:
-        await store.ensure_vector_indexes(client, labels=sorted(labels), dim=model.dim)
+        await store.ensure_vector_indexes(client, labels=sorted(labels), dim=model.dim, text_dim=model.text_dim)
     return RefreshResult(version=model.version, refreshed=refreshed, stale_before=len(stale))

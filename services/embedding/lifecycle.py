@@ -46,6 +46,10 @@ class ModelInfo:
     dim: int
     relation_types: list[str]
     sha256: str
+    text_dim: int = 0
+    """Width of the text blocks written as ``text_embedding`` with this model's embeddings
+    and indexed per label (0: none, a model without text features or written before
+    text blocks were stored; a bare-text search then ranks on the embeddings)."""
 
     @classmethod
     def from_props(cls, props: Mapping[str, Any]) -> ModelInfo:
@@ -69,6 +73,7 @@ class ModelInfo:
                 dim=int(props.get("dim", 0)),
                 relation_types=[str(r) for r in props.get("relation_types") or []],
                 sha256=str(props.get("sha256", "")),
+                text_dim=int(props.get("text_dim", 0)),
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise ModelRecordInvalid(f"the embedding model node {props.get('id')!r} is malformed: {exc}") from exc
@@ -179,6 +184,7 @@ async def train_model(
         "n_nodes": data.num_nodes,
         "n_edges": int(data.triples.shape[0]),
         "dim": config.dim,
+        "text_dim": trained.features.text_dim,
         "relation_types": trained.relations,
         "relation_vectors_json": json.dumps(trained.relation_vectors.round(6).tolist()),
         "artifact_uri": f"sha256:{digest}",
@@ -190,10 +196,15 @@ async def train_model(
         props["hits_at_10"] = holdout["hits_at_10"]
     await store.create_model_node(client, model_id=model_id, props=props)
     await store.write_embeddings(
-        client, ids=data.node_ids, vectors=trained.embeddings, version=version, page_size=settings.embedding_page_size
+        client,
+        ids=data.node_ids,
+        vectors=trained.embeddings,
+        version=version,
+        page_size=settings.embedding_page_size,
+        text_blocks=trained.text_blocks,
     )
     # Every label gets its index, even one with no node yet: a search on it finds nothing
     # instead of failing, and nodes of that label ingested later are indexed on refresh.
-    await store.ensure_vector_indexes(client, labels=vocabulary, dim=config.dim)
+    await store.ensure_vector_indexes(client, labels=vocabulary, dim=config.dim, text_dim=trained.features.text_dim)
     await store.mark_ready(client, model_id=model_id)
     return ModelInfo.from_props({**props, "id": model_id, "status": "ready"})

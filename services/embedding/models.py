@@ -99,6 +99,11 @@ class SemanticResult(BaseModel):
     source_inductive: bool = Field(
         description="The source was embedded on the fly (text or a node newer than the model)."
     )
+    features: Literal["embedding", "text"] = Field(
+        default="embedding",
+        description="What source and targets were compared on: the trained embeddings, or (a text source "
+        "without a relation, IKG_SEMANTIC_TEXT_FEATURES=text) the text blocks of their names.",
+    )
     results: list[SemanticHit]
 
 

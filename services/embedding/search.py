@@ -13,12 +13,15 @@ import numpy as np
 
 from services.embedding import store
 from services.embedding.errors import UnknownRelation
-from services.embedding.inductive import embed_text, node_vectors
+from services.embedding.inductive import embed_text, node_vectors, text_block
 from services.embedding.lifecycle import ModelInfo, current_model, trained_model
 from services.embedding.train import TrainedEmbedding
 from services.graph.client import GraphClient
 
 Method = Literal["translation", "cosine"]
+Features = Literal["embedding", "text"]
+"""What the source and the targets were compared on: the trained embeddings, or the text
+blocks of their names (``Settings.semantic_text_features``)."""
 INDEX_OVERSAMPLE = 4
 """The vector index is asked for top_k times this many candidates (approximate search,
 and hits of an older version or the source itself are dropped before rescoring)."""
@@ -50,6 +53,7 @@ class SearchResult:
     """Find_maxprob_task: whether the best score reaches the threshold lambda."""
     source_inductive: bool = False
     """The source had no stored embedding and was embedded from features/neighbours."""
+    features: Features = "embedding"
 
 
 @dataclass(frozen=True)
@@ -103,22 +107,28 @@ async def nearest(
     exact: bool = False,
     exclude: Sequence[str] = (),
     oversample: int = INDEX_OVERSAMPLE,
+    text: bool = False,
 ) -> list[Hit]:
     """The ``top_k`` nodes of ``target_label`` with the highest cosine to ``vector``.
 
     Candidates come from the label's Neo4j vector index (approximate, HNSW; asked for
     ``top_k * oversample``) and are rescored exactly, or with ``exact`` from a brute-force
-    scan of every embedding of the label."""
+    scan of every embedding of the label. With ``text`` the nodes' text blocks are
+    compared instead of their embeddings."""
     client.queries.ontology.require_label(target_label)
     query_norm = float(np.linalg.norm(vector))
-    unit = vector / query_norm if query_norm > 0 else vector
+    if query_norm == 0.0:
+        return []  # no direction (a text with no word in it): nothing is similar to it
+    unit = vector / query_norm
     skip = set(exclude)
     if exact:
-        rows = await store.label_embeddings(client, label=target_label, version=model.version)
+        rows = await store.label_embeddings(client, label=target_label, version=model.version, text=text)
     else:
         # The index proposes candidates; they are rescored exactly (the index quantises).
         k = top_k * max(oversample, 1) + len(skip)
-        rows = await store.query_index(client, label=target_label, vector=unit.tolist(), k=k, version=model.version)
+        rows = await store.query_index(
+            client, label=target_label, vector=unit.tolist(), k=k, version=model.version, text=text
+        )
     rows = [r for r in rows if r["id"] not in skip]
     if not rows:
         return []
@@ -184,12 +194,24 @@ async def maxprob_search(
 ) -> SearchResult:
     """Find_maxprob_task (Eq. 3): the ``target_label`` nodes most cosine-similar to the
     source, scored (1 + cos) / 2 in [0, 1]; ``matched`` tells whether the best hit's
-    raw cosine reaches the threshold lambda (``Settings.semantic_lambda``'s scale)."""
+    raw cosine reaches the threshold lambda (``Settings.semantic_lambda``'s scale).
+    A bare text is compared on the features :func:`source_features` picks."""
     model = model or await current_model(client)
-    vector, inductive = await _source_vector(client, source, model)
+    features = source_features(client, source, model)
+    if features == "text":
+        vector, inductive = await text_block(client, source.text or "", model=model), True
+    else:
+        vector, inductive = await _source_vector(client, source, model)
     exclude = [source.node_id] if source.node_id else []
     hits = await nearest(
-        client, vector, target_label=target_label, top_k=top_k, model=model, exact=exact, exclude=exclude
+        client,
+        vector,
+        target_label=target_label,
+        top_k=top_k,
+        model=model,
+        exact=exact,
+        exclude=exclude,
+        text=features == "text",
     )
     matched = bool(hits) and hits[0].cosine >= threshold
     return SearchResult(
@@ -199,4 +221,15 @@ async def maxprob_search(
         threshold=threshold,
         matched=matched,
         source_inductive=inductive,
+        features=features,
     )
+
+
+def source_features(client: GraphClient, source: Source, model: ModelInfo) -> Features:
+    """What Find_maxprob_task compares ``source`` on: a bare text on its text block when
+    ``IKG_SEMANTIC_TEXT_FEATURES`` says so and the model stored text blocks, anything
+    else on the embeddings."""
+    bare_text = source.node_id is None
+    if bare_text and model.text_dim and client.settings.semantic_text_features == "text":
+        return "text"
+    return "embedding"

@@ -24,11 +24,14 @@ from services.graph.shared_read import SHARED_READS
 
 MODEL_LABEL = "EmbeddingModel"
 INDEX_QUERY = "embedding/index_vector"
+TEXT_INDEX_QUERY = "embedding/index_text_vector"
 
 
-def vector_index_name(label: str) -> str:
-    """The name ``QueryLibrary.render('embedding/index_vector', label=...)`` gives the index."""
-    return "ikg_" + re.sub(r"(?<!^)(?=[A-Z])", "_", label).lower() + "_vector"
+def vector_index_name(label: str, *, text: bool = False) -> str:
+    """The name ``QueryLibrary.render`` gives the label's index of ``embedding`` (or, with
+    ``text``, of ``text_embedding``)."""
+    suffix = "_text_vector" if text else "_vector"
+    return "ikg_" + re.sub(r"(?<!^)(?=[A-Z])", "_", label).lower() + suffix
 
 
 @dataclass(frozen=True)
@@ -97,16 +100,35 @@ async def pull_graph(client: GraphClient, *, page_size: int) -> tuple[GraphData,
     return graph_from_rows(nodes, raw_edges), digest.hexdigest()
 
 
+def _text_row(block: np.ndarray | None) -> list[float] | None:
+    """A text block as stored: None when there is none or it is all zeros (no text), which
+    a cosine index could not rank anyway."""
+    if block is None or not np.any(block):
+        return None
+    return [float(v) for v in block]
+
+
 async def write_embeddings(
-    client: GraphClient, *, ids: Sequence[str], vectors: np.ndarray, version: int, page_size: int
+    client: GraphClient,
+    *,
+    ids: Sequence[str],
+    vectors: np.ndarray,
+    version: int,
+    page_size: int,
+    text_blocks: np.ndarray | None = None,
 ) -> int:
-    """Write embeddings back as ``n.embedding`` (+ ``n.embedding_version``), one
-    transaction per page so a large graph never builds one huge transaction."""
+    """Write embeddings back as ``n.embedding`` (+ ``n.embedding_version``) and the text
+    blocks, row for row, as ``n.text_embedding``, one transaction per page so a large
+    graph never builds one huge transaction."""
     query = client.queries.get("embedding/write_embeddings")
     written = 0
     for start in range(0, len(ids), page_size):
         rows = [
-            {"id": node_id, "embedding": [float(v) for v in vectors[start + i]]}
+            {
+                "id": node_id,
+                "embedding": [float(v) for v in vectors[start + i]],
+                "text_embedding": _text_row(None if text_blocks is None else text_blocks[start + i]),
+            }
             for i, node_id in enumerate(ids[start : start + page_size])
         ]
 
@@ -118,19 +140,23 @@ async def write_embeddings(
     return written
 
 
-async def ensure_vector_indexes(client: GraphClient, *, labels: Sequence[str], dim: int) -> list[str]:
-    """A cosine vector index of dimension ``dim`` on each label's ``embedding``;
-    an index of another dimension (an older model) is dropped first."""
+async def ensure_vector_indexes(
+    client: GraphClient, *, labels: Sequence[str], dim: int, text_dim: int = 0
+) -> list[str]:
+    """A cosine vector index of dimension ``dim`` on each label's ``embedding`` and, when
+    the model has text features (``text_dim`` > 0), one of ``text_dim`` on its
+    ``text_embedding``; an index of another dimension (an older model) is dropped first."""
     existing = {row["name"]: row for row in await client.read_named("embedding/vector_indexes")}
+    wanted = [(INDEX_QUERY, False, dim)] + ([(TEXT_INDEX_QUERY, True, text_dim)] if text_dim > 0 else [])
     names = []
     for label in sorted(set(labels)):
-        name = vector_index_name(label)
-        row = existing.get(name)
-        if row is not None and int(row["dim"] or 0) != dim:
-            await _run_text(client, client.queries.get("embedding/drop_index"), name=name)
-        statement = client.queries.render(INDEX_QUERY, label=label)
-        await _run_text(client, statement, dim=dim)
-        names.append(name)
+        for query, text, width in wanted:
+            name = vector_index_name(label, text=text)
+            row = existing.get(name)
+            if row is not None and int(row["dim"] or 0) != width:
+                await _run_text(client, client.queries.get("embedding/drop_index"), name=name)
+            await _run_text(client, client.queries.render(query, label=label), dim=width)
+            names.append(name)
     await client.run_auto_commit("ddl/await_indexes")
     return names
 
@@ -214,16 +240,25 @@ async def node_embeddings(client: GraphClient, ids: Sequence[str], *, version: i
 
 
 async def query_index(
-    client: GraphClient, *, label: str, vector: Sequence[float], k: int, version: int
+    client: GraphClient, *, label: str, vector: Sequence[float], k: int, version: int, text: bool = False
 ) -> list[dict[str, Any]]:
+    """Candidates from the label's index of ``embedding`` (or, with ``text``, of
+    ``text_embedding``), rows with ``id``, ``name`` and the vector as ``embedding``."""
     if label == MODEL_LABEL:
         # The model's own node is never embedded, so it has no index: nothing to find.
         return []
     return await client.read_named(
-        "embedding/query_vector", index=vector_index_name(label), k=k, vector=list(vector), version=version
+        "embedding/query_text_vector" if text else "embedding/query_vector",
+        index=vector_index_name(label, text=text),
+        k=k,
+        vector=list(vector),
+        version=version,
     )
 
 
-async def label_embeddings(client: GraphClient, *, label: str, version: int) -> list[dict[str, Any]]:
-    statement = client.queries.render("embedding/label_embeddings", label=label)
-    return await client.read_cypher(statement, version=version)
+async def label_embeddings(
+    client: GraphClient, *, label: str, version: int, text: bool = False
+) -> list[dict[str, Any]]:
+    """Every current ``embedding`` (or, with ``text``, ``text_embedding``) of one label."""
+    name = "embedding/label_text_embeddings" if text else "embedding/label_embeddings"
+    return await client.read_cypher(client.queries.render(name, label=label), version=version)

@@ -65,6 +65,9 @@ class TrainedEmbedding:
     epoch_cpu_seconds: list[float] = field(default_factory=list)
     """CPU seconds of each epoch (this process): robust to a busy shared machine."""
     losses: list[float] = field(default_factory=list)
+    text_blocks: np.ndarray | None = None
+    """(n, text_dim) text blocks of the training nodes' features, row i = node_ids[i]
+    (None without text features, or for a model loaded from its weights)."""
 
     @property
     def relation_vectors(self) -> np.ndarray:
@@ -273,6 +276,7 @@ def train(
         epoch_seconds=epoch_seconds,
         epoch_cpu_seconds=epoch_cpu_seconds,
         losses=losses,
+        text_blocks=x[:, features.text_columns].numpy().copy() if features.text_dim else None,
     )
 
 

@@ -1,5 +1,7 @@
 """Imported once by the pool's fork server, so every worker forked from it starts warm:
-the modules of the work (spaCy and the torch that thinc brings), the pint unit registry
+the modules of the work (spaCy and the torch that thinc brings, PyTorch Geometric for the
+encoder of the inductive embeddings, a few CPU-seconds that would otherwise fall on a
+worker's first request and its time bound), the pint unit registry
 and its conversions (about a second to build), the term matcher of the ontology
 vocabulary, and one tiny run of each kind of work (first calls build lazy caches)."""
 
@@ -7,6 +9,7 @@ from __future__ import annotations
 
 import torch
 
+import services.embedding.model  # PyG: what loading a model's weights needs
 import services.embedding.search  # imports lifecycle and inductive too
 import services.quality.checks  # noqa: F401
 from services.core.settings import Settings

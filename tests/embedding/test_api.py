@@ -34,6 +34,7 @@ def test_translation_search_reports_method_and_version(trained_api: TestClient, 
     assert response.status_code == 200, response.text
     data = response.json()
     assert data["method"] == "translation" and data["embedding_version"] == trained_seed.model.version
+    assert data["features"] == "embedding"
     assert len(data["results"]) == 3 and data["results"][0]["id"] == "task:unscrew"
     assert all(0.0 <= r["score"] <= 1.0 and r["distance"] is not None for r in data["results"])
     exact = trained_api.post("/v1/query/semantic", json={**body, "top_k": 3, "exact": True}).json()
@@ -46,6 +47,7 @@ def test_cosine_search_from_text_with_threshold(trained_api: TestClient) -> None
     assert response.status_code == 200, response.text
     data = response.json()
     assert data["method"] == "cosine" and data["matched"] is True and data["source_inductive"] is True
+    assert data["features"] == "text", "a bare text is ranked on the text blocks (IKG_SEMANTIC_TEXT_FEATURES)"
     best = data["results"][0]
     assert best["cosine"] == pytest.approx(2 * best["score"] - 1)
     at_best = trained_api.post("/v1/query/semantic", json={**body, "threshold": round(best["cosine"], 6) - 1e-6})

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from services.embedding import (
+    EmbeddingConfig,
     NewNode,
     NoEmbeddingModel,
     Source,
@@ -25,6 +26,7 @@ from services.embedding import (
     trained_model,
     translation_search,
 )
+from services.embedding.features import hashed_text, node_text
 from services.graph.client import GraphClient
 from services.ingest.models import IngestBatch
 from services.ingest.writer import ingest
@@ -69,6 +71,14 @@ def test_embeddings_written_indexed_and_model_recorded(trained_seed: Trained, sy
     assert (trained_seed.settings.embedding_dir / f"{current.sha256}.pt").is_file()
     st = call(trained_seed, status)
     assert st.stale_nodes == 0
+    # The text blocks are written with the embeddings, in the model's feature space.
+    assert current.text_dim == trained.features.text_dim == FAST.text_buckets
+    texts, _, _ = sync_driver.execute_query(
+        "MATCH (n:Task {id: 'task:unscrew'}) RETURN properties(n) AS p, n.text_embedding AS block"
+    )
+    expected = hashed_text(node_text(texts[0]["p"]), buckets=FAST.text_buckets, ngram=FAST.ngram)
+    assert np.allclose(texts[0]["block"], expected, atol=1e-6)
+    assert by_name["ikg_task_text_vector"]["state"] == "ONLINE"
 
 
 def test_translation_search_via_index_matches_brute_force(trained_seed: Trained) -> None:
@@ -169,6 +179,66 @@ def test_bare_text_finds_the_object_it_names(trained_seed: Trained) -> None:
     assert result.source_inductive and result.hits[0].id == "object:battery_module"
 
 
+def test_bare_text_is_ranked_on_text_blocks_by_default(trained_seed: Trained) -> None:
+    """IKG_SEMANTIC_TEXT_FEATURES=text (the default): a text source of Find_maxprob_task is
+    compared on the text blocks, through the text vector index as by brute force, with the
+    cosine of the hashed features themselves; =embedding ranks on the trained embeddings."""
+    text = "battery module"
+
+    async def search(client: GraphClient, exact: bool) -> Any:
+        return await maxprob_search(
+            client, source=Source(text=text), target_label="ObjectEntity", top_k=5, threshold=0.2, exact=exact
+        )
+
+    indexed, exact = call(trained_seed, lambda c: search(c, False)), call(trained_seed, lambda c: search(c, True))
+    assert indexed.features == exact.features == "text" and indexed.source_inductive
+    assert [h.id for h in indexed.hits] == [h.id for h in exact.hits]
+    assert indexed.hits[0].id == "object:battery_module" and indexed.matched
+
+    async def expected_cosine(client: GraphClient) -> float:
+        rows = await store.nodes_by_id(client, ["object:battery_module"])
+        a = hashed_text(text, buckets=FAST.text_buckets, ngram=FAST.ngram)
+        b = hashed_text(rows["object:battery_module"][0].text, buckets=FAST.text_buckets, ngram=FAST.ngram)
+        return float(a @ b)
+
+    assert indexed.hits[0].cosine == pytest.approx(call(trained_seed, expected_cosine), abs=1e-5)
+    # A node source is never compared on text.
+    by_node = call(
+        trained_seed,
+        lambda c: maxprob_search(
+            c, source=Source(node_id="task:unscrew"), target_label="Task", top_k=3, threshold=0.2
+        ),
+    )
+    assert by_node.features == "embedding"
+    on_embeddings = trained_seed.settings.model_copy(update={"semantic_text_features": "embedding"})
+    learned = run(with_client(on_embeddings, lambda c: search(c, True)))
+    assert learned.features == "embedding"
+    assert [h.cosine for h in learned.hits] != pytest.approx([h.cosine for h in exact.hits], abs=1e-3)
+    # A text with no word has no direction: nothing is similar to it.
+    empty = call(
+        trained_seed,
+        lambda c: maxprob_search(c, source=Source(text="!!"), target_label="Task", top_k=3, threshold=0.2),
+    )
+    assert empty.hits == [] and empty.matched is False
+
+
+def test_model_without_text_features_ranks_bare_text_on_embeddings(
+    sync_driver: neo4j.Driver, neo4j_settings: Any, tmp_path: Any
+) -> None:
+    settings = neo4j_settings.model_copy(update={"var_dir": tmp_path})
+    model = seed_and_train(sync_driver, settings, EmbeddingConfig(seed=0, use_text=False, epochs=5))
+    assert model.text_dim == 0
+    result = run(
+        with_client(
+            settings,
+            lambda c: maxprob_search(c, source=Source(text="battery"), target_label="Task", top_k=3, threshold=0.2),
+        )
+    )
+    assert result.features == "embedding" and result.hits
+    records, _, _ = sync_driver.execute_query("MATCH (n:IkgNode) RETURN count(n.text_embedding) AS blocks")
+    assert records[0]["blocks"] == 0
+
+
 def test_new_node_after_ingest_is_embedded_then_refreshed(
     sync_driver: neo4j.Driver, neo4j_settings: Any, tmp_path: Any
 ) -> None:
@@ -247,3 +317,10 @@ def test_property_edit_and_edge_deletion_make_nodes_stale_until_refresh(
     assert after_edit == ["task:unscrew"]
     assert sorted(after_delete) == sorted(["task:unscrew", a, b])
     assert result.stale_before == 3 and final.stale_nodes == 0
+    # The refresh rewrote the text block from the edited description.
+    blocks, _, _ = sync_driver.execute_query(
+        "MATCH (n:Task {id: 'task:unscrew'}) RETURN properties(n) AS p, n.text_embedding AS block"
+    )
+    assert "Loosen every cover screw" in node_text(blocks[0]["p"])
+    expected = hashed_text(node_text(blocks[0]["p"]), buckets=FAST.text_buckets, ngram=FAST.ngram)
+    assert np.allclose(blocks[0]["block"], expected, atol=1e-6)

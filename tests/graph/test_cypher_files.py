@@ -66,7 +66,7 @@ def test_ddl_is_idempotent_and_complete(sync_driver: neo4j.Driver, neo4j_setting
 
 UNKNOWN_TOKEN = {"01N50": "label", "01N51": "relationship type", "01N52": "property key"}
 TOKEN = re.compile(r"`([^`]+)` does not exist")
-EMBEDDING_KEYS = {"embedding", "embedding_version", "embedding_degree"}
+EMBEDDING_KEYS = {"embedding", "embedding_version", "embedding_degree", "text_embedding"}
 """Written by services.embedding on every node it embeds, outside the ontology's properties
 (not client-settable): they exist from the first training on."""
 

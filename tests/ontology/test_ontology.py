@@ -58,7 +58,7 @@ def test_the_service_owns_its_catalog() -> None:
     ontology = get_ontology()
     assert ontology.owned_labels == {"Job", "Policy", "EmbeddingModel"}
     assert all(spec.owned for spec in ontology.label("Policy").properties.values()), "every metric of a Policy"
-    everywhere = {"pagerank", "community", "embedding", "embedding_version", "embedding_degree"}
+    everywhere = {"pagerank", "community", "embedding", "embedding_version", "embedding_degree", "text_embedding"}
     for label in ontology.labels.values():
         assert everywhere <= label.owned_properties, label.name
     assert ontology.label("Configuration").owned_properties - everywhere == {"config_hash", "spec_json", "fused_into"}

@@ -58,8 +58,9 @@ async def semantic_query(query: SemanticQuery, client: ClientDep, settings: Sett
     to the source (Eq. 3). Each hit has its raw `cosine` in [-1, 1] and the `score`
     (1 + cos) / 2 in [0, 1]; `matched` tells whether the best hit's cosine reaches
     `threshold`, lambda on the raw cosine (default `IKG_SEMANTIC_LAMBDA`, the lambda of
-    /v1/decompose too). A text source, or a node added
-    after training, is embedded from its features and neighbours without retraining.
+    /v1/decompose too). A text source without a relation is compared on the text blocks of
+    names (`features`, `IKG_SEMANTIC_TEXT_FEATURES`); with a relation, or a node added
+    after training, it is embedded from its features and neighbours without retraining.
     The answer names the embedding version it used."""
     from services.embedding import lifecycle, search  # torch is imported on the first semantic query
 
@@ -104,5 +105,6 @@ async def semantic_query(query: SemanticQuery, client: ClientDep, settings: Sett
         threshold=threshold,
         matched=bool(hits) and hits[0].cosine >= threshold,
         source_inductive=result.source_inductive,
+        features=result.features,
         results=hits,
     )
