@@ -97,15 +97,17 @@ labels:
   Configuration:
     description: "A MARL configuration: reward, observation and action spaces, agents and layout (Algorithm 1 output)."
     properties:
-      n_agents: {type: integer}
+      n_agents: {type: integer, minimum: 1, maximum: 30}
       layout: {type: string, description: "Named layout, e.g. square_1m."}
       action_mode: {type: string, enum: [joint_velocity, task_space, cylindrical], description: "joint_velocity, task_space or cylindrical: the simulator's joint, task and cylindrical action modes, in that order (services.decomposition.marl_spec.GRAPH_ACTION_MODES)."}
-      observation_radius_m: {type: float}
-      tolerance_m: {type: float}
-      horizon: {type: integer}
-      reward_individual_weight: {type: float}
-      reward_group_weight: {type: float}
-      collision_penalty: {type: float}
+      # The ranges are the marl_spec's (services.decomposition.marl_spec), which a stored
+      # Configuration must build: tests/decomposition/test_marl_spec.py checks that they agree.
+      observation_radius_m: {type: float, exclusive_minimum: 0, maximum: 5}
+      tolerance_m: {type: float, exclusive_minimum: 0, maximum: 0.5}
+      horizon: {type: integer, minimum: 1, maximum: 10000}
+      reward_individual_weight: {type: float, minimum: 0, maximum: 50}
+      reward_group_weight: {type: float, minimum: 0, maximum: 200}
+      collision_penalty: {type: float, minimum: 0, maximum: 1000}
       objective: {type: string, enum: [success, time, cost, energy], description: "What the shaped reward favours (section 4 discussion)."}
       spec_json: {type: string, description: "The full environment configuration as JSON."}
       config_hash: {type: string, description: "sha256 of the canonical configuration; equal hashes are equivalent tasks."}

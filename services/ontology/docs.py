@@ -9,10 +9,24 @@ from services.ontology.model import Ontology, PropertySpec
 
 def _prop_row(spec: PropertySpec) -> str:
     enum = " \\| ".join(spec.enum) if spec.enum else ""
-    kind = spec.type + (f" ({enum})" if enum else "")
+    kind = spec.type + (f" ({enum})" if enum else "") + _range(spec)
     required = "yes" if spec.required else ""
     owned = "service" if spec.owned else ""
     return f"| `{spec.name}` | {kind} | {required} | {owned} | {spec.description} |"
+
+
+def _range(spec: PropertySpec) -> str:
+    """The admissible interval in interval notation, e.g. ``[0, 50]`` or ``(0, 0.5]``."""
+    if spec.minimum is not None:
+        low = f"[{spec.minimum:g}"
+    elif spec.exclusive_minimum is not None:
+        low = f"({spec.exclusive_minimum:g}"
+    elif spec.maximum is not None:
+        low = "(-inf"
+    else:
+        return ""
+    high = f"{spec.maximum:g}]" if spec.maximum is not None else "inf)"
+    return f" {low}, {high}"
 
 
 def _props_table(specs: dict[str, PropertySpec]) -> list[str]:

@@ -34,6 +34,12 @@ class PropertySpec:
     required: bool = False
     description: str = ""
     enum: tuple[str, ...] | None = None
+    minimum: float | None = None
+    """Smallest admissible value (inclusive) of a number property."""
+    exclusive_minimum: float | None = None
+    """The value a number property must exceed."""
+    maximum: float | None = None
+    """Largest admissible value (inclusive) of a number property."""
     owned: bool = False
     """Written only by the service; no ingest path may set it."""
 
@@ -113,13 +119,22 @@ def _parse_property(name: str, raw: dict[str, Any], where: str) -> PropertySpec:
     if name == "id" or not name.isidentifier() or name.startswith("_"):
         raise ValueError(f"{where}.{name}: reserved or invalid property name")
     enum = raw.get("enum")
+    bounds = {key: None if raw.get(key) is None else float(raw[key]) for key in _BOUNDS}
+    if any(v is not None for v in bounds.values()) and ptype not in ("integer", "float"):
+        raise ValueError(f"{where}.{name}: {', '.join(_BOUNDS)} apply to integer and float properties only")
     return PropertySpec(
         name=name,
         type=cast(PropertyType, ptype),
         required=bool(raw.get("required", False)),
         description=str(raw.get("description", "")),
         enum=tuple(str(v) for v in enum) if enum else None,
+        minimum=bounds["minimum"],
+        exclusive_minimum=bounds["exclusive_minimum"],
+        maximum=bounds["maximum"],
     )
+
+
+_BOUNDS = ("minimum", "exclusive_minimum", "maximum")
 
 
 def _parse_properties(raw: dict[str, Any] | None, where: str) -> dict[str, PropertySpec]:

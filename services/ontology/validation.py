@@ -58,7 +58,12 @@ def element_type(spec: PropertySpec) -> Any:
 def python_type(spec: PropertySpec) -> Any:
     if spec.enum:
         return Literal[spec.enum]
-    return _BASE_TYPES[spec.type]
+    base = _BASE_TYPES[spec.type]
+    if spec.minimum is None and spec.exclusive_minimum is None and spec.maximum is None:
+        return base
+    # The ontology's range: a stored value outside it could not be used (a Configuration's
+    # weights must build a marl_spec), so it is refused at ingest, before anything is written.
+    return Annotated[base, Field(ge=spec.minimum, gt=spec.exclusive_minimum, le=spec.maximum)]
 
 
 class _PropertiesBase(BaseModel):

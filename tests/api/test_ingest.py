@@ -101,6 +101,18 @@ def test_every_violation_is_listed_and_nothing_written(api: TestClient, clean_gr
     assert count_graph(clean_graph) == (0, 0)
 
 
+def test_a_configuration_outside_the_marl_spec_range_is_refused(api: TestClient, clean_graph: neo4j.Driver) -> None:
+    """A stored Configuration must build a marl_spec: a weight no trainer takes is a 422 at
+    ingest, with the range in the message, not a 500 in a later /v1/configure."""
+    node = {"id": "config:x", "label": "Configuration", "properties": {"name": "x", "reward_individual_weight": 60}}
+    response = api.post("/v1/ingest", json={"nodes": [node]})
+    assert response.status_code == 422
+    [violation] = response.json()["violations"]
+    assert violation["path"] == "nodes[0].properties.reward_individual_weight"
+    assert violation["type"] == "less_than_equal" and "50" in violation["message"]
+    assert count_graph(clean_graph) == (0, 0)
+
+
 def test_an_edge_violation_rolls_back_the_nodes_written_meanwhile(api: TestClient, clean_graph: neo4j.Driver) -> None:
     """Nodes are written while the edges are still being checked (the writer overlaps the two);
     a violation found in the edge pass must still leave nothing behind."""

@@ -10,7 +10,14 @@ import pytest
 from fastapi.testclient import TestClient
 from typer.testing import CliRunner
 
-from services.decomposition.marl_spec import MarlSpec, build_env_config, build_train_config, config_hash
+from services.decomposition.marl_spec import (
+    MarlSpec,
+    ObservationSpec,
+    RewardSpec,
+    build_env_config,
+    build_train_config,
+    config_hash,
+)
 from services.decomposition.models import PARAPHRASE_EXAMPLE
 
 SPEC = {
@@ -24,6 +31,35 @@ SPEC = {
     "tolerance_m": 0.03,
     "budget": {"total_timesteps": 1000, "seed": 3},
 }
+
+
+CONFIGURATION_FIELDS = {
+    "n_agents": (MarlSpec, "n_agents"),
+    "horizon": (MarlSpec, "horizon"),
+    "tolerance_m": (MarlSpec, "tolerance_m"),
+    "observation_radius_m": (ObservationSpec, "radius_m"),
+    "reward_individual_weight": (RewardSpec, "individual"),
+    "reward_group_weight": (RewardSpec, "group"),
+    "collision_penalty": (RewardSpec, "penalty"),
+}
+"""A Configuration node's property -> the marl_spec field spec_builder fills from it."""
+
+
+def _bounds(metadata: list[object]) -> dict[str, float]:
+    names = {"ge": "minimum", "gt": "exclusive_minimum", "le": "maximum"}
+    return {names[k]: float(getattr(m, k)) for m in metadata for k in names if hasattr(m, k)}
+
+
+@pytest.mark.parametrize("prop", sorted(CONFIGURATION_FIELDS))
+def test_the_ontology_admits_only_configurations_that_build_a_spec(prop: str) -> None:
+    """What ingest accepts for a Configuration is what the marl_spec accepts: a stored value
+    outside it would make /v1/configure fail on a graph the service itself validated."""
+    from services.ontology import get_ontology
+
+    spec = get_ontology().labels["Configuration"].properties[prop]
+    model, field = CONFIGURATION_FIELDS[prop]
+    stated = {k: getattr(spec, k) for k in ("minimum", "exclusive_minimum", "maximum") if getattr(spec, k) is not None}
+    assert stated == _bounds(model.model_fields[field].metadata)
 
 
 def test_env_and_train_config_from_a_spec(tmp_path: Path) -> None:

@@ -35,6 +35,7 @@ def test_docs_page_is_in_sync() -> None:
     [
         ("  Task:\n    description: x\n    properties:\n      size: {type: blob}\n", "unknown property type"),
         ("  Bad-Label:\n    description: x\n", "invalid label name"),
+        ("  Task:\n    description: x\n    properties:\n      kind: {type: string, maximum: 3}\n", "integer and float"),
     ],
 )
 def test_bad_ontology_files_are_refused(tmp_path: Path, fragment: str, message: str) -> None:

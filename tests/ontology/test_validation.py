@@ -41,3 +41,14 @@ def test_ints_become_floats_and_absent_stays_absent() -> None:
     rows = [row for row, _ in validate_properties_many(label_model("Resource"), VALID, locs, get_ontology())]
     assert rows[0]["payload_kg"] == 5.0 and isinstance(rows[0]["payload_kg"], float)
     assert rows[1] == {"name": "UR10"} and rows[2] == {}
+
+
+def test_a_range_in_the_ontology_is_checked_per_item_and_per_list() -> None:
+    """Both validation paths refuse a value outside the label's stated range, and accept its ends."""
+    model = label_model("Configuration")
+    items = [{"name": "c", "reward_individual_weight": w} for w in (50, 50.5)] + [{"name": "c", "tolerance_m": 0}]
+    locs = [("nodes", i, "properties") for i in range(len(items))]
+    results = validate_properties_many(model, items, locs, get_ontology())
+    assert results[0] == ({"name": "c", "reward_individual_weight": 50.0}, [])
+    assert [(v.loc[-1], v.type) for v in results[1][1]] == [("reward_individual_weight", "less_than_equal")]
+    assert [(v.loc[-1], v.type) for v in results[2][1]] == [("tolerance_m", "greater_than")]
