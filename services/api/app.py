@@ -34,6 +34,7 @@ from services.api.routes import (
 from services.console.router import mount_console
 from services.core.settings import Settings, get_settings
 from services.decomposition.semantic_index import semantic_index
+from services.decomposition.terms import lexicon_cache
 from services.embedding.refresh_schedule import RefreshScheduler
 from services.graph.client import GraphClient, GraphUnavailable
 from services.graph.queries import get_queries
@@ -75,6 +76,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         except GraphUnavailable:
             # Start anyway: /readyz reports it and the schema is applied on first use.
             log.warning("Neo4j is not reachable at start-up; will retry on first request")
+        lexicon_cache(client).warm(client)  # a 100k-node graph takes seconds to index
         settle_heap()
         # The fork server of the CPU workers starts in the background; workers on first use.
         install(pool)
@@ -85,6 +87,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         if installed() is pool:
             install(None)
         pool.close()
+        lexicon_cache(client).close()
         await client.close()
         app.state.embedding_refresh.close()
 

@@ -245,7 +245,8 @@ class Settings(BaseSettings):
     decomposition_cache_ttl_s: float = Field(default=60.0, ge=0.0)
     """Age after which the in-memory term lexicon of the graph is rebuilt (in the background)."""
     decomposition_page_size: int = Field(default=5_000, ge=1)
-    """Nodes per read (with their outgoing edges) when the analytics refresh loads the graph."""
+    """Nodes per read when the analytics refresh loads the graph (with their outgoing edges) and
+    when the decomposition's term lexicon is built."""
 
     @field_validator("api_keys")
     @classmethod

@@ -2,14 +2,15 @@
 
 Divide_component and the fuzzy half of Task_search_rule match a task's words against
 this vocabulary, never against fixed example sentences, so a paraphrase works as long
-as its words (or their stems) name something the graph knows. Built from the graph
-with one query and kept in memory; :class:`LexiconCache` rebuilds it in the background
-once it is older than ``decomposition_cache_ttl_s``.
+as its words (or their stems) name something the graph knows. Read from the graph page
+by page and kept in memory; :class:`LexiconCache` builds it when the API starts and
+rebuilds it in the background once it is older than ``decomposition_cache_ttl_s``.
 """
 
 from __future__ import annotations
 
 import asyncio
+import logging
 import math
 import re
 import time
@@ -17,6 +18,8 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 
 from services.graph.client import GraphClient
+
+log = logging.getLogger(__name__)
 
 _WORD = re.compile(r"[a-z0-9]+")
 STOPWORDS = frozenset(
@@ -204,32 +207,67 @@ def count_in_text(text: str) -> int | None:
     return None
 
 
+async def read_lexicon_rows(client: GraphClient) -> list[dict[str, object]]:
+    """Every named node, keyset-paginated by id: a 100k-node graph takes about 10 s to read
+    on a loaded machine, more than one read's timeout, while each page fits it easily."""
+    rows: list[dict[str, object]] = []
+    after: str | None = None
+    page_size = client.settings.decomposition_page_size
+    while True:
+        page = await client.read_named("decomposition/lexicon", after=after, limit=page_size)
+        rows.extend(page)
+        if len(page) < page_size:
+            return rows
+        after = str(page[-1]["id"])
+
+
 class LexiconCache:
-    """One lexicon per graph client; stale ones are served while a rebuild runs."""
+    """One lexicon per graph client; a stale one is served while its rebuild runs.
+
+    Building is reading the pages (awaited) and indexing them (CPU, about 3 s for 100k
+    nodes, in a thread so that the event loop keeps answering). Concurrent requests share
+    one build, and a request that gives up does not cancel it."""
 
     def __init__(self) -> None:
         self._lexicon: Lexicon | None = None
-        self._lock = asyncio.Lock()
-        self._rebuild: asyncio.Task[None] | None = None
+        self._building: asyncio.Task[Lexicon] | None = None
 
-    async def _build(self, client: GraphClient) -> None:
-        rows = await client.read_named("decomposition/lexicon")
-        self._lexicon = Lexicon.from_rows(rows)
+    async def _build(self, client: GraphClient) -> Lexicon:
+        rows = await read_lexicon_rows(client)
+        lexicon = await asyncio.to_thread(Lexicon.from_rows, rows)
+        self._lexicon = lexicon
+        return lexicon
+
+    def _shared_build(self, client: GraphClient) -> asyncio.Task[Lexicon]:
+        if self._building is None or self._building.done():
+            self._building = asyncio.create_task(self._build(client))
+            self._building.add_done_callback(_log_failure)
+        return self._building
+
+    def warm(self, client: GraphClient) -> None:
+        """Start building now (the API's start-up), so the first request need not wait."""
+        self._shared_build(client)
 
     async def get(self, client: GraphClient, ttl_s: float) -> Lexicon:
+        """``ttl_s`` <= 0: a fresh lexicon, built for this call (what the tests use)."""
+        if ttl_s <= 0:
+            return await self._build(client)
         lex = self._lexicon
-        if lex is None or ttl_s <= 0:
-            async with self._lock:
-                if self._lexicon is None or ttl_s <= 0:
-                    await self._build(client)
-            assert self._lexicon is not None
-            return self._lexicon
-        if time.monotonic() - lex.built_at > ttl_s and (self._rebuild is None or self._rebuild.done()):
-            self._rebuild = asyncio.create_task(self._build(client))
+        if lex is None:
+            return await asyncio.shield(self._shared_build(client))
+        if time.monotonic() - lex.built_at > ttl_s:
+            self._shared_build(client)
         return lex
 
-    def invalidate(self) -> None:
-        self._lexicon = None
+    def close(self) -> None:
+        if self._building is not None:
+            self._building.cancel()
+
+
+def _log_failure(task: asyncio.Task[Lexicon]) -> None:
+    """A failed build is retried by the next request; say why it failed, once."""
+    if not task.cancelled() and task.exception() is not None:
+        log.warning("building the term lexicon failed: %s", task.exception())
 
 
 def lexicon_cache(client: GraphClient) -> LexiconCache:

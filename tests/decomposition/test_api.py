@@ -60,7 +60,7 @@ def test_unknown_resource_is_422_on_configure_and_200_on_decompose(dec_api: Test
         }
     ]
     d = dec_api.post("/v1/decompose", json={**UNKNOWN_EXAMPLE, "objects": ["steel frame"]})
-    assert d.status_code == 200
+    assert d.status_code == 200, d.text
     body = d.json()
     assert body["unresolved_resources"] == ["KUKA KR16"]
     assert [u["component"] for u in body["unresolved"]] == ["request.objects[0]"]

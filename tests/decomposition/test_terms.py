@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
-from services.decomposition.terms import Lexicon, count_in_text, stem, tokens
+import asyncio
+
+from services.core.settings import Settings
+from services.decomposition.terms import Lexicon, LexiconCache, count_in_text, read_lexicon_rows, stem, tokens
+from services.graph.client import GraphClient
 
 ROWS = [
     {
@@ -72,3 +76,24 @@ def test_describes_scores_a_top_level_task_by_its_own_words() -> None:
     lex = Lexicon.from_rows(rows)
     scores = lex.describes("two arms: one grips a bracket, the other runs a torch", ["task:weld", "task:paint"])
     assert scores["task:weld"] > 0 and scores["task:paint"] == 0
+
+
+def test_the_lexicon_is_read_page_by_page_and_one_build_serves_concurrent_requests(seeded: Settings) -> None:
+    """Pages of 7 nodes give exactly the rows of one big page, and requests that arrive
+    together while no lexicon exists wait for the same build."""
+
+    async def run() -> None:
+        whole = GraphClient(seeded)
+        paged = GraphClient(seeded.model_copy(update={"decomposition_page_size": 7}))
+        try:
+            rows = await read_lexicon_rows(whole)
+            assert len(rows) > 7 * 3 and await read_lexicon_rows(paged) == rows
+            cache = LexiconCache()
+            first, second = await asyncio.gather(cache.get(paged, 60), cache.get(paged, 60))
+            assert first is second and {e.id for e in first.entries} == {str(r["id"]) for r in rows}
+            assert await cache.get(paged, 60) is first  # fresh: from memory, no read
+        finally:
+            await whole.close()
+            await paged.close()
+
+    asyncio.run(run())
