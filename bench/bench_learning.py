@@ -16,14 +16,16 @@ from ``TrainConfig`` / ``EnvConfig`` / ``EvalConfig``, like ``ikg marl train``.
 Every run records the machine (CPU model, cores, load): a CPU-time budget buys a
 different number of transitions on another CPU, so the transitions are recorded too.
 The final evaluation runs as the policy is deployed (with the safety layer it records, if
-any) and again the other way, on the ``EvalConfig`` episodes and on its held-out range,
-and the policy's decision time per step is measured on the same machine.
+any) and again the other way (with the ``--safety-*`` layer, if it was trained without),
+on the ``EvalConfig`` episodes and on its held-out range; the decision time per step of
+the policy and of that layer is measured on the same machine.
 """
 
 from __future__ import annotations
 
 import inspect
 import json
+import signal
 import time
 from pathlib import Path
 from typing import Any
@@ -46,8 +48,8 @@ UNSEEN_LAYOUTS = (101, 102, 103)
 """Shuffle seeds of the 4-arm layouts never used in training (``LayoutSpec.shuffled``)."""
 
 
-CURVE_CPU_S = (1800.0, 3600.0)
-"""CPU seconds at which the learning curve is read for the tables (30 and 60 min)."""
+CURVE_CPU_S = (600.0, 1200.0, 1800.0, 3600.0)
+"""CPU seconds at which the learning curve is read for the tables (10, 20, 30 and 60 min)."""
 
 
 def at_cpu(rows: list[dict[str, float]], cpu_s: float) -> dict[str, float] | None:
@@ -99,25 +101,31 @@ def flexibility(policy: Path, ev: EvalConfig, distribution: str, trained_arms: i
 
 
 def final_evaluations(policy: Path, cfg: TrainConfig, ev: EvalConfig) -> dict[str, Any]:
-    """As deployed and the other way (with / without the safety layer) on the evaluation
-    episodes, and as deployed on the held-out range."""
+    """As deployed and the other way (with / without the safety layer ``cfg.safety``), on
+    the evaluation episodes and on the held-out range."""
     layer = cfg.safety if cfg.safety_layer else None
     other = None if cfg.safety_layer else cfg.safety
-    dist = cfg.env.target_distribution
+    dist = {"target_distribution": cfg.env.target_distribution}
+    ranges = {"": (ev.seed, ev.episodes), "holdout": (ev.holdout_seed, ev.holdout_episodes)}
     out: dict[str, Any] = {}
-    for name, safety in (("deployed", layer), ("other_layer", other)):
-        out[name] = evaluate(
-            policy, episodes=ev.episodes, seed=ev.seed, env_overrides={"target_distribution": dist}, safety=safety
-        ).to_dict()
-        print(name, out[name]["success_rate"], out[name]["collision_rate"], flush=True)
-    out["holdout"] = evaluate(
-        policy,
-        episodes=ev.holdout_episodes,
-        seed=ev.holdout_seed,
-        env_overrides={"target_distribution": dist},
-        safety=layer,
-    ).to_dict()
+    for prefix, (seed, episodes) in ranges.items():
+        for name, safety in (("deployed", layer), ("other_layer", other)):
+            key = "_".join(k for k in (prefix, name) if k)
+            out[key] = evaluate(policy, episodes=episodes, seed=seed, env_overrides=dist, safety=safety).to_dict()
+            print(key, out[key]["success_rate"], out[key]["collision_rate"], flush=True)
     return out
+
+
+class StopRequest:
+    """SIGTERM's handler: the run stops at its next progress report (every 5,000
+    transitions), then evaluates and writes its result as if its budget had run out."""
+
+    def __init__(self) -> None:
+        self.requested = False
+
+    def __call__(self, signum: int, frame: object) -> None:
+        print(f"signal {signum}: stopping at the next progress report", flush=True)
+        self.requested = True
 
 
 @with_options(TRAIN_OPTIONS, ENV_OPTIONS, SAFETY_OPTIONS, FINAL_EVAL_OPTIONS, extra=EXTRA)
@@ -128,13 +136,15 @@ def main(**values: Any) -> None:
     print(json.dumps(host), flush=True)
     cpu0, wall0 = time.process_time(), time.perf_counter()
     budget_wall = values["budget_wall_s"]
+    stop = StopRequest()
+    signal.signal(signal.SIGTERM, stop)
 
     def report(prog: dict[str, Any]) -> bool:
         cpu = time.process_time() - cpu0
         keys = ("timesteps", "success_rate", "collision_rate", "tolerance", "eval_success_rate")
         print(json.dumps({"cpu_s": round(cpu, 1), **{k: prog[k] for k in keys}}), flush=True)
         wall_ok = budget_wall is None or time.perf_counter() - wall0 < budget_wall
-        return cpu < values["budget_cpu_s"] and wall_ok
+        return cpu < values["budget_cpu_s"] and wall_ok and not stop.requested
 
     result = train(cfg, callback=ProgressCallback(report, every=5_000))
     cpu_s, wall_s = time.process_time() - cpu0, time.perf_counter() - wall0
@@ -150,16 +160,18 @@ def main(**values: Any) -> None:
         "train": {k: v for k, v in result.to_dict().items() if k != "curve"},
         "train_cpu_s": cpu_s,
         "train_wall_s": wall_s,
-        "budget_stopped": result.cancelled,
+        "budget_stopped": result.cancelled and not stop.requested,
+        "stopped_by_sigterm": stop.requested,
         "steps_to_90pct_eval_success": None if at90 is None else at90["timesteps"],
         "wall_s_to_90pct_eval_success": None if at90 is None else at90["wall_s"],
         "cpu_s_to_90pct_eval_success": None if at90 is None else at90["cpu_s"],
         "final_eval": finals[cfg.env.target_distribution],
         "final_eval_by_distribution": finals,
         "final_eval_other_layer": evals["other_layer"],
-        "final_eval_holdout": evals["holdout"],
+        "final_eval_holdout": evals["holdout_deployed"],
+        "final_eval_holdout_other_layer": evals["holdout_other_layer"],
         "safety_layer": cfg.safety.to_dict() if cfg.safety_layer else None,
-        "decision_time": decision_timing(result.artifact_path, seed=ev.seed),
+        "decision_time": decision_timing(result.artifact_path, seed=ev.seed, safety=cfg.safety),
         "machine": {**host, "load_after": machine()["load_average"]},
         "curve_at_cpu_s": {str(t): at_cpu(result.eval_curve, t) for t in CURVE_CPU_S},
     }

@@ -10,6 +10,8 @@ from typing import Any
 LEARNING_SCRIPT = ".venv/bin/python bench/bench_learning.py"
 HEADLINE_GLOB = "learning_contested_s*.json"
 """One JSON per training seed of the 4-arm contested headline (``bench/bench_learning.py``)."""
+SEEDS_GLOB = "learning_contested_30min_s*.json"
+"""One JSON per training seed of the headline recipe stopped by a 30 CPU-min budget."""
 
 
 def baseline_label(controller: str) -> str:
@@ -23,10 +25,17 @@ def baseline_label(controller: str) -> str:
     return controller
 
 
-def headline_runs(results_dir: Path) -> list[dict[str, Any]]:
-    """Every headline seed found, by seed."""
-    runs = [json.loads(p.read_text(encoding="utf-8")) for p in sorted(results_dir.glob(HEADLINE_GLOB))]
+def headline_runs(results_dir: Path, pattern: str = HEADLINE_GLOB) -> list[dict[str, Any]]:
+    """Every run of one recipe found (``pattern``), by seed, each with its file's ``_name``."""
+    runs = [{**json.loads(p.read_text(encoding="utf-8")), "_name": p.stem} for p in sorted(results_dir.glob(pattern))]
     return sorted(runs, key=lambda r: int(r["seed"]))
+
+
+def stop_reason(run: dict[str, Any]) -> str:
+    """What ended a learning run's training (``bench/bench_learning.py``)."""
+    if run.get("stopped_by_sigterm"):
+        return "SIGTERM"
+    return "CPU budget" if run["budget_stopped"] else "step count"
 
 
 def pct(value: float | None) -> str:

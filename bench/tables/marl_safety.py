@@ -4,7 +4,8 @@ OMPL reference and the baselines on the same episodes, and each target met or mi
 Reads the committed policy's ``evaluation`` (``policies/ur5x4_contested/policy.json``,
 which names its results JSON), ``policy_safety_*.json`` (``bench/bench_policy_safety.py``),
 ``learning_safe_*.json`` (``bench/bench_learning.py`` under the layer),
-``ompl_reference.json`` and the contested rows of ``baselines.json``.
+``ompl_reference.json``, the contested rows of ``baselines.json`` and, for the 3-seed
+targets, the headline recipe's ``learning_contested_30min_s*.json``.
 """
 
 from __future__ import annotations
@@ -14,7 +15,15 @@ from pathlib import Path
 from typing import Any
 
 from bench.tables.common import load, table
-from bench.tables.marl_common import baseline_label, learning_command, pct
+from bench.tables.marl_common import (
+    SEEDS_GLOB,
+    baseline_label,
+    headline_runs,
+    learning_command,
+    mean_spread,
+    pct,
+    stop_reason,
+)
 
 HEADLINE = "policies/ur5x4_contested"
 HEADER = [
@@ -45,26 +54,11 @@ def _row(name: str, layer: bool, report: dict[str, Any], holdout: dict[str, Any]
     ]
 
 
-def _prior_cpu_s(results_dir: Path, run: dict[str, Any]) -> float:
-    """CPU seconds of the run a fine-tuned policy started from (its learning JSON has the
-    same run directory as the initial artifact records), 0 for a run from scratch."""
-    init = run["train_config"].get("init_policy")
-    if not init:
-        return 0.0
-    root = results_dir.parents[1]
-    meta = json.loads((root / init / "policy.json").read_text(encoding="utf-8"))
-    for path in results_dir.glob("learning_*.json"):
-        other = json.loads(path.read_text(encoding="utf-8"))
-        if other.get("train_config", {}).get("out_dir") == meta["train_config"]["out_dir"]:
-            return float(other["train_cpu_s"])
-    raise SystemExit(f"no learning JSON for the initial policy {init}")
-
-
 def _learning_rows(results_dir: Path) -> tuple[list[list[str]], list[dict[str, Any]]]:
     rows, runs = [], []
     for path in sorted(results_dir.glob("learning_safe_*.json")):
         run = json.loads(path.read_text(encoding="utf-8"))
-        runs.append({**run, "_name": path.stem, "prior_cpu_s": _prior_cpu_s(results_dir, run)})
+        runs.append({**run, "_name": path.stem})
         name = f"shared SAC under the layer, seed {run['seed']} (`{path.stem}`)"
         rows.append(_row(name, True, run["final_eval"], run.get("final_eval_holdout")))
         rows.append(_row(name, False, run["final_eval_other_layer"], None))
@@ -76,7 +70,10 @@ def _policy_rows(results_dir: Path) -> list[list[str]]:
     for path in sorted(results_dir.glob("policy_safety_*.json")):
         data = json.loads(path.read_text(encoding="utf-8"))
         trained = "under" if data.get("trained_under_layer") else "without"
-        name = f"shared SAC `{Path(data['policy']).name}` (trained {trained} the layer, `{path.stem}`)"
+        prediction = data["eval_with_layer"]["extra"]["safety_layer"]["prediction"]
+        name = (
+            f"shared SAC `{Path(data['policy']).name}` (trained {trained} the layer; {prediction} layer, `{path.stem}`)"
+        )
         for tag, layer in (("with_layer", True), ("without_layer", False)):
             if f"eval_{tag}" in data:
                 rows.append(_row(name, layer, data[f"eval_{tag}"], data.get(f"holdout_{tag}")))
@@ -126,11 +123,54 @@ def _mark(ok: bool) -> str:
     return "**met**" if ok else "**missed**"
 
 
-def _targets(headline: dict[str, Any] | None, runs: list[dict[str, Any]], ompl: dict[str, Any] | None) -> str:
+def _spread(runs: list[dict[str, Any]], key: str) -> str:
+    """``success / collisions`` of the final evaluation ``key``, mean +- sd over the seeds."""
+    reports = [r[key] for r in runs]
+    success = mean_spread([r["success_rate"] for r in reports])
+    return f"{success} success / {mean_spread([r['collision_rate'] for r in reports])} collisions"
+
+
+def _seed_targets(seeds: list[dict[str, Any]]) -> list[str]:
+    """The 3-seed and the CPU-budget targets, from the headline recipe's seeds."""
+    if not seeds:
+        return [
+            "* 3 training seeds of the headline recipe: none recorded: **missed**",
+            "* at most 60 CPU-min per seed, with the learning curve at 30 CPU-min: no run: **missed**",
+        ]
+    names = ", ".join(f"`{r['_name']}`" for r in seeds)
+    layer = seeds[0]["train_config"]["safety"]["prediction"]
+    lines = [
+        f"* 3 training seeds of the headline recipe ({names}): {len(seeds)} "
+        f"{sorted(int(r['seed']) for r in seeds)}; each final policy with the {layer} layer "
+        f"{_spread(seeds, 'final_eval_other_layer')} "
+        f"(held-out: {_spread(seeds, 'final_eval_holdout_other_layer')}), "
+        f"without it {_spread(seeds, 'final_eval')}: {_mark(len(seeds) >= 3)}"
+    ]
+    at30 = [(r.get("curve_at_cpu_s") or {}).get("1800.0") if r["train_cpu_s"] >= 1800 else None for r in seeds]
+    per_seed = "; ".join(
+        f"seed {r['seed']} {r['train_cpu_s'] / 60:.1f} CPU-min, {r['train']['timesteps'] / 1000:.0f}k transitions "
+        f"(stopped by {stop_reason(r)})"
+        + (
+            ""
+            if a is None
+            else f", at 30 CPU-min {pct(a['success_rate'])} / {pct(a['collision_rate'])} ({a['timesteps'] / 1000:.0f}k)"
+        )
+        for r, a in zip(seeds, at30, strict=True)
+    )
+    cpus = ", ".join(sorted({r["machine"]["cpu_model"] for r in seeds}))
+    ok = all(r["train_cpu_s"] <= 3600 for r in seeds) and all(a is not None for a in at30)
+    lines.append(
+        f"* at most 60 CPU-min per seed, with the learning curve at 30 CPU-min (periodic evaluation, success / "
+        f"collisions): {per_seed}; on {cpus}: {_mark(ok)}"
+    )
+    return lines
+
+
+def _targets(headline: dict[str, Any] | None, seeds: list[dict[str, Any]], ompl: dict[str, Any] | None) -> str:
     if headline is None:
         return "\nNo headline policy is committed yet.\n"
     ev, hold = headline["eval"], headline["holdout"]
-    lines = ["\n**Targets** (the committed headline policy, as deployed):\n"]
+    lines = ["\n**Targets** (the committed headline policy, as deployed; the seeds of its recipe):\n"]
     held = "not measured" if hold is None else pct(hold["collision_rate"])
     worst = max(ev["collision_rate"], 1.0 if hold is None else hold["collision_rate"])
     lines.append(
@@ -146,38 +186,13 @@ def _targets(headline: dict[str, Any] | None, runs: list[dict[str, Any]], ompl: 
         f"* success at least 90 % and within 5 points of OMPL: {pct(ev['success_rate'])} "
         f"(held-out {'not measured' if hold is None else pct(hold['success_rate'])}){ref}: {_mark(ok)}"
     )
-    seeds = sorted({int(r["seed"]) for r in runs})
-    lines.append(f"* 3 training seeds under the layer: {len(seeds)} run {seeds}: {_mark(len(seeds) >= 3)}")
-    if not runs:
-        lines.append(
-            "* at most 60 CPU-min per seed, with the learning curve at 30 CPU-min: no training under the layer "
-            "finished, so there is no curve: **missed**"
-        )
-    for run in runs:
-        cpu = run["train_cpu_s"] / 60
-        prior = run.get("prior_cpu_s", 0.0) / 60
-        at30 = (run.get("curve_at_cpu_s") or {}).get("1800.0")
-        curve = (
-            "not reached"
-            if at30 is None or run["train_cpu_s"] < 1800
-            else (
-                f"{pct(at30['success_rate'])} success / {pct(at30['collision_rate'])} collisions (periodic evaluation)"
-            )
-        )
-        lines.append(
-            f"* at most 60 CPU-min per seed (`{run['_name']}`): {cpu + prior:.1f} CPU-min"
-            + (f" ({prior:.1f} of them before, in the run it was fine-tuned from)" if prior else "")
-            + f", {run['train']['timesteps'] / 1000:.0f}k transitions on {run['machine']['cpu_model']}; "
-            f"at 30 CPU-min: {curve}"
-            + (f" ({run['provenance']})" if run.get("provenance") else "")
-            + f": {_mark(cpu + prior <= 60 and at30 is not None)}"
-        )
+    lines += _seed_targets(seeds)
     timing = headline.get("decision_time")
     if timing is not None:
         p, layer, both = timing["policy_ms"], timing["safety_layer_ms"], timing["decision_ms"]
         lines.append(
             f"* a decision for all {timing['arms']} arms in at most 2 ms, as deployed (policy plus its "
-            f"{timing.get('prediction', 'rollout')} safety layer): {both['cpu_p50']:.2f} ms p50, "
+            f"{timing['prediction']} safety layer): {both['cpu_p50']:.2f} ms p50, "
             f"{both['cpu_p95']:.2f} ms p95 of thread CPU time ({both['wall_p50']:.2f} / {both['wall_p95']:.2f} ms "
             f"wall on the shared machine); the policy alone {p['cpu_p50']:.2f} / {p['cpu_p95']:.2f} ms, the layer's "
             f"check {layer['cpu_p50']:.2f} / {layer['cpu_p95']:.2f} ms: {_mark(both['cpu_p95'] <= 2.0)}"
@@ -226,4 +241,4 @@ def render(results_dir: Path) -> str:
         commands.append(".venv/bin/" + ompl["command"])
     commands.append(".venv/bin/python bench/bench_baselines.py --distributions contested --layer both")
     text += "\n".join(commands) + "\n```\n"
-    return text + _targets(_headline(results_dir), runs, ompl)
+    return text + _targets(_headline(results_dir), headline_runs(results_dir, SEEDS_GLOB), ompl)

@@ -255,8 +255,17 @@ def export_cmd(
     policy: Path = typer.Option(..., "--policy", help="Artifact dir, .json or .zip."),
     onnx: Path = typer.Option(..., "--onnx", help="Where to write the actor as ONNX."),
 ) -> None:
-    """Write the deterministic actor as ONNX (observation -> action in [-1, 1])."""
+    """Write the deterministic actor as ONNX (observation -> action in [-1, 1]).
+
+    Prints the safety layer the policy is deployed with (its artifact's
+    ``deployment.safety_layer``, every setting resolved), which a robot-side controller
+    must run between the actor and the arms; ``null`` when it is deployed without one.
+    """
+    from services.marl.artifact import resolve_artifact
     from services.marl.onnx_export import export_onnx
+    from services.marl.safety import deployed_safety
 
     path = export_onnx(policy, onnx)
-    typer.echo(json.dumps({"onnx": str(path)}))
+    recorded = deployed_safety(json.loads(resolve_artifact(policy)[1].read_text(encoding="utf-8")))
+    layer = None if recorded is None else SafetyConfig.from_dict(recorded).to_dict()
+    typer.echo(json.dumps({"onnx": str(path), "safety_layer": layer}))

@@ -100,5 +100,5 @@ def test_every_readme_command_works_as_written(stack: int, tmp_path: Path) -> No
     assert set(unexpected) == EXPECTED_ERRORS, done.stderr
     # the first request needs training and says why each committed policy was rejected, as the README says
     assert '"reused": false' in done.stdout and '"training_needed": true' in done.stdout
-    assert '"policy:ur5x4_contested"' in done.stdout and "0.41 < 0.8" in done.stdout
+    assert '"policy:ur5x4_contested"' in done.stdout and "0.4 < 0.8" in done.stdout
     assert curve.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -17,7 +17,7 @@ from services.marl.artifact import commit_policy, evaluation_record, load_policy
 from services.marl.callbacks import ProgressCallback, TeamEpisodeMonitor, ToleranceCurriculum
 from services.marl.config import CurriculumMetric, EvalConfig, SafetyConfig, TrainConfig
 from services.marl.demonstrations import add_demonstrations
-from services.marl.evaluate import evaluate
+from services.marl.evaluate import decision_timing, evaluate
 from services.marl.onnx_export import export_onnx, onnx_actions
 from services.marl.train import BEST_DIR, TrainResult, make_model, train
 from services.marl.vec_env import AgentSlotVecEnv
@@ -190,6 +190,7 @@ def test_cli_export_onnx(trained: TrainResult, tmp_path: Path) -> None:
     )
     assert res.exit_code == 0, res.output
     assert (tmp_path / "a.onnx").stat().st_size > 1000
+    assert json.loads(res.stdout)["safety_layer"] is None  # trained and deployed without the layer
 
 
 def test_cli_options_come_from_the_dataclasses() -> None:
@@ -374,6 +375,23 @@ def test_a_committed_policy_carries_its_evaluation_and_deployment(trained: Train
     assert meta["deployment"]["safety_layer"] == SafetyConfig().to_dict()
     _, loaded = load_policy_artifact(out)  # the zip's digest still holds
     assert evaluate(out, episodes=1).extra["safety_layer"] == SafetyConfig().to_dict()
+
+
+def test_the_deployed_look_ahead_is_the_recorded_prediction(trained: TrainResult, tmp_path: Path) -> None:
+    """A policy committed with the kinematic layer runs under it everywhere the deployment is
+    read: the evaluation, the decision timing and the ONNX export's report, all from the
+    one recorded ``SafetyConfig.prediction``."""
+    kinematic = SafetyConfig(prediction="kinematic")
+    report = evaluate(trained.artifact_path, episodes=1, safety=kinematic).to_dict()
+    record = evaluation_record(report, holdout=None, results_json="results.json")
+    out = commit_policy(trained.artifact_path, tmp_path / "committed", record)
+    assert json.loads(out.read_text())["deployment"]["safety_layer"] == kinematic.to_dict()
+    assert evaluate(out, episodes=1).extra["safety_layer"] == kinematic.to_dict()
+    assert evaluate(out, episodes=1, safety=None).extra["safety_layer"] is None
+    assert decision_timing(out, seed=10_000, steps=5)["prediction"] == "kinematic"
+    res = CliRunner().invoke(app, ["export", "--policy", str(out.parent), "--onnx", str(tmp_path / "a.onnx")])
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.stdout)["safety_layer"] == kinematic.to_dict()
 
 
 def test_each_periodic_eval_writes_the_curve_and_the_best_artifact(tmp_path: Path) -> None:

@@ -61,5 +61,5 @@ def test_committed_policies_carry_their_true_evaluation() -> None:
         training = json.loads(committed.training_json.read_text())
         found[committed.policy_id] = recorded_evaluation(meta, training, EnvConfig.from_dict(meta["env_config"]))
     assert found["policy:ur5x4"] == PolicyEvaluation("spread", 4, 100, 10_000, 0.95, 0.01)
-    assert found["policy:ur5x4_contested"] == PolicyEvaluation("contested", 4, 100, 10_000, 0.41, 0.0)
+    assert found["policy:ur5x4_contested"] == PolicyEvaluation("contested", 4, 100, 10_000, 0.4, 0.0)
     assert all(c.artifact_dir.is_relative_to(REPO_ROOT / "bench/results/policies") for c in COMMITTED)

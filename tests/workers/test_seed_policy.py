@@ -56,7 +56,7 @@ def test_committed_policies_are_registered_with_their_true_configuration_and_eva
 
     contested = jobs_api.get("/v1/policies/policy:ur5x4_contested").json()
     assert contested["evaluation"]["target_distribution"] == "contested"
-    assert (contested["evaluation"]["success_rate"], contested["evaluation"]["collision_rate"]) == (0.41, 0.0)
+    assert (contested["evaluation"]["success_rate"], contested["evaluation"]["collision_rate"]) == (0.4, 0.0)
     assert contested["config_hash"] != spread["config_hash"]
     assert _solvers(clean_graph, "policy:ur5x4_contested") == set()  # below min_success_rate: stored, not solving
     assert contested["configurations"]  # TRAINED_WITH is kept
@@ -84,7 +84,7 @@ def test_the_paper_example_is_not_answered_by_a_policy_below_the_thresholds(
     why = {r["id"]: r["reasons"] for r in answer["reuse"]["rejected"]}
     assert set(why) == {"policy:ur5x4", "policy:ur5x4_contested"}, answer["reuse"]
     assert any("config_hash differs" in reason for reason in why["policy:ur5x4"])
-    assert any("0.41 < 0.8" in reason for reason in why["policy:ur5x4_contested"])
+    assert any("0.4 < 0.8" in reason for reason in why["policy:ur5x4_contested"])
     records, _, _ = clean_graph.execute_query("MATCH (j:Job) RETURN count(j) AS n")
     assert records[0]["n"] == 0
 
