@@ -6,12 +6,17 @@ import asyncio
 import json
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from services.core.results import describe, result_path
 from services.core.settings import REPO_ROOT
 from services.decomposition.semantic import METHOD_SETS
+
+if TYPE_CHECKING:
+    from services.core.settings import Settings
+    from services.decomposition.analytics import RefreshReport
 
 app = typer.Typer(no_args_is_help=True)  # help: services/cli/commands.py
 DEFAULT_CASES = REPO_ROOT / "tests" / "data" / "decomposition_cases.yaml"
@@ -22,22 +27,26 @@ EVAL_NAME = "decompose_eval"
 def refresh_cmd(backend: str = typer.Option("igraph", help="igraph | networkx")) -> None:
     """Recompute PageRank (Eq. 5) and Louvain (Eq. 6) on the whole IKG; cache them on the nodes."""
     from services.core.settings import get_settings
-    from services.decomposition import analytics
-    from services.graph.client import GraphClient
 
     if backend not in ("igraph", "networkx"):
         raise typer.BadParameter("backend must be igraph or networkx")
-    settings = get_settings()
+    report = refresh_analytics(get_settings(), backend)
+    typer.echo(json.dumps(report.__dict__))
 
-    async def run() -> analytics.RefreshReport:
+
+def refresh_analytics(settings: Settings, backend: str = "igraph") -> RefreshReport:
+    """The analytics refresh as ``ikg decompose refresh`` and ``ikg seed`` run it."""
+    from services.decomposition import analytics
+    from services.graph.client import GraphClient
+
+    async def run() -> RefreshReport:
         client = GraphClient(settings)
         try:
             return await analytics.refresh(client, damping=settings.decomposition_damping, backend=backend)  # type: ignore[arg-type]
         finally:
             await client.close()
 
-    report = asyncio.run(run())
-    typer.echo(json.dumps(report.__dict__))
+    return asyncio.run(run())
 
 
 @app.command("run")

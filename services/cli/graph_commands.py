@@ -25,6 +25,11 @@ def register(app: typer.Typer) -> None:
         embed: bool = typer.Option(
             True, "--embed/--no-embed", help="Then train the embedding model (Algorithm 1's semantic steps need it)."
         ),
+        analytics: bool = typer.Option(
+            True,
+            "--analytics/--no-analytics",
+            help="Then refresh PageRank (Eq. 5) and Louvain (Eq. 6), which conflict fusion (Eq. 13) reads.",
+        ),
     ) -> None:
         from services.core.settings import get_settings
         from services.seed.default import seed_default
@@ -53,6 +58,11 @@ def register(app: typer.Typer) -> None:
             from services.cli.embed import ensure_trained
 
             ensure_trained(get_settings())
+        if analytics:
+            from services.cli.decompose import refresh_analytics
+
+            report = refresh_analytics(get_settings())
+            typer.echo(f"analytics: PageRank and {report.communities} communities over {report.nodes} nodes")
 
     @ontology_app.command("docs")
     def docs(out: Path = typer.Option(REPO_ROOT / "docs" / "ontology.md", help="Where to write the page.")) -> None:

@@ -1,5 +1,6 @@
 """`ikg seed` as a real process (what `make run` runs): the seed graph, the committed
-policies, and an embedding model trained on them, so Algorithm 1's semantic steps are on."""
+policies, an embedding model trained on them, so Algorithm 1's semantic steps are on, and
+the analytics (PageRank, Louvain) that conflict fusion reads."""
 
 from __future__ import annotations
 
@@ -43,6 +44,11 @@ def test_seed_trains_the_embedding_model_once_and_semantic_steps_are_on(
     )
     assert [r["v"] for r in records] == [1]
     assert (tmp_path / "embeddings" / f"{records[0]['sha']}.pt").is_file()
+    assert "analytics: PageRank and" in first
+    ranked, _, _ = clean_graph.execute_query(
+        "MATCH (n:IkgNode) RETURN count(n) AS nodes, count(n.pagerank) AS ranked, count(n.community) AS grouped"
+    )
+    assert ranked[0]["nodes"] == ranked[0]["ranked"] == ranked[0]["grouped"] > 0
 
     again = _seed(settings)  # idempotent: nothing changed, nothing retrained
     assert "embedding model v1: current" in again
@@ -52,5 +58,5 @@ def test_seed_trains_the_embedding_model_once_and_semantic_steps_are_on(
         body = api.post("/v1/decompose", json=PAPER_EXAMPLE).json()
     assert body["semantic_available"] is True
 
-    skipped = _seed(settings, "--no-embed", "--reset")
-    assert "embedding model" not in skipped
+    skipped = _seed(settings, "--no-embed", "--no-analytics", "--reset")
+    assert "embedding model" not in skipped and "analytics" not in skipped
