@@ -9,6 +9,7 @@ from bench.tables.common import load, table
 SET_NAMES = {
     "dev": "development (rules written from it)",
     "heldout": "held-out (never used for the rules)",
+    "open_vocab_dev": "open-vocabulary development (tuned on)",
     "open_vocab": "open vocabulary (frozen before its rules)",
 }
 

@@ -24,17 +24,18 @@ import yaml
 
 from services.core.settings import REPO_ROOT
 from services.extraction.models import DocumentExtraction, TextDocument
-from services.extraction.open_vocab import ACCEPT_SIMILARITY, LabelTyper, default_typer
 from services.extraction.open_vocab import EXTRACTOR as OPEN_VOCAB_EXTRACTOR
+from services.extraction.open_vocab import LabelTyper, default_typer
 from services.extraction.pipeline import TermMatcher, extract_documents, load_nlp
 from services.extraction.resolution import KnownEntity, ResolutionIndex
 from services.extraction.terms import build_corpus, surface_key
 from services.ontology import get_ontology
 
 CORPUS_DIR = REPO_ROOT / "tests" / "data" / "extraction"
-HALVES = ("dev", "heldout", "open_vocab")
+HALVES = ("dev", "heldout", "open_vocab_dev", "open_vocab")
 """The annotated sets, in report order. ``open_vocab`` was written before the
-open-vocabulary extraction and is frozen (:func:`set_digest`)."""
+open-vocabulary extraction and is frozen (:func:`set_digest`); ``open_vocab_dev`` is the
+open-vocabulary development set, written to tune that extraction on (never the frozen one)."""
 VALUE_TOLERANCE = 1e-3
 """An extracted value matches a gold value within this relative tolerance (0.1 %)."""
 SEED_DIR = REPO_ROOT / "schema" / "seed"
@@ -263,7 +264,7 @@ def evaluate(corpus_dir: Path = CORPUS_DIR, model: str = "", merge_threshold: fl
         "halves": {half: evaluate_half(load_half(half, corpus_dir), model) for half in HALVES},
         "open_vocabulary": {
             "extractor": OPEN_VOCAB_EXTRACTOR,
-            "accept_similarity": ACCEPT_SIMILARITY,
+            "accept_similarity": typer.threshold,
             "halves": {half: evaluate_half(load_half(half, corpus_dir), model, typer) for half in HALVES},
         }
         if typer is not None

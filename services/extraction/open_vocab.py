@@ -27,7 +27,7 @@ from __future__ import annotations
 import os
 from bisect import bisect_left, bisect_right
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from pathlib import Path
 from typing import Any
@@ -55,7 +55,9 @@ TYPED_LABELS = (
 )
 """Labels a noun phrase may get (Tasks come from verbs; the loop's own labels never)."""
 ACCEPT_SIMILARITY = 0.5
-"""A candidate whose best label similarity is below this is a proposal, not a mention."""
+"""A candidate whose best label score is below the acceptance threshold is a proposal, not a
+mention; the typer calibrates its own threshold (:func:`calibrate`), this is the starting
+value when no example is labelled."""
 RULE_CONFIDENCE = {"head": 0.75, "parameter": 0.7, "within": 0.8, "verb": 0.65, "gerund": 0.6}
 MAX_CANDIDATE_TOKENS = 6
 """Longer runs are cut to their last tokens: the head and its nearest modifiers."""
@@ -74,11 +76,16 @@ class Lexicon:
     structural_verbs: frozenset[str]
     describing: frozenset[str]
     participles: frozenset[str]
+    label_examples: dict[str, tuple[str, ...]]
+    non_entities: tuple[str, ...]
 
 
 @lru_cache(maxsize=1)
 def lexicon(path: Path = LEXICON) -> Lexicon:
-    data: dict[str, list[str]] = yaml.safe_load(path.read_text(encoding="utf-8"))
+    data: dict[str, Any] = yaml.safe_load(path.read_text(encoding="utf-8"))
+    for key, words in data.items():
+        if isinstance(words, list) and not all(isinstance(w, str) for w in words):
+            raise ValueError(f"{path}: {key} holds a non-string (quote YAML 1.1 booleans such as on/off/no)")
     closed = ("determiners", "pronouns", "prepositions", "conjunctions", "auxiliaries", "adverbs")
     return Lexicon(
         boundaries=frozenset(w for key in closed for w in data[key]),
@@ -87,6 +94,8 @@ def lexicon(path: Path = LEXICON) -> Lexicon:
         structural_verbs=frozenset(data["structural_verbs"]),
         describing=frozenset(data["describing_adjectives"]),
         participles=frozenset(data["irregular_participles"]),
+        label_examples={label: tuple(words) for label, words in data["label_examples"].items()},
+        non_entities=tuple(data["non_entities"]),
     )
 
 
@@ -180,6 +189,65 @@ def _verb_at(doc: Doc, groups: list[tuple[int, int]], k: int, sentence: Span, le
     return None
 
 
+def _third_person(word: str) -> bool:
+    return len(word) > 3 and word.endswith("s") and not word.endswith(("ss", "us", "is", "'s"))
+
+
+def _states_a_quantity(doc: Doc, groups: list[tuple[int, int]], k: int) -> bool:
+    """A value follows group ``k`` ("at up to 300 °/s", "at 40000 rpm", "±145°", "200 °/s"):
+    the verb before it states a spec, it does nothing to anything."""
+    if k >= len(groups):
+        return False
+    first = doc[groups[k][0]]
+    if first.like_num or first.text.startswith("±"):
+        return True
+    rest = [doc[g[0]] for g in groups[k + 1 : k + 3]]
+    if first.lower_ == "up" and rest and rest[0].lower_ == "to":
+        rest = rest[1:]
+    elif first.lower_ == "at" and len(rest) >= 2 and rest[0].lower_ == "up" and rest[1].lower_ == "to":
+        rest = [doc[g[0]] for g in groups[k + 3 : k + 4]]
+    elif first.lower_ != "at":
+        return False
+    return bool(rest) and (rest[0].like_num or rest[0].text.startswith("±"))
+
+
+def _split_run(
+    doc: Doc, groups: list[tuple[int, int]], k0: int, k1: int, lex: Lexicon, clause_start: bool
+) -> tuple[list[tuple[int, int]], list[_Verb]]:
+    """Verbs inside a run of words, found from the words around them (no tagger):
+
+    - a third-person verb between a subject and a bare object, the run starting a clause:
+      "the drill bit bores holes into ..." -> "drill bit", *bores*, "holes";
+    - a base-form verb after a plural subject, before a determiner: "two locating pins
+      align the housing" -> "locating pins", *align*;
+    - a spec verb, before a value: "joint 2 swivels at up to 250 °/s" -> neither a phrase
+      nor a Task ("the axis rotates at 300 °/s" states a speed).
+
+    Returns the phrases (group ranges) and the verbs; linear in the run's length."""
+    words = [_text(doc, groups[k]).lower() for k in range(k0, k1)]
+    alpha = [w.replace("-", "").isalpha() for w in words]
+    if k1 - k0 >= 2 and alpha[-1] and _third_person(words[-1]) and _states_a_quantity(doc, groups, k1):
+        return [(k0, k1 - 1)], []
+    if k1 - k0 == 1 and clause_start and alpha[0] and _third_person(words[0]) and _states_a_quantity(doc, groups, k1):
+        return [], []
+    nxt = _text(doc, groups[k1]).lower() if k1 < len(groups) else ""
+    if (
+        k1 - k0 >= 2
+        and nxt in lex.determiners
+        and alpha[-1]
+        and not words[-1].endswith(("s", "ing", "ed"))
+        and _third_person(words[-2])
+    ):
+        verb = _Verb(groups[k1 - 1][0], groups[k1 - 1][1], "verb")
+        return [(k0, k1 - 1)], [verb]
+    if clause_start and k1 - k0 >= 3:
+        for i in range(1, k1 - k0 - 1):
+            if alpha[i] and _third_person(words[i]) and alpha[i + 1]:
+                verb = _Verb(groups[k0 + i][0], groups[k0 + i][1], "verb")
+                return [(k0, k0 + i), (k0 + i + 1, k1)], [verb]
+    return [(k0, k1)], []
+
+
 def candidates(sentence: Span, lex: Lexicon | None = None, tasks: frozenset[int] = frozenset()) -> Candidates:
     """Noun-phrase runs and verbs of one sentence, in one left-to-right pass; ``tasks``
     are token indices of known Task mentions, which end a phrase like any verb."""
@@ -187,13 +255,22 @@ def candidates(sentence: Span, lex: Lexicon | None = None, tasks: frozenset[int]
     doc = sentence.doc
     groups = _words(sentence)
     out = Candidates()
-    run: list[tuple[int, int]] = []
+    run: list[int] = []
+    """Group indices of the current run of words."""
 
-    def close() -> None:
-        if run:
-            kept = run[-MAX_CANDIDATE_TOKENS:]
-            out.phrases.append((kept[0][0], kept[-1][1]))
-            run.clear()
+    def close(stop: int) -> None:
+        if not run:
+            return
+        k0, k1 = run[0], run[-1] + 1
+        before = _text(doc, groups[k0 - 1]).lower() if k0 > 0 and groups[k0][0] > sentence.start else ""
+        starts_clause = not before or before in lex.determiners or _clause_start(doc, groups, k0, sentence)
+        phrases, verbs = _split_run(doc, groups, k0, k1, lex, starts_clause) if k1 == stop else ([(k0, k1)], [])
+        for a, b in phrases:
+            if b > a:
+                a = max(a, b - MAX_CANDIDATE_TOKENS)
+                out.phrases.append((groups[a][0], groups[b - 1][1]))
+        out.verbs.extend(verbs)
+        run.clear()
 
     k = 0
     while k < len(groups):
@@ -204,31 +281,32 @@ def candidates(sentence: Span, lex: Lexicon | None = None, tasks: frozenset[int]
             # "axis 6", "station 2": a number right after a name, followed by no unit.
             follows_unit = k + 1 < len(groups) and _is_unit(doc, groups, k + 1)
             if run and not follows_unit and group[1] - group[0] == 1 and token.is_digit:
-                run.append(group)
+                run.append(k)
                 code_follows = k + 1 < len(groups) and any(c.isdigit() for c in _text(doc, groups[k + 1]))
                 if not code_follows:  # "KR 10 R1100" goes on; "axis 6" ends
-                    close()
+                    close(-1)
             else:
-                close()
+                close(k)
                 k += 1
                 while k < len(groups) and _is_unit(doc, groups, k):
                     k += 1
                 continue
         elif group[0] in tasks:
-            close()
+            close(k)
         elif (verb := _verb_at(doc, groups, k, sentence, lex)) is not None:
-            close()
+            close(k)
             out.verbs.append(verb)
-            k = next((n for n, g in enumerate(groups) if g[0] >= verb.end), len(groups))
+            while k < len(groups) and groups[k][0] < verb.end:
+                k += 1
             continue
         elif lower in lex.boundaries or lower in lex.structural_verbs or not _word(token) or "\n" in token.text:
-            close()
+            close(k)
         elif group[1] - group[0] == 1 and not (token.is_alpha or token.text.isalnum()):
-            close()
+            close(k)
         else:
-            run.append(group)
+            run.append(k)
         k += 1
-    close()
+    close(len(groups))
     return out
 
 
@@ -237,26 +315,85 @@ def candidates(sentence: Span, lex: Lexicon | None = None, tasks: frozenset[int]
 
 @dataclass(frozen=True)
 class LabelTyper:
-    """MiniLM nearest-label typing: cosine similarity of a phrase to each label's
-    examples (the term corpus's surfaces of that label) and its ontology description;
-    a label scores its best example."""
+    """MiniLM nearest-label typing. A label's score for a phrase is the mean of two
+    cosine similarities to that label's nearest example: of the whole phrase and of its
+    head noun ("welding jig" is typed mostly as a "jig"), so a modifier that resembles
+    another label ("steel" of "steel sheet") does not decide it. Examples are the term
+    corpus's surfaces of the label, its ontology description and the category nouns of
+    the lexicon. ``threshold`` is calibrated by leave-one-out over the examples
+    (:func:`calibrate`), not on any evaluation text."""
 
     labels: tuple[str, ...]
     example_labels: tuple[int, ...]
+    """Label index of each example; ``len(labels)`` marks a not-an-entity example."""
+    example_texts: tuple[str, ...]
     example_vectors: np.ndarray
+    threshold: float = ACCEPT_SIMILARITY
 
-    def scores(self, phrases: Sequence[str]) -> np.ndarray:
-        """(n, labels) best cosine similarity per label."""
+    def scores(self, phrases: Sequence[str], heads: Sequence[str] | None = None) -> np.ndarray:
+        """(n, labels + 1) per-label score of each phrase (with its head noun, if given);
+        the last column scores the not-an-entity examples."""
         if not phrases:
-            return np.zeros((0, len(self.labels)), dtype=np.float32)
-        sims = encode(tuple(phrases)) @ self.example_vectors.T
-        out = np.full((len(phrases), len(self.labels)), -1.0, dtype=np.float32)
+            return np.zeros((0, len(self.labels) + 1), dtype=np.float32)
+        whole = self._best(encode(tuple(phrases)) @ self.example_vectors.T)
+        if heads is None:
+            return whole
+        head = self._best(encode(tuple(heads)) @ self.example_vectors.T)
+        mean: np.ndarray = (whole + head) / 2
+        return mean
+
+    def _best(self, sims: np.ndarray, exclude: np.ndarray | None = None) -> np.ndarray:
+        out = np.full((sims.shape[0], len(self.labels) + 1), -1.0, dtype=np.float32)
+        if exclude is not None:
+            sims = np.where(exclude, -1.0, sims)
         owners = np.asarray(self.example_labels)
-        for j in range(len(self.labels)):
+        for j in range(len(self.labels) + 1):
             cols = owners == j
             if cols.any():
                 out[:, j] = sims[:, cols].max(axis=1)
         return out
+
+
+def head_of(phrase: str) -> str:
+    """The head noun of a candidate: its last word, or the word before a trailing number
+    or code ("axis 6", "station 2")."""
+    words = phrase.split()
+    while len(words) > 1 and any(c.isdigit() for c in words[-1]):
+        words.pop()
+    return words[-1] if words else phrase
+
+
+def accepted(row: np.ndarray, threshold: float) -> int | None:
+    """The label index a score row accepts: the best label, if it reaches the threshold
+    and beats the not-an-entity examples; else ``None``."""
+    best = int(np.argmax(row[:-1]))
+    return best if row[best] >= threshold and row[best] > row[-1] else None
+
+
+def calibrate(typer: LabelTyper, surfaces: Sequence[tuple[int, str]]) -> float:
+    """The acceptance threshold by leave-one-out over the labelled example surfaces and the
+    not-an-entity words: each one is typed by the other examples (itself and every example
+    sharing its head noun left out), and the threshold is the score that maximises F1 of
+    accepted-and-right (accepting a wrong label or a non-entity is a false positive, an
+    entity left unaccepted or wrong a miss)."""
+    texts = [t for _, t in surfaces]
+    truth = np.array([j for j, _ in surfaces])
+    head_keys = [head_of(t).lower() for t in texts]
+    excl = np.array([[head_of(e).lower() == h for e in typer.example_texts] for h in head_keys], dtype=bool)
+    whole = typer._best(encode(tuple(texts)) @ typer.example_vectors.T, excl)
+    head = typer._best(encode(tuple(head_of(t) for t in texts)) @ typer.example_vectors.T, excl)
+    scores = (whole + head) / 2
+    entity = truth < len(typer.labels)
+    chosen, chosen_f1 = ACCEPT_SIMILARITY, -1.0
+    for t in np.unique(np.round(scores[:, :-1].max(axis=1), 3)):
+        picks = [accepted(row, float(t)) for row in scores]
+        tp = sum(1 for p, j in zip(picks, truth, strict=True) if p is not None and p == j)
+        fp = sum(1 for p, j in zip(picks, truth, strict=True) if p is not None and p != j)
+        fn = int(entity.sum()) - tp
+        f1 = 2 * tp / (2 * tp + fp + fn) if tp else 0.0
+        if f1 > chosen_f1:
+            chosen, chosen_f1 = float(t), f1
+    return round(chosen, 3)
 
 
 @lru_cache(maxsize=1)
@@ -296,15 +433,20 @@ def encode(texts: tuple[str, ...]) -> np.ndarray:
     return np.stack([_encode_one(t) for t in texts]) if texts else np.zeros((0, 384), dtype=np.float32)
 
 
-def build_typer(corpus: TermCorpus, ontology: Ontology) -> LabelTyper:
+def build_typer(corpus: TermCorpus, ontology: Ontology, lex: Lexicon | None = None) -> LabelTyper:
+    lex = lex or lexicon()
     examples: list[tuple[int, str]] = []
+    surfaces: list[tuple[int, str]] = []
     for j, label in enumerate(TYPED_LABELS):
-        description = ontology.labels[label].description
-        examples.append((j, description))
-        surfaces = sorted({k for k, senses in corpus.senses.items() if any(s.label == label for s in senses)})
-        examples.extend((j, s) for s in surfaces)
-    vectors = encode(tuple(text for _, text in examples))
-    return LabelTyper(TYPED_LABELS, tuple(j for j, _ in examples), vectors)
+        examples.append((j, ontology.labels[label].description))
+        labelled = sorted({k for k, senses in corpus.senses.items() if any(s.label == label for s in senses)})
+        labelled += [w for w in lex.label_examples.get(label, ()) if surface_key(w) not in corpus.senses]
+        surfaces.extend((j, s) for s in labelled)
+    surfaces.extend((len(TYPED_LABELS), w) for w in lex.non_entities if surface_key(w) not in corpus.senses)
+    examples.extend(surfaces)
+    texts = tuple(text for _, text in examples)
+    typer = LabelTyper(TYPED_LABELS, tuple(j for j, _ in examples), texts, encode(texts))
+    return replace(typer, threshold=calibrate(typer, surfaces))
 
 
 @lru_cache(maxsize=2)
@@ -406,6 +548,31 @@ def _within(doc: Doc, sentence: Span, document_id: str) -> list[tuple[Mention, A
     return out
 
 
+def _named(mention: Mention) -> bool:
+    return not mention.generic and mention.text != mention.text.lower()
+
+
+def _property_of_known(doc: Doc, start: int, end: int, inside: list[Mention], sentence: Span) -> bool:
+    """A spec word ("speed", "range", "weight") after a known part or resource, with no value
+    right after it: the property of that thing, which the attribute extractor reads."""
+    from services.extraction.attributes import KEYWORDS
+
+    return (
+        doc[end - 1].lower_ in KEYWORDS
+        and any(m.label in ("Component", "Resource") for m in inside)
+        and not _names_parameter(doc, end, sentence)
+    )
+
+
+def _head_end(doc: Doc, start: int, end: int) -> int:
+    """Character end of a phrase's head noun: its last token, or the one before a trailing
+    number ("joint 2" -> "joint"); see :func:`head_of`."""
+    last = end - 1
+    while last > start and doc[last].is_digit:
+        last -= 1
+    return doc[last].idx + len(doc[last].text)
+
+
 def _continues_a_name(doc: Doc, span: Span, known: MentionIndex) -> bool:
     """ "KUKA KR 6 R900": a phrase right after a named mention, with only a space between."""
     before = known.by_end.get(span.start_char - 1)
@@ -431,7 +598,7 @@ def open_vocabulary(
     known: list[Mention],
     typer: LabelTyper | None,
     corpus: TermCorpus,
-    accept: float = ACCEPT_SIMILARITY,
+    accept: float | None = None,
 ) -> OpenVocabulary:
     """New mentions (and proposals) for the phrases and verbs the term matcher missed.
 
@@ -478,9 +645,18 @@ def open_vocabulary(
                 continue  # a term the matcher read (or dropped) on purpose, or the rest of a name
             # A gerund before a noun is part of the noun ("welding jig", "clamping fixture").
             inside = [m for m in inside if not (m.end < span.end_char and m.text.lower().endswith("ing"))]
-            if any(m.label == "Task" for m in inside) or len(inside) > 1:
-                continue  # several known terms: the matcher's reading stands
-            head = next((m for m in inside if m.end == span.end_char), None)
+            if any(m.label == "Task" for m in inside):
+                continue  # a verb the matcher knows: its reading stands
+            # The head noun decides ("wrist flange" is a flange, "joint 2" a joint); a known
+            # term before it only modifies it ("steel sheet" is typed as a sheet).
+            head_end = _head_end(doc, start, end)
+            head = next((m for m in inside if m.end == head_end), None)
+            if head is not None and head.start < span.start_char:
+                continue
+            if any(_named(m) for m in inside if m.end < head_end):
+                continue  # "UR10 robot arm", "UR5 technical specifications": the name stands
+            if head is None and _property_of_known(doc, start, end, inside, sentence):
+                continue  # "joint speed of the UR5": a property word of a known thing
             if head is not None:
                 if not head.generic and head.node_id is None and head.label == "Resource" and head.kind == "robot":
                     continue  # "the UR10 robot": the matcher already keeps the named robot
@@ -489,8 +665,6 @@ def open_vocabulary(
                 mention = _mention(doc, start, end, head.label, document_id, RULE_CONFIDENCE["head"])
                 out.mentions.append(mention.model_copy(update={"kind": head.kind}))
                 continue
-            if inside:
-                continue  # a known term is the modifier ("gear" of "gear oil"): leave it to the matcher
             if doc[end - 1].lower_ in SPEC_KEYWORDS or len(span.text) < 3:
                 continue
             if _names_parameter(doc, end, sentence) and doc[end - 1].lower_ not in SPEC_KEYWORDS:
@@ -500,7 +674,8 @@ def open_vocabulary(
                 continue
             to_type.append((start, end))
     if to_type:
-        _typed(doc, document_id, to_type, typer, accept, out)
+        threshold = accept if accept is not None else typer.threshold if typer is not None else ACCEPT_SIMILARITY
+        _typed(doc, document_id, to_type, typer, threshold, out)
     return out
 
 
@@ -513,7 +688,7 @@ def _typed(
     out: OpenVocabulary,
 ) -> None:
     texts = [surface_key(doc[s:e].text) for s, e in spans]
-    scores = typer.scores(texts) if typer is not None else None
+    scores = typer.scores(texts, [head_of(t) for t in texts]) if typer is not None else None
     for n, (start, end) in enumerate(spans):
         span = doc[start:end]
         if scores is None:
@@ -524,10 +699,10 @@ def _typed(
             )
             continue
         row = scores[n]
-        order = np.argsort(-row)
+        order = np.argsort(-row[:-1])
         best = int(order[0])
         label_scores = {typer.labels[j]: round(float(row[j]), 3) for j in order[:3]}  # type: ignore[union-attr]
-        if float(row[best]) >= accept:
+        if accepted(row, accept) is not None:
             out.mentions.append(_mention(doc, start, end, typer.labels[best], document_id, float(row[best])))  # type: ignore[union-attr]
         else:
             out.proposals.append(

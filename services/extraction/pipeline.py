@@ -148,11 +148,25 @@ def choose_sense(
     return best, 0.85 if best_hits > runner_up else 0.6
 
 
+VALUE_LEADS = (("of",), ("at",), ("at", "up", "to"))
+"""Words between a verb or spec keyword and the value it states ("rotates at up to 300 °/s")."""
+
+
 def _names_a_quantity(span: Span) -> bool:
-    """ "reach 901 mm", "a reach of 850 mm": a spec keyword, not the task."""
+    """ "reach 901 mm", "a reach of 850 mm": a spec keyword, not the task; "rotates at up
+    to 300 °/s", "covers ±145°": a verb that states a spec, not an operation."""
     doc = span.doc
-    nxt = doc[span.end : span.end + 2]
-    return bool(len(nxt) and (nxt[0].like_num or (len(nxt) == 2 and nxt[0].lower_ == "of" and nxt[1].like_num)))
+    nxt = doc[span.end : span.end + 4]
+
+    def value(token: Any) -> bool:
+        return bool(token.like_num or token.text.startswith("±"))
+
+    if len(nxt) and value(nxt[0]):
+        return True
+    words = [t.lower_ for t in nxt]
+    return any(
+        tuple(words[: len(lead)]) == lead and len(nxt) > len(lead) and value(nxt[len(lead)]) for lead in VALUE_LEADS
+    )
 
 
 def _mention(span: Span, sense: TermSense, document_id: str, confidence: float) -> Mention:
