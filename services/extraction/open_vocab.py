@@ -380,8 +380,9 @@ def calibrate(typer: LabelTyper, surfaces: Sequence[tuple[int, str]]) -> float:
     truth = np.array([j for j, _ in surfaces])
     head_keys = [head_of(t).lower() for t in texts]
     excl = np.array([[head_of(e).lower() == h for e in typer.example_texts] for h in head_keys], dtype=bool)
-    whole = typer._best(encode(tuple(texts)) @ typer.example_vectors.T, excl)
-    head = typer._best(encode(tuple(head_of(t) for t in texts)) @ typer.example_vectors.T, excl)
+    row_of = {t: i for i, t in enumerate(typer.example_texts)}
+    whole = typer._best(typer.example_vectors[[row_of[t] for t in texts]] @ typer.example_vectors.T, excl)
+    head = typer._best(encode_examples([head_of(t) for t in texts]) @ typer.example_vectors.T, excl)
     scores = (whole + head) / 2
     entity = truth < len(typer.labels)
     chosen, chosen_f1 = ACCEPT_SIMILARITY, -1.0
@@ -427,6 +428,23 @@ def _encode_one(text: str) -> np.ndarray:
     return np.asarray(vector[0], dtype=np.float32)
 
 
+def encode_examples(texts: Sequence[str]) -> np.ndarray:
+    """Unit-norm MiniLM vectors of a typer's examples, in fixed batches of 64 (a fixed
+    list gives the same vectors each time; one pass per text would make building the
+    typer several times slower)."""
+    import torch
+
+    threads = torch.get_num_threads()
+    torch.set_num_threads(1)
+    try:
+        vectors = _model().encode(
+            list(texts), batch_size=64, normalize_embeddings=True, convert_to_numpy=True, show_progress_bar=False
+        )
+    finally:
+        torch.set_num_threads(threads)
+    return np.asarray(vectors, dtype=np.float32).reshape(len(texts), -1)
+
+
 def encode(texts: tuple[str, ...]) -> np.ndarray:
     """Unit-norm MiniLM vectors, one text per forward pass (cached per surface), so a
     phrase gets the same vector whatever it is batched with."""
@@ -445,7 +463,7 @@ def build_typer(corpus: TermCorpus, ontology: Ontology, lex: Lexicon | None = No
     surfaces.extend((len(TYPED_LABELS), w) for w in lex.non_entities if surface_key(w) not in corpus.senses)
     examples.extend(surfaces)
     texts = tuple(text for _, text in examples)
-    typer = LabelTyper(TYPED_LABELS, tuple(j for j, _ in examples), texts, encode(texts))
+    typer = LabelTyper(TYPED_LABELS, tuple(j for j, _ in examples), texts, encode_examples(texts))
     return replace(typer, threshold=calibrate(typer, surfaces))
 
 
@@ -617,12 +635,14 @@ def open_vocabulary(
         and (span := doc.char_span(m.start, m.end)) is not None
         for t in span
     )
-    to_type: list[tuple[int, int]] = []
+    to_type: list[tuple[int, int, str]] = []
     for sentence in doc.sents:
         for mention, attribute in _within(doc, sentence, document_id):
             out.attributes.append((len(out.mentions), attribute))
             out.mentions.append(mention)
         found = candidates(sentence, lex, task_tokens)
+        verb_starts = task_tokens | {v.start for v in found.verbs}
+        verb_ends = task_tokens | {v.end - 1 for v in found.verbs}
         for verb in found.verbs:
             span = doc[verb.start : verb.end]
             if index.covers(span.start_char):
@@ -672,24 +692,56 @@ def open_vocabulary(
                     _mention(doc, start, end, "EnvironmentFactor", document_id, RULE_CONFIDENCE["parameter"])
                 )
                 continue
-            to_type.append((start, end))
+            to_type.append((start, end, _role(doc, start, end, sentence, verb_starts, verb_ends, lex)))
     if to_type:
         threshold = accept if accept is not None else typer.threshold if typer is not None else ACCEPT_SIMILARITY
         _typed(doc, document_id, to_type, typer, threshold, out)
     return out
 
 
+ROLE_LABELS = {"subject": ("Component", "Resource"), "instrument": ("Component",), "object": ("ObjectEntity",)}
+"""What does an operation, what it is done with, what it is done to (the annotation
+guideline): the labels a phrase in that role leans to."""
+ROLE_BONUS = 0.16
+"""Added to the role's labels' scores: the role is evidence, MiniLM still decides."""
+INSTRUMENT_WORDS = frozenset({"with", "using", "by"})
+
+
+def _role(
+    doc: Doc,
+    start: int,
+    end: int,
+    sentence: Span,
+    verb_starts: frozenset[int] | set[int],
+    verb_ends: frozenset[int] | set[int],
+    lex: Lexicon,
+) -> str:
+    """The phrase's place around the sentence's verbs: ``subject`` (a verb follows it),
+    ``object`` (a verb precedes it, determiners and numbers between), ``instrument``
+    ("with a flap wheel"), else ``""``."""
+    if end < sentence.end and end in verb_starts:
+        return "subject"
+    i = start - 1
+    while i >= sentence.start and i > start - 4 and (doc[i].lower_ in lex.determiners or doc[i].like_num):
+        i -= 1
+    if i < sentence.start:
+        return ""
+    if i in verb_ends:
+        return "object"
+    return "instrument" if doc[i].lower_ in INSTRUMENT_WORDS else ""
+
+
 def _typed(
     doc: Doc,
     document_id: str,
-    spans: list[tuple[int, int]],
+    spans: list[tuple[int, int, str]],
     typer: LabelTyper | None,
     accept: float,
     out: OpenVocabulary,
 ) -> None:
-    texts = [surface_key(doc[s:e].text) for s, e in spans]
+    texts = [surface_key(doc[s:e].text) for s, e, _ in spans]
     scores = typer.scores(texts, [head_of(t) for t in texts]) if typer is not None else None
-    for n, (start, end) in enumerate(spans):
+    for n, (start, end, role) in enumerate(spans):
         span = doc[start:end]
         if scores is None:
             out.proposals.append(
@@ -698,7 +750,9 @@ def _typed(
                 )
             )
             continue
-        row = scores[n]
+        row = scores[n].copy()
+        for label in ROLE_LABELS.get(role, ()):
+            row[typer.labels.index(label)] += ROLE_BONUS  # type: ignore[union-attr]
         order = np.argsort(-row[:-1])
         best = int(order[0])
         label_scores = {typer.labels[j]: round(float(row[j]), 3) for j in order[:3]}  # type: ignore[union-attr]
