@@ -59,15 +59,17 @@ KEYWORDS: dict[str, tuple[tuple[str, str], ...]] = {
     "weighs": _MASS,
     "weighing": _MASS,
     "mass": _MASS,
-    "speed": (("Resource", "max_speed_deg_s"),),
-    "velocity": (("Resource", "max_speed_deg_s"),),
-    "range": (("Resource", "joint_range_deg"),),
-    "rotation": (("Resource", "joint_range_deg"),),
+    "speed": (("Resource", "max_speed_deg_s"), ("Component", "max_speed_deg_s")),
+    "velocity": (("Resource", "max_speed_deg_s"), ("Component", "max_speed_deg_s")),
+    "range": (("Resource", "joint_range_deg"), ("Component", "joint_range_deg")),
+    "rotation": (("Resource", "joint_range_deg"), ("Component", "joint_range_deg")),
     "radius": (("TaskSpace", "radius_m"),),
     "distance": (("Constraint", "min_distance_m"),),
     "clearance": (("Constraint", "min_distance_m"),),
     "away": (("Constraint", "min_distance_m"),),
 }
+JOINT_PROPERTIES = frozenset({"max_speed_deg_s", "joint_range_deg"})
+"""Properties a robot and each of its joints both have."""
 KEYWORD_WINDOW = 6
 """Tokens before (or 3 after) the number searched for a property keyword."""
 UPPER = ("below", "under", "less than", "lower than", "up to", "at most", "maximum", "max", "not exceed", "<", "≤")
@@ -141,12 +143,16 @@ def _keyword_properties(before: list[str], after: list[str], q: _Quantity) -> li
             if target and units.same_dimension(q.unit, target) and (label, prop) not in found:
                 found.append((label, prop))
     if not found and q.plus_minus:
-        for label, prop in (("Resource", "repeatability_mm"), ("Resource", "joint_range_deg")):
+        for label, prop in (
+            ("Resource", "repeatability_mm"),
+            ("Resource", "joint_range_deg"),
+            ("Component", "joint_range_deg"),
+        ):
             target = units.property_unit(prop)
             if target and units.same_dimension(q.unit, target):
                 found.append((label, prop))
     if not found and units.same_dimension(q.unit, "deg/s"):
-        found.append(("Resource", "max_speed_deg_s"))
+        found += [("Resource", "max_speed_deg_s"), ("Component", "max_speed_deg_s")]
     return found
 
 
@@ -223,6 +229,15 @@ def _owner(index: MentionIndex, sentence: Span, q: _Quantity, label: str) -> tup
     return None
 
 
+def _one_joint(found: tuple[int, Located]) -> bool:
+    """A joint property goes to a part only when that part is one joint or axis named in
+    the value's sentence ("joint 2", "the elbow axis"), never to the class word ("six
+    rotating joints", whose speed is the robot's)."""
+    level, (_, mention) = found
+    specific = any(c.isdigit() for c in mention.text) or mention.extractor == OPEN_VOCAB_EXTRACTOR
+    return level == 0 and specific
+
+
 def _has_phrase(words: list[str], phrase: str) -> bool:
     target = phrase.split()
     n = len(target)
@@ -290,10 +305,20 @@ def extract_attributes(doc: Doc, mentions: list[Mention]) -> list[Attribute]:
                 (found, label, prop)
                 for label, prop in _keyword_properties(before, after, q)
                 if (found := _owner(index, sentence, q, label)) is not None
+                and (label != "Component" or prop not in JOINT_PROPERTIES or _one_joint(found))
             ]
             if not owned:
                 continue
-            (level, (i, mention)), label, prop = min(owned, key=lambda o: o[0][0])
+            # The surest level wins; within it, a joint property goes to the owner nearest
+            # before the value ("the UR5's joint 2 turns at 180 °/s" is the joint's speed),
+            # any other to the label listed first.
+            (level, (i, mention)), label, prop = min(
+                owned,
+                key=lambda o: (
+                    o[0][0],
+                    -o[0][1][1].start if o[2] in JOINT_PROPERTIES and o[0][1][1].start < q.start else 0,
+                ),
+            )
             target = units.property_unit(prop)
             value = units.convert(q.low, q.unit, target) if target else None
             if value is None:

@@ -159,7 +159,9 @@ def _score_relations(
 def _score_attributes(
     gold: list[list[Any]], ex: DocumentExtraction, pred: list[_PredEntity], of: dict[int, int], score: Score
 ) -> None:
-    predicted = {(of[a.mention], a.property, round(a.value, 6)) for a in ex.attributes}
+    # Six significant digits, not six decimals: 0.000133333 m³/s (8 l/min) stays within
+    # the 0.1 % tolerance instead of being cut to 0.000133.
+    predicted = {(of[a.mention], a.property, float(f"{a.value:.6g}")) for a in ex.attributes}
     matched: set[tuple[int, str, float]] = set()
     for surface, prop, value in gold:
         alts = _alts(surface)

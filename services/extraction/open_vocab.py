@@ -280,7 +280,8 @@ def candidates(sentence: Span, lex: Lexicon | None = None, tasks: frozenset[int]
         if token.like_num:
             # "axis 6", "station 2": a number right after a name, followed by no unit.
             follows_unit = k + 1 < len(groups) and _is_unit(doc, groups, k + 1)
-            if run and not follows_unit and group[1] - group[0] == 1 and token.is_digit:
+            after_verb = bool(run) and _third_person(_text(doc, groups[run[-1]]).lower())
+            if run and not follows_unit and not after_verb and group[1] - group[0] == 1 and token.is_digit:
                 run.append(k)
                 code_follows = k + 1 < len(groups) and any(c.isdigit() for c in _text(doc, groups[k + 1]))
                 if not code_follows:  # "KR 10 R1100" goes on; "axis 6" ends
@@ -582,6 +583,13 @@ def _property_of_known(doc: Doc, start: int, end: int, inside: list[Mention], se
     )
 
 
+def _bare_spec_word(span: Span) -> bool:
+    """ "a speed of 360 deg/s": a spec keyword alone names a property of its owner."""
+    from services.extraction.attributes import KEYWORDS
+
+    return len(span) == 1 and span[0].lower_ in KEYWORDS
+
+
 def _head_end(doc: Doc, start: int, end: int) -> int:
     """Character end of a phrase's head noun: its last token, or the one before a trailing
     number ("joint 2" -> "joint"); see :func:`head_of`."""
@@ -635,6 +643,14 @@ def open_vocabulary(
         and (span := doc.char_span(m.start, m.end)) is not None
         for t in span
     )
+    # Upkeep verbs ("inspect", "replace", "clean") act on parts as often as on workpieces:
+    # what follows them gets no object lean.
+    upkeep_tokens = frozenset(
+        t.i
+        for m in known
+        if m.label == "Task" and m.kind in UPKEEP_KINDS and (span := doc.char_span(m.start, m.end)) is not None
+        for t in span
+    )
     to_type: list[tuple[int, int, str]] = []
     for sentence in doc.sents:
         for mention, attribute in _within(doc, sentence, document_id):
@@ -642,7 +658,7 @@ def open_vocabulary(
             out.mentions.append(mention)
         found = candidates(sentence, lex, task_tokens)
         verb_starts = task_tokens | {v.start for v in found.verbs}
-        verb_ends = task_tokens | {v.end - 1 for v in found.verbs}
+        verb_ends = (task_tokens - upkeep_tokens) | {v.end - 1 for v in found.verbs}
         for verb in found.verbs:
             span = doc[verb.start : verb.end]
             if index.covers(span.start_char):
@@ -680,12 +696,12 @@ def open_vocabulary(
             if head is not None:
                 if not head.generic and head.node_id is None and head.label == "Resource" and head.kind == "robot":
                     continue  # "the UR10 robot": the matcher already keeps the named robot
-                if not head.generic and head.text[:1].isupper() and head.text != head.text.lower():
-                    continue
+                if _named(head) and not (head.start == sentence.start_char and head.text[1:] == head.text[1:].lower()):
+                    continue  # a name ("the Fanuc controller"), not a capital that starts the sentence
                 mention = _mention(doc, start, end, head.label, document_id, RULE_CONFIDENCE["head"])
                 out.mentions.append(mention.model_copy(update={"kind": head.kind}))
                 continue
-            if doc[end - 1].lower_ in SPEC_KEYWORDS or len(span.text) < 3:
+            if doc[end - 1].lower_ in SPEC_KEYWORDS or len(span.text) < 3 or _bare_spec_word(span):
                 continue
             if _names_parameter(doc, end, sentence) and doc[end - 1].lower_ not in SPEC_KEYWORDS:
                 out.mentions.append(
@@ -705,6 +721,8 @@ guideline): the labels a phrase in that role leans to."""
 ROLE_BONUS = 0.16
 """Added to the role's labels' scores: the role is evidence, MiniLM still decides."""
 INSTRUMENT_WORDS = frozenset({"with", "using", "by"})
+UPKEEP_KINDS = frozenset({"inspect", "clean", "lubricate", "replace", "calibrate"})
+"""Task kinds (``terms.yaml``) of maintenance verbs, whose objects are as often parts."""
 
 
 def _role(

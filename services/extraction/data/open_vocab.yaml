@@ -29,4 +29,4 @@ label_examples:
 # Nouns of text about work that name no entity of the ontology (time, order, people,
 # positions, faults): the typer's not-an-entity examples; a candidate closer to them than
 # to any label is only proposed.
-non_entities: [step, hour, hours, minute, time, day, week, month, shift, cycle, task, job, work, operator, worker, person, people, fault, error, problem, failure, side, end, top, bottom, front, back, middle, centre, position, place, way, case, result, amount, number, order, state, mode, rest, reason, note, instruction, specification, procedure]
+non_entities: [step, hour, hours, minute, time, day, week, month, shift, cycle, task, job, work, operator, worker, technician, engineer, person, people, fault, error, problem, failure, side, end, top, bottom, front, back, middle, centre, position, place, way, case, result, amount, number, order, state, mode, rest, reason, note, instruction, specification, procedure]

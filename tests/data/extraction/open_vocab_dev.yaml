@@ -381,3 +381,169 @@ documents:
       - [Component, sump]
     relations:
       - [sprays, OPERATES_ON, alkaline detergent]
+  # In the style of the term-list corpus (spec sheets, work instructions, maintenance
+  # notes, battery disassembly), mostly with listed terms: what open vocabulary must not
+  # spoil.
+  - id: ovdev-style-irb
+    text: |
+      ABB IRB 1200 data sheet. The IRB 1200 is an industrial robot with six axes.
+      Payload: 7 kg. Reach: 900 mm. Repeatability: ±0.02 mm. The robot weighs 54 kg.
+    entities:
+      - [Resource, ABB IRB 1200|IRB 1200]
+      - [Resource, industrial robot|robot]
+      - [Component, axes]
+    relations:
+      - [IRB 1200, HAS_COMPONENT, axes]
+    attributes:
+      - [IRB 1200, dof, 6]
+      - [IRB 1200, payload_kg, 7.0]
+      - [IRB 1200, reach_mm, 900.0]
+      - [IRB 1200, repeatability_mm, 0.02]
+      - [IRB 1200, weight_kg, 54.0]
+  - id: ovdev-style-panda
+    text: |
+      The Franka Panda has seven joints and a payload of 3 kg. Its reach is 855 mm.
+      Each joint has a brake and an encoder.
+    entities:
+      - [Resource, Franka Panda]
+      - [Component, joints|joint]
+      - [Component, brake]
+      - [Component, encoder]
+    relations:
+      - [Franka Panda, HAS_COMPONENT, joints]
+      - [joint, HAS_COMPONENT, brake]
+      - [joint, HAS_COMPONENT, encoder]
+    attributes:
+      - [Franka Panda, dof, 7]
+      - [Franka Panda, payload_kg, 3.0]
+      - [Franka Panda, reach_mm, 855.0]
+  - id: ovdev-style-pack
+    text: |
+      Battery pack disassembly, step 3: the robot removes the top cover after the screws are loosened.
+      The operator checks the residual voltage before the robot lifts the battery modules.
+    entities:
+      - [ObjectEntity, Battery pack]
+      - [TaskFunction, disassembly]
+      - [Resource, robot]
+      - [Task, removes]
+      - [ObjectEntity, top cover]
+      - [ObjectEntity, screws]
+      - [Task, loosened]
+      - [Task, checks]
+      - [EnvironmentFactor, residual voltage]
+      - [Task, lifts]
+      - [ObjectEntity, battery modules]
+    relations:
+      - [removes, OPERATES_ON, top cover]
+      - [loosened, OPERATES_ON, screws]
+      - [lifts, OPERATES_ON, battery modules]
+      - [checks, REQUIREMENT, residual voltage]
+  - id: ovdev-style-maint
+    text: |
+      Maintenance of the CNC lathe: clean the spindle every week and inspect the coolant pump.
+      Replace the drive motor when its noise level exceeds 70 dB.
+    entities:
+      - [TaskFunction, Maintenance]
+      - [Resource, CNC lathe]
+      - [Task, clean]
+      - [Component, spindle]
+      - [Task, inspect]
+      - [Component, coolant pump]
+      - [Task, Replace]
+      - [Component, drive motor]
+      - [EnvironmentFactor, noise level]
+    relations:
+      - [spindle, HAS_PROPERTY, clean]
+      - [coolant pump, HAS_PROPERTY, inspect]
+      - [drive motor, HAS_PROPERTY, Replace]
+  - id: ovdev-style-cell
+    text: |
+      The assembly cell holds two UR10 robots and a conveyor. The vision system locates each part on the conveyor belt.
+      Ambient temperature in the cell must stay below 35 °C.
+    entities:
+      - [TaskSpace, cell|assembly cell]
+      - [Resource, UR10]
+      - [Resource, conveyor|conveyor belt]
+      - [Resource, vision system]
+      - [Task, locates]
+      - [ObjectEntity, part]
+      - [EnvironmentFactor, Ambient temperature]
+    relations:
+      - [locates, OPERATES_ON, part]
+    attributes:
+      - [Ambient temperature, value_max, 308.15]
+  - id: ovdev-style-cables
+    text: |
+      The cable cutter cuts the high-voltage cables. Then the gripper disconnects the connectors and places them in a sorting bin.
+    entities:
+      - [Component, cable cutter]
+      - [Task, cuts]
+      - [ObjectEntity, high-voltage cables]
+      - [Component, gripper]
+      - [Task, disconnects]
+      - [ObjectEntity, connectors]
+      - [Task, places]
+      - [ObjectEntity, sorting bin]
+    relations:
+      - [cable cutter, HAS_PROPERTY, cuts]
+      - [cuts, OPERATES_ON, high-voltage cables]
+      - [gripper, HAS_PROPERTY, disconnects]
+      - [disconnects, OPERATES_ON, connectors]
+  - id: ovdev-style-fault
+    text: |
+      Fault note: the encoder of wrist 2 reported an error after 3000 hours. The technician calibrated the encoder and checked the cable.
+    entities:
+      - [Component, encoder]
+      - [Component, wrist 2]
+      - [Task, calibrated]
+      - [Task, checked]
+      - [ObjectEntity, cable]
+    relations:
+      - [wrist 2, HAS_COMPONENT, encoder]
+      - [encoder, HAS_PROPERTY, calibrated]
+      - [checked, OPERATES_ON, cable]
+  - id: ovdev-style-kr
+    text: |
+      The KUKA KR 6 picks housings from a pallet and places them on the AGV. A light curtain guards the cell.
+    entities:
+      - [Resource, KUKA KR 6]
+      - [Task, picks]
+      - [ObjectEntity, housings]
+      - [ObjectEntity, pallet]
+      - [Task, places]
+      - [Resource, AGV]
+      - [EnvironmentFactor, light curtain]
+      - [TaskSpace, cell]
+    relations:
+      - [picks, OPERATES_ON, housings]
+  - id: ovdev-style-discharge
+    text: |
+      Discharge the battery modules to a voltage below 20 V before removal. Neutralise spilled electrolyte with an alkaline base.
+    entities:
+      - [Task, Discharge]
+      - [ObjectEntity, battery modules]
+      - [EnvironmentFactor, voltage]
+      - [Task, removal]
+      - [ObjectEntity, electrolyte]
+      - [ObjectEntity, alkaline base]
+    relations:
+      - [Discharge, OPERATES_ON, battery modules]
+      - [Discharge, REQUIREMENT, voltage]
+      - [Discharge, PRECEDES, removal]
+    attributes:
+      - [voltage, value_max, 20.0]
+  - id: ovdev-style-ur3
+    text: |
+      The UR3 is mounted on a table next to the 3D printer. It tightens the M6 screws with an electric screwdriver and a torque of 4 N·m.
+    entities:
+      - [Resource, UR3]
+      - [Resource, 3D printer]
+      - [Task, tightens]
+      - [ObjectEntity, M6 screws]
+      - [Component, electric screwdriver]
+      - [EnvironmentFactor, torque]
+    relations:
+      - [tightens, OPERATES_ON, M6 screws]
+      - [electric screwdriver, HAS_PROPERTY, tightens]
+    attributes:
+      - [torque, value, 4.0]
