@@ -167,7 +167,8 @@ class Settings(BaseSettings):
     step of a request); past it the request is a 504 and nothing is written."""
     extraction_corpus_timeout_s: float = Field(default=60.0, gt=0)
     """Time bound of building the term corpus from the graph's names (once per worker and
-    graph state, then cached; it grows with ``IKG_EXTRACTION_MAX_KNOWN_ENTITIES``)."""
+    graph state, then cached; it grows with ``IKG_EXTRACTION_MAX_KNOWN_ENTITIES``), and, as a
+    stage of its own, of loading the open-vocabulary typer (once per worker)."""
     quality_max_items: int = Field(default=20_000, ge=1)
     """Most nodes (and, separately, relationships) one quality check reads; a larger graph
     is refused with 413 before anything is read."""

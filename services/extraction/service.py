@@ -70,6 +70,8 @@ def plan_documents(
         for r in known_rows
     ]
     matcher = matcher_for(nlp, ontology, graph_rows)
+    # Loading MiniLM and calibrating the typer (once per worker) has its own bound.
+    stage("open-vocabulary typer", settings.extraction_corpus_timeout_s)
     typer = typer_for(settings.extraction_open_vocabulary)
     extractions = []
     for i, document in enumerate(documents):
