@@ -29,7 +29,9 @@ EDGES_PER_CELL = 150
 TARGET_S_PER_EPOCH_AT_100K = 1.0
 
 
-def measure(edges: int, epochs: int, threads: int) -> dict[str, Any]:
+def measure(edges: int, epochs: int, threads: int, overrides: dict[str, Any]) -> dict[str, Any]:
+    from dataclasses import replace
+
     import numpy as np
     import torch
 
@@ -41,7 +43,7 @@ def measure(edges: int, epochs: int, threads: int) -> dict[str, Any]:
     t0 = time.perf_counter()
     data = load_generated_ikg(max(1, edges // EDGES_PER_CELL))
     generate_s = time.perf_counter() - t0
-    config = EmbeddingConfig(epochs=epochs)
+    config = replace(EmbeddingConfig(epochs=epochs), **overrides)
     trained = train(data, config)
     per_epoch = trained.epoch_seconds
     baseline = pyg_transe_epoch(data)
@@ -58,6 +60,7 @@ def measure(edges: int, epochs: int, threads: int) -> dict[str, Any]:
         "setup_seconds": trained.train_seconds - sum(per_epoch),
         "generate_seconds": generate_s,
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        "config_overrides": overrides,
     }
 
 
@@ -132,17 +135,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--edges", type=int, nargs="+", default=[10_000, 100_000, 1_000_000])
     parser.add_argument("--epochs", type=int, default=3, help="Epochs timed per size (the median is reported).")
     parser.add_argument("--threads", type=int, default=get_settings().embedding_torch_threads, help="torch threads.")
+    parser.add_argument(
+        "--config",
+        type=json.loads,
+        default={},
+        help='EmbeddingConfig fields over the defaults, as JSON, e.g. \'{"encoder": "compgcn"}\'.',
+    )
     parser.add_argument("--one", type=int, help=argparse.SUPPRESS)
     add_update_option(parser)
     args = parser.parse_args(argv)
     if args.one is not None:
-        print(json.dumps(measure(args.one, args.epochs, args.threads)))
+        print(json.dumps(measure(args.one, args.epochs, args.threads, args.config)))
         return 0
     rows = []
     for edges in args.edges:
         epochs = args.epochs if edges < 1_000_000 else 1
         out = subprocess.run(
-            [sys.executable, __file__, "--one", str(edges), "--epochs", str(epochs), "--threads", str(args.threads)],
+            [
+                *(sys.executable, __file__, "--one", str(edges), "--epochs", str(epochs)),
+                *("--threads", str(args.threads), "--config", json.dumps(args.config)),
+            ],
             check=True,
             capture_output=True,
             text=True,

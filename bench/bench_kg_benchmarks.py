@@ -3,8 +3,9 @@ Kinships, UMLS): our encoder + TransE head against PyKEEN's TransE and RotatE, o
 split in the same run, ranked by the same metric code.
 
 * ``ours``: ``ikg embed eval --train --valid --test`` with the relation-aware encoder
-  (``OURS["ours"]`` over :class:`EmbeddingConfig`'s defaults), one configuration for
-  every dataset;
+  (``OURS["ours"]`` over :class:`EmbeddingConfig`'s defaults: TransE's margin ranking
+  over one corruption per triple and the L1 distance), one configuration for every
+  dataset;
 * ``ours_gcn``: the same with ``encoder=gcn``, Eq. 1 as written (relation-blind), the
   ablation of the relation-aware layer;
 * ``pykeen_transe`` / ``pykeen_rotate``: PyKEEN's ``pipeline`` with its defaults
@@ -47,8 +48,8 @@ DATASETS = {"nations": "Nations", "kinships": "Kinships", "umls": "UMLS"}
 """Folder of the wheel's files -> PyKEEN dataset class."""
 BASELINES = {"pykeen_transe": "TransE", "pykeen_rotate": "RotatE"}
 OURS: dict[str, dict[str, Any]] = {
-    "ours": {"encoder": "compgcn", "loss": "softmax", "negatives": 256},
-    "ours_gcn": {"encoder": "gcn", "loss": "softmax", "negatives": 256},
+    "ours": {"encoder": "compgcn", "loss": "margin", "negatives": 1, "p_norm": 1.0},
+    "ours_gcn": {"encoder": "gcn", "loss": "margin", "negatives": 1, "p_norm": 1.0},
 }
 """Our configurations: the fields set over :class:`EmbeddingConfig`'s defaults."""
 BASELINE_DIM = 128

@@ -23,9 +23,11 @@ def _verdict(models: dict[str, Any]) -> str:
 
 
 def _ours(data: dict[str, Any]) -> str:
-    """The fields our runs set over the defaults (older results: the recorded config)."""
-    fields = data.get("ours", {}).get("ours") or {k: data["config"][k] for k in ("encoder", "loss", "negatives")}
-    return ", ".join(f"`{k}={v}`" for k, v in fields.items())
+    """The fields our runs set over the defaults, or the defaults' own when they set none."""
+    overrides = data.get("ours", {}).get("ours")
+    fields = overrides or {k: data["config"][k] for k in ("encoder", "loss", "negatives")}
+    shown = ", ".join(f"`{k}={v}`" for k, v in fields.items())
+    return shown if overrides else f"the defaults: {shown}"
 
 
 def render(results_dir: Path) -> str:
