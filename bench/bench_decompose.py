@@ -98,10 +98,11 @@ def percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, max(0, round(q * (len(ordered) - 1))))]
 
 
-def latency(base: str, requests: int, warmup: int, *, reuse_only: bool = False) -> dict[str, Any]:
+def latency(base: str, requests: int, warmup: int, *, reuse_only: bool = False) -> tuple[dict[str, Any], float]:
     """Round-robin over the two endpoints and a one-read baseline (``GET /v1/nodes/{id}``), so
     the machine's load at any moment weighs on all three alike. ``reuse_only``: the paper's
-    example on /v1/configure (answered by reuse) and the baseline."""
+    example on /v1/configure (answered by reuse) and the baseline. Also returns how long the
+    first request took (it waits for the term lexicon the API builds when it starts)."""
     calls: dict[str, Any] = {
         "/v1/decompose": lambda http, i: http.post("/v1/decompose", json=BODIES[i % 2]),
         "/v1/configure": lambda http, i: http.post("/v1/configure", json=BODIES[i % 2]),
@@ -116,7 +117,8 @@ def latency(base: str, requests: int, warmup: int, *, reuse_only: bool = False) 
     with httpx.Client(base_url=base, headers={"X-API-Key": API_KEY}, timeout=600) as http:
         t0 = time.perf_counter()  # the first request builds the term lexicon of the graph
         http.post("/v1/decompose", json=BODIES[0]).raise_for_status()
-        print(f"  first request (lexicon build) {time.perf_counter() - t0:.1f}s", flush=True)
+        first_s = round(time.perf_counter() - t0, 2)
+        print(f"  first request (lexicon build) {first_s}s", flush=True)
         for i in range(warmup + requests):
             for name, call in calls.items():
                 t0 = time.perf_counter()
@@ -134,7 +136,7 @@ def latency(base: str, requests: int, warmup: int, *, reuse_only: bool = False) 
             "mean_ms": round(statistics.fmean(values), 2),
         }
         print(f"  {name}: p50 {out[name]['p50_ms']} ms, p99 {out[name]['p99_ms']} ms", flush=True)
-    return out
+    return out, first_s
 
 
 def timed(fn: Any, *args: Any, repeat: int = 1) -> tuple[float, Any]:
@@ -267,15 +269,17 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
             entry["embedding"] = asyncio.run(train_embeddings(settings, args.epochs))
             print(f"  embedding model {entry['embedding']}", flush=True)
             entry["loadavg_before"] = [round(x, 2) for x in os.getloadavg()]
-            entry["latency"] = {}
+            entry["latency"], entry["first_request_s"] = {}, {}
             for methods in MEASURED_METHOD_SETS:
                 print(f"  methods {methods}", flush=True)
-                env = {"IKG_DECOMPOSITION_METHODS": methods}
+                env: dict[str, str] = {"IKG_DECOMPOSITION_METHODS": methods}
                 with api_server(settings, API_PORT, BENCH_VAR / "decompose-uvicorn.log", extra_env=env) as base:
-                    entry["latency"][methods] = latency(base, args.requests, args.warmup)
+                    entry["latency"][methods], entry["first_request_s"][methods] = latency(
+                        base, args.requests, args.warmup
+                    )
                     if methods == MEASURED_METHOD_SETS[-1] and name == "100k":
                         entry["reuse"] = make_paper_example_reusable(settings, base)
-                        entry["reuse"]["latency"] = latency(base, args.requests, args.warmup, reuse_only=True)
+                        entry["reuse"]["latency"] = latency(base, args.requests, args.warmup, reuse_only=True)[0]
             entry["loadavg_after"] = [round(x, 2) for x in os.getloadavg()]
             results["graphs"][name] = entry
             write_json(BENCH_VAR / "decompose.partial.json", results)

@@ -80,6 +80,18 @@ def _analytics_rows(data: dict) -> list[list[str]]:  # type: ignore[type-arg]
     return rows
 
 
+def _first_requests(data: dict) -> str:  # type: ignore[type-arg]
+    """The first request after the API starts waits for the term lexicon it builds then."""
+    parts = [
+        f"{name} IKG, {METHODS_LABEL.get(methods, methods)}: {seconds} s"
+        for name, graph in data["graphs"].items()
+        for methods, seconds in graph.get("first_request_s", {}).items()
+    ]
+    if not parts:
+        return ""
+    return "\nFirst request after the API starts (it waits for the term lexicon): " + "; ".join(parts) + ".\n"
+
+
 def _ms(seconds: float) -> str:
     return "< 0.1 ms" if seconds <= 0 else f"{seconds * 1000:.1f} ms"
 
@@ -87,6 +99,7 @@ def _ms(seconds: float) -> str:
 def render(results_dir: Path) -> str:
     data = load(results_dir, "decompose")
     out = table(["Benchmark", "Measured", "Target", "Reproduce"], _latency_rows(data))
+    out += _first_requests(data)
     a = data["graphs"]["100k"]["analytics"]
     out += (
         f"\nAnalytics on the 100k IKG ({a['nodes']:,} nodes, {a['edges']:,} edges), same process and run "
