@@ -212,7 +212,7 @@ def _states_a_quantity(doc: Doc, groups: list[tuple[int, int]], k: int) -> bool:
 
 
 def _split_run(
-    doc: Doc, groups: list[tuple[int, int]], k0: int, k1: int, lex: Lexicon, clause_start: bool
+    doc: Doc, groups: list[tuple[int, int]], k0: int, k1: int, lex: Lexicon, clause_start: bool, after_word: bool
 ) -> tuple[list[tuple[int, int]], list[_Verb]]:
     """Verbs inside a run of words, found from the words around them (no tagger):
 
@@ -228,7 +228,8 @@ def _split_run(
     alpha = [w.replace("-", "").isalpha() for w in words]
     if k1 - k0 >= 2 and alpha[-1] and _third_person(words[-1]) and _states_a_quantity(doc, groups, k1):
         return [(k0, k1 - 1)], []
-    if k1 - k0 == 1 and clause_start and alpha[0] and _third_person(words[0]) and _states_a_quantity(doc, groups, k1):
+    subject_before = clause_start or after_word  # "and covers ±145°", "joint 2 swivels at"
+    if k1 - k0 == 1 and subject_before and alpha[0] and _third_person(words[0]) and _states_a_quantity(doc, groups, k1):
         return [], []
     nxt = _text(doc, groups[k1]).lower() if k1 < len(groups) else ""
     if (
@@ -264,7 +265,9 @@ def candidates(sentence: Span, lex: Lexicon | None = None, tasks: frozenset[int]
         k0, k1 = run[0], run[-1] + 1
         before = _text(doc, groups[k0 - 1]).lower() if k0 > 0 and groups[k0][0] > sentence.start else ""
         starts_clause = not before or before in lex.determiners or _clause_start(doc, groups, k0, sentence)
-        phrases, verbs = _split_run(doc, groups, k0, k1, lex, starts_clause) if k1 == stop else ([(k0, k1)], [])
+        after_word = bool(before) and before not in lex.boundaries and before not in lex.structural_verbs
+        split = k1 == stop
+        phrases, verbs = _split_run(doc, groups, k0, k1, lex, starts_clause, after_word) if split else ([(k0, k1)], [])
         for a, b in phrases:
             if b > a:
                 a = max(a, b - MAX_CANDIDATE_TOKENS)

@@ -3,10 +3,14 @@ every phrase no rule types is a proposal)."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
+import pytest
+
 from services.extraction import units
 from services.extraction.builder import plan_batch
 from services.extraction.models import TextDocument
-from services.extraction.open_vocab import EXTRACTOR, candidates
+from services.extraction.open_vocab import EXTRACTOR, candidates, lexicon
 from services.extraction.pipeline import TermMatcher, extract_doc, load_nlp
 from services.ontology import get_ontology
 
@@ -91,3 +95,49 @@ def test_an_open_vocabulary_entity_is_proposed_never_merged(matcher: TermMatcher
         conflict_policy="flag",
     )
     assert plan.merges == [] and [p.candidate for p in plan.proposals] == ["constraint:w"]
+
+
+def test_verbs_inside_a_run_of_words_split_it() -> None:
+    """No determiner after the verb: a third-person form between a subject and a bare
+    object, or a base form after a plural subject."""
+    phrases, verbs = _phrases("The drill bit bores holes into the composite skin.")
+    assert phrases == ["drill bit", "holes", "composite skin"] and verbs == ["bores"]
+    phrases, verbs = _phrases("Two locating pins align the housing.")
+    assert phrases == ["locating pins", "housing"] and verbs == ["align"]
+
+
+def test_a_verb_before_a_value_states_a_spec_and_is_neither_phrase_nor_task() -> None:
+    phrases, verbs = _phrases("Joint 2 swivels at up to 250 °/s and covers ±145°.")
+    assert phrases == ["Joint 2"] and verbs == []
+    phrases, verbs = _phrases("The noise level exceeds 70 dB.")
+    assert phrases == ["noise level"] and verbs == []
+
+
+def test_a_listed_verb_before_a_value_is_no_task(extract: object) -> None:
+    ex = extract("The wrist rotates at up to 360 °/s. The gripper rotates the part.")  # type: ignore[operator]
+    assert [m.text for m in ex.mentions if m.label == "Task"] == ["rotates"]
+    assert ex.mentions[[m.label for m in ex.mentions].index("Task")].start > 40
+
+
+def test_a_joint_speed_goes_to_the_one_joint_named_in_its_sentence(extract: object) -> None:
+    ex = extract("The UR5 has six rotating joints. Its wrist 3 turns at up to 360 °/s.")  # type: ignore[operator]
+    speeds = [(ex.mentions[a.mention].text, a.value) for a in ex.attributes if a.property == "max_speed_deg_s"]
+    assert speeds == [("wrist 3", 360.0)]
+    ex = extract("The UR5 has six rotating joints with a speed of 180 °/s.")  # type: ignore[operator]
+    speeds = [(ex.mentions[a.mention].text, a.value) for a in ex.attributes if a.property == "max_speed_deg_s"]
+    assert speeds == [("UR5", 180.0)]
+
+
+def test_a_known_term_before_the_head_only_modifies_it(extract_open: object) -> None:
+    """ "steel sheet" is a sheet, to be typed as a whole (proposed here, with no MiniLM);
+    a known head still decides ("wrist flange" is a flange)."""
+    ex = extract_open("The press bends the steel sheet. The wrist flange carries a clamp.")  # type: ignore[operator]
+    assert "steel sheet" in {p.text for p in ex.term_proposals}
+    assert {m.text: m.label for m in ex.mentions}.get("wrist flange") == "Component"
+
+
+def test_yaml_booleans_in_the_lexicon_are_refused(tmp_path: Path) -> None:
+    path = tmp_path / "lexicon.yaml"
+    path.write_text("prepositions: [of, on, off]\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="prepositions"):
+        lexicon.__wrapped__(path)
