@@ -181,7 +181,7 @@ def bench_resolution(sizes: list[int], threshold: float, brute_sample: int) -> d
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--repeats", type=int, default=20, help="Copies of the 32-document corpus.")
+    parser.add_argument("--repeats", type=int, default=20, help="Copies of every annotated set.")
     parser.add_argument("--sizes", type=int, nargs="+", default=[1_000, 10_000, 100_000])
     parser.add_argument("--brute-sample", type=int, default=50, help="Queries timed with brute force per size.")
     parser.add_argument("--threshold", type=float, default=None, help="Merge threshold (default: settings).")
