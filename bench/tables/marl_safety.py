@@ -139,17 +139,20 @@ def _seed_targets(seeds: list[dict[str, Any]]) -> list[str]:
         ]
     names = ", ".join(f"`{r['_name']}`" for r in seeds)
     layer = seeds[0]["train_config"]["safety"]["prediction"]
+    cut = [r for r in seeds if r.get("stopped_by_sigterm")]
     lines = [
         f"* 3 training seeds of the headline recipe ({names}): {len(seeds)} "
         f"{sorted(int(r['seed']) for r in seeds)}; each final policy with the {layer} layer "
         f"{_spread(seeds, 'final_eval_other_layer')} "
         f"(held-out: {_spread(seeds, 'final_eval_holdout_other_layer')}), "
-        f"without it {_spread(seeds, 'final_eval')}: {_mark(len(seeds) >= 3)}"
+        f"without it {_spread(seeds, 'final_eval')}"
+        + ("" if not cut else f"; {len(cut)} of them stopped by SIGTERM before their budget")
+        + f": {_mark(len(seeds) >= 3 and not cut)}"
     ]
     at30 = [(r.get("curve_at_cpu_s") or {}).get("1800.0") if r["train_cpu_s"] >= 1800 else None for r in seeds]
     per_seed = "; ".join(
         f"seed {r['seed']} {r['train_cpu_s'] / 60:.1f} CPU-min, {r['train']['timesteps'] / 1000:.0f}k transitions "
-        f"(stopped by {stop_reason(r)})"
+        f"({r['train']['timesteps'] / r['train_cpu_s']:.0f} per CPU-s, stopped by {stop_reason(r)})"
         + (
             ""
             if a is None
