@@ -169,15 +169,7 @@ async def text_block(client: GraphClient, text: str, *, model: ModelInfo) -> np.
     texts = [NodeRow("", "", {"name": text}).text]
     if trained.features.text_encoder == "hashed":
         return np.asarray(trained.features.encode_texts(texts)[0])
-    blocks = await run_cpu(
-        text_blocks_with,
-        client.settings,
-        model,
-        texts,
-        timeout_s=client.settings.embedding_inference_timeout_s,
-        first_stage="text features",
-    )
-    return np.asarray(blocks[0])
+    return np.asarray((await _text_blocks_in_pool(client, model, texts))[0])
 
 
 async def _text_blocks(client: GraphClient, model: ModelInfo, ids: Sequence[str]) -> np.ndarray | None:
@@ -186,6 +178,12 @@ async def _text_blocks(client: GraphClient, model: ModelInfo, ids: Sequence[str]
         return None
     rows = await store.nodes_by_id(client, list(ids))
     texts = [rows[i][0].text if i in rows else "" for i in ids]
+    blocks = await _text_blocks_in_pool(client, model, texts)
+    return blocks.astype(np.float32, copy=False).reshape(len(ids), -1)
+
+
+async def _text_blocks_in_pool(client: GraphClient, model: ModelInfo, texts: list[str]) -> np.ndarray:
+    """The text blocks of ``texts``, one row each, encoded in a pool worker (MiniLM is torch)."""
     blocks = await run_cpu(
         text_blocks_with,
         client.settings,
@@ -194,7 +192,7 @@ async def _text_blocks(client: GraphClient, model: ModelInfo, ids: Sequence[str]
         timeout_s=client.settings.embedding_inference_timeout_s,
         first_stage="text features",
     )
-    return np.asarray(blocks, dtype=np.float32).reshape(len(ids), -1)
+    return np.asarray(blocks)
 
 
 async def node_vectors(

@@ -20,13 +20,19 @@ def test_extract_eval_reports_every_set(tmp_path: Path) -> None:
     out = tmp_path / "eval.json"
     result = CliRunner().invoke(app, ["extract", "eval", "--out", str(out)])
     assert result.exit_code == 0, result.output
-    for name in ("dev (16 documents", "heldout (16 documents", "open_vocab (57 documents"):
+    for name in (
+        "dev (16 documents",
+        "heldout (16 documents",
+        "open_vocab_dev (40 documents",
+        "open_vocab (57 documents",
+    ):
         assert name in result.output
     assert "resolution accuracy" in result.output
     data = json.loads(out.read_text())
     held = data["halves"]["heldout"]
     assert held["entities"]["f1"] >= 0.85 and held["relations"]["f1"] >= 0.7
-    assert set(data["halves"]) == {"dev", "heldout", "open_vocab"} and data["resolution"]["variants"] >= 50
+    assert set(data["halves"]) == {"dev", "heldout", "open_vocab_dev", "open_vocab"}
+    assert data["resolution"]["variants"] >= 50
 
 
 def _run(args: list[str], settings: Settings) -> subprocess.CompletedProcess[str]:
