@@ -19,8 +19,7 @@ from spacy.tokens import Doc, Span
 
 from services.core.patterns import linear
 from services.extraction import units
-from services.extraction.models import Attribute, Mention
-from services.extraction.open_vocab import EXTRACTOR as OPEN_VOCAB_EXTRACTOR
+from services.extraction.models import OPEN_VOCAB_EXTRACTOR, Attribute, Mention
 
 EXTRACTOR = "units-pint/1"
 _NUM = r"\d+(?:[.,]\d+)?"

@@ -11,6 +11,10 @@ NOT_BLANK = r"[^\t\n\v\f\r \u00a0\u1680\u2000-\u200a\u2028\u2029\u202f\u205f\u30
 JSON Schema's (ECMA-262's) white space, which Python's ``\\s`` is not quite, so the
 schema's pattern and the service's check (``re.search``) agree on every character."""
 
+OPEN_VOCAB_EXTRACTOR = "open-vocab/1"
+"""The ``extractor`` of a mention the open vocabulary found (services.extraction.open_vocab):
+here, so that the attribute extractor can tell such mentions apart without importing it."""
+
 
 class TextDocument(BaseModel):
     model_config = ConfigDict(extra="forbid")

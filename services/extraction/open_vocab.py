@@ -37,11 +37,11 @@ import yaml
 from spacy.tokens import Doc, Span, Token
 
 from services.extraction import units
-from services.extraction.models import Attribute, Mention, TermProposal
+from services.extraction.models import OPEN_VOCAB_EXTRACTOR, Attribute, Mention, TermProposal
 from services.extraction.terms import TermCorpus, surface_key
 from services.ontology import Ontology, get_ontology
 
-EXTRACTOR = "open-vocab/1"
+EXTRACTOR = OPEN_VOCAB_EXTRACTOR
 LEXICON = Path(__file__).with_name("data") / "open_vocab.yaml"
 TYPED_LABELS = (
     "Component",
