@@ -76,7 +76,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         except GraphUnavailable:
             # Start anyway: /readyz reports it and the schema is applied on first use.
             log.warning("Neo4j is not reachable at start-up; will retry on first request")
-        lexicon_cache(client).warm(client)  # a 100k-node graph takes seconds to index
         settle_heap()
         # The fork server of the CPU workers starts in the background; workers on first use.
         install(pool)

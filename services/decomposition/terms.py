@@ -3,7 +3,7 @@
 Divide_component and the fuzzy half of Task_search_rule match a task's words against
 this vocabulary, never against fixed example sentences, so a paraphrase works as long
 as its words (or their stems) name something the graph knows. Read from the graph page
-by page and kept in memory; :class:`LexiconCache` builds it when the API starts and
+by page and kept in memory; :class:`LexiconCache` builds it for the first request and
 rebuilds it in the background once it is older than ``decomposition_cache_ttl_s``.
 """
 
@@ -243,10 +243,6 @@ class LexiconCache:
             self._building = asyncio.create_task(self._build(client))
             self._building.add_done_callback(_log_failure)
         return self._building
-
-    def warm(self, client: GraphClient) -> None:
-        """Start building now (the API's start-up), so the first request need not wait."""
-        self._shared_build(client)
 
     async def get(self, client: GraphClient, ttl_s: float) -> Lexicon:
         """``ttl_s`` <= 0: a fresh lexicon, built for this call (what the tests use)."""

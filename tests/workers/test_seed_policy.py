@@ -78,7 +78,9 @@ def test_the_paper_example_is_not_answered_by_a_policy_below_the_thresholds(
 
     asyncio.run(seed_files(default_seed_files(), settings=worker_settings))
     register_committed(worker_settings)
-    answer = jobs_api.post("/v1/configure", json=PAPER_EXAMPLE).json()
+    response = jobs_api.post("/v1/configure", json=PAPER_EXAMPLE)
+    answer = response.json()
+    assert response.status_code == 200, response.text
     assert answer["reused"] is False and answer["policy_id"] is None and answer["training_needed"] is True
     assert answer["marl_spec"]["targets"]["distribution"] == "contested"
     why = {r["id"]: r["reasons"] for r in answer["reuse"]["rejected"]}
